@@ -1,0 +1,6 @@
+# The exactgrasp command, built at build/exactgrasp.
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(exactgrasp ${cli_sources})
+target_link_libraries(exactgrasp PRIVATE exactgrasp_verify exactgrasp_fast exactgrasp_fuzz
+                      exactgrasp_exact nlohmann_json::nlohmann_json exactgrasp_warnings)
+set_target_properties(exactgrasp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,81 @@
+#include <algorithm>
+#include <cstdlib>
+#include <unistd.h>
+
+#include "cli.hpp"
+
+namespace exactgrasp::cli {
+
+void Args::parse() {
+  bool only_positionals = false;
+  for (std::size_t k = 0; k < argv_.size(); ++k) {
+    const std::string& a = argv_[k];
+    if (only_positionals || a.size() < 2 || a[0] != '-') {
+      positionals_.push_back(a);
+      continue;
+    }
+    if (a == "--") {
+      only_positionals = true;
+      continue;
+    }
+    std::string name = a, val;
+    bool inline_value = false;
+    if (auto eq = a.find('='); eq != std::string::npos && a.rfind("--", 0) == 0) {
+      name = a.substr(0, eq);
+      val = a.substr(eq + 1);
+      inline_value = true;
+    }
+    if (std::find(flags_.begin(), flags_.end(), name) != flags_.end()) {
+      if (inline_value) throw UsageError(name + " takes no value");
+      set_flags_.push_back(name);
+    } else if (std::find(options_.begin(), options_.end(), name) != options_.end()) {
+      if (!inline_value) {
+        if (k + 1 >= argv_.size()) throw UsageError(name + " needs a value");
+        val = argv_[++k];
+      }
+      values_.emplace_back(name, val);
+    } else {
+      throw UsageError("unknown option '" + a + "'");
+    }
+  }
+}
+
+bool Args::has(const std::string& name) const {
+  return std::find(set_flags_.begin(), set_flags_.end(), name) != set_flags_.end();
+}
+
+std::optional<std::string> Args::value(const std::string& name) const {
+  std::optional<std::string> v;
+  for (const auto& [n, x] : values_)
+    if (n == name) v = x;  // the last one wins, as usual
+  return v;
+}
+
+void Args::expect_positionals(std::size_t min, std::size_t max, const std::string& what) const {
+  if (positionals_.size() < min || positionals_.size() > max)
+    throw UsageError("expected " + what + ", got " + std::to_string(positionals_.size()) +
+                     " argument(s)");
+}
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  tmp_ = path_ + ".tmp-" + std::to_string(::getpid());
+  out_.open(tmp_, std::ios::binary | std::ios::trunc);
+  if (!out_) throw UsageError("cannot write '" + path_ + "'");
+}
+
+AtomicFile::~AtomicFile() {
+  if (!committed_) {
+    out_.close();
+    std::remove(tmp_.c_str());
+  }
+}
+
+void AtomicFile::commit() {
+  out_.flush();
+  if (!out_) throw UsageError("error writing '" + path_ + "'");
+  out_.close();
+  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) throw UsageError("cannot write '" + path_ + "'");
+  committed_ = true;
+}
+
+}  // namespace exactgrasp::cli

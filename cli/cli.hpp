@@ -1,0 +1,79 @@
+// Shared pieces of the exactgrasp command: argument parsing, atomic output, command table.
+#pragma once
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace exactgrasp::cli {
+
+// Bad usage: exit status 2 with the message and a pointer to --help.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A subcommand's arguments: flags and options are declared up front; anything else that
+// starts with '-' is a usage error; the rest are positionals.
+class Args {
+ public:
+  Args(std::string command, std::vector<std::string> argv) : command_(std::move(command)), argv_(std::move(argv)) {}
+  // Declare before parse(). `takes_value`: "--engine exact" or "--engine=exact".
+  void flag(const std::string& name) { flags_.push_back(name); }
+  void option(const std::string& name) { options_.push_back(name); }
+  void parse();
+
+  bool has(const std::string& name) const;
+  std::optional<std::string> value(const std::string& name) const;
+  const std::vector<std::string>& positionals() const { return positionals_; }
+  // Exactly `count` positionals (names for the message), else UsageError.
+  void expect_positionals(std::size_t min, std::size_t max, const std::string& what) const;
+  const std::string& command() const { return command_; }
+
+ private:
+  std::string command_;
+  std::vector<std::string> argv_;
+  std::vector<std::string> flags_, options_;
+  std::vector<std::string> set_flags_;
+  std::vector<std::pair<std::string, std::string>> values_;
+  std::vector<std::string> positionals_;
+};
+
+// An output file that appears only complete: written to a temporary name beside it and renamed
+// on commit(); removed if destroyed uncommitted (error, exception).
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::string path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  std::ostream& stream() { return out_; }
+  void commit();
+
+ private:
+  std::string path_, tmp_;
+  std::ofstream out_;
+  bool committed_ = false;
+};
+
+struct Command {
+  const char* name;
+  const char* summary;
+  const char* help;  // full --help text
+  int (*run)(Args&);
+};
+
+const std::vector<Command>& commands();
+
+// The subcommands (one file each).
+int cmd_enumerate(Args&);
+int cmd_certify(Args&);
+int cmd_check(Args&);
+int cmd_verify(Args&);
+int cmd_demo(Args&);
+int cmd_explain(Args&);
+
+}  // namespace exactgrasp::cli

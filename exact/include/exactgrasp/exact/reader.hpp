@@ -1,0 +1,95 @@
+// Readers for the formats of spec/formats.md. Every error is an InputError naming file, line, column, field.
+//
+// Positions: lines and columns are 1-based. A column counts characters (UTF-8 code points; a tab
+// is one column) from the start of the line, not counting a UTF-8 byte-order mark at the start of
+// the file. The column of an error is the start of the offending token or field.
+#pragma once
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "exactgrasp/exact/contact.hpp"
+#include "exactgrasp/exact/error.hpp"
+#include "exactgrasp/exact/rational.hpp"
+
+namespace exactgrasp {
+
+// An exact rational from text: integer, decimal with optional exponent, or fraction n/d.
+// "0.1" is 1/10. The digits are turned into integers directly; nothing goes through double.
+//
+// Grammar (nothing else is accepted; no whitespace anywhere, not even around the text):
+//   number   = [sign] digits "/" digits                   fraction: 7/3, -1/1000000007, +2/4
+//            | [sign] mantissa [("e"|"E") [sign] digits]  integer or decimal: -3, 0.25, -2E+4
+//   mantissa = digits ["." [digits]] | "." digits         so "5." and ".5" are accepted, "." is not
+//   sign     = "+" | "-"                                  a leading "+" is accepted
+//   digits   = one or more of 0-9                         leading zeros are accepted ("007" is 7)
+// A denominator has no sign ("1/-2" is an error: write "-1/2") and must not be zero. A fraction's
+// parts are integers ("1.5/2" and "1e3/2" are errors). The written exponent must lie within
+// ±kMaxExponent whatever the mantissa ("0e999999" is an error too). Rejected with an InputError at
+// `where`: nan, inf, hex (0x10), 1/0, empty text, "1e99999999999", text longer than kMaxNumberLength.
+Q parse_rational(std::string_view text, const Where& where);
+
+// The largest decimal exponent accepted (1e100000 is fine, 1e99999999999 is an error).
+inline constexpr long kMaxExponent = 100000;
+// The largest number of characters in one number (keeps GMP from being asked for absurd sizes).
+inline constexpr std::size_t kMaxNumberLength = 100000;
+
+// A contact set from a file: .json, or plain text (.txt, .csv, anything else) per formats.md.
+ContactSet read_contact_file(const std::string& path);
+// The same from text already in memory; `name` is used in messages and picks the format
+// (a name ending in .json, in any letter case, is JSON; anything else is plain text).
+//
+// JSON: {"contacts": [ {"p": [x, y], "n": [nx, ny], "mu": m, "id": "..."}
+//                    | {"p": [x, y], "edges": [[lx, ly], [rx, ry]], "id": "..."} ]}
+//   Numbers are JSON numbers (read at their written decimal text, never as a double) or strings
+//   holding a number of parse_rational's grammar. "mu" is required with "n" (use 0 for a
+//   frictionless contact) and forbidden with "edges"; "id" is optional and must be a string.
+//   Unknown keys, duplicate keys, "n" together with "edges", wrong types and wrong array lengths
+//   are errors; so is a missing "contacts" key. An empty "contacts" array is zero contacts.
+//   Field paths in messages look like "contacts[2].mu" or "contacts[0].edges[1][0]"; errors
+//   about a key point at the key, errors about a value at the value, a missing key at the
+//   object's "{". Each Contact's `where` is the position of its "{" with field "contacts[i]".
+//   Malformed JSON (including trailing garbage) is reported at the start of the offending token.
+// Plain text: see read_contacts_text.
+ContactSet read_contacts(std::string_view text, const std::string& name);
+ContactSet read_contacts_json(std::string_view text, const std::string& name);
+// Plain text: one contact per line, `x y nx ny mu` (5 fields) or `x y lx ly rx ry` (6 fields);
+// fields as split by for_each_text_line. Field names in messages are "field 5 (mu)" etc. An
+// empty file (or one with only comments) is zero contacts. Each Contact's `where` is the line
+// and the column of its first field, with an empty field name.
+ContactSet read_contacts_text(std::string_view text, const std::string& name);
+
+// Whole file into memory, byte for byte; InputError (line 0) if it is missing, a directory or
+// cannot be read.
+std::string read_file(const std::string& path);
+
+// ---- Plain-text line splitting, shared by the contact and grasp-list readers ----
+//
+// Lines end at "\n"; "\r" counts as whitespace, so "\r\n" endings work. "#" starts a comment that
+// runs to the end of the line. Fields are separated by whitespace, or by one comma with optional
+// whitespace around it. Two commas in a row, or a comma at the start or end of a line, make an
+// empty field (TextField::text empty); the callers report those as errors. Lines without fields
+// (blank or comment-only) are skipped. A NUL byte anywhere is an InputError ("not a text file").
+// A UTF-8 byte-order mark at the start of the text is skipped.
+struct TextField {
+  std::string_view text;
+  std::size_t column = 0;  // 1-based column of the field's first character
+};
+struct TextLine {
+  std::size_t line = 0;        // 1-based line number
+  std::vector<TextField> fields;
+  std::size_t end_column = 0;  // column just after the last field (for "missing field" errors)
+};
+void for_each_text_line(std::string_view text, const std::string& name,
+                        const std::function<void(const TextLine&)>& visit);
+
+// Throws an InputError at the first NUL byte of `text` (if any), naming its line and column.
+void reject_nul_bytes(std::string_view text, const std::string& name);
+
+// `text` shortened to at most `max_bytes` (plus "...") with control bytes shown as \xNN, for quoting
+// user input in messages.
+std::string quote_excerpt(std::string_view text, std::size_t max_bytes = 40);
+
+}  // namespace exactgrasp

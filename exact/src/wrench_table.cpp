@@ -1,0 +1,112 @@
+#include "exactgrasp/exact/wrench_table.hpp"
+
+#include <cmath>
+
+namespace exactgrasp {
+namespace {
+
+// The filter's error constant: |fl(det) − det| ≤ kErr · fl(permanent), see docs/filter.md.
+constexpr double kUnit = 0x1p-53;
+constexpr double kErr = 16 * kUnit;
+// A scaled component is filterable when it has at most this many bits (so that every product
+// of three stays far from overflow; scaled components are integers, so no underflow either).
+constexpr std::size_t kMaxBits = 200;
+
+// The primitive integer vector s·w (s > 0 rational): same signs of every triple product.
+std::array<mpz_class, 3> primitive(const Wrench& w) {
+  mpz_class l = 1;
+  for (const Q* q : {&w.x, &w.y, &w.t}) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), q->get_den_mpz_t());
+  std::array<mpz_class, 3> v;
+  v[0] = w.x.get_num() * (l / w.x.get_den());
+  v[1] = w.y.get_num() * (l / w.y.get_den());
+  v[2] = w.t.get_num() * (l / w.t.get_den());
+  mpz_class g = 0;
+  for (const auto& z : v) mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), z.get_mpz_t());
+  if (g > 1)
+    for (auto& z : v) mpz_divexact(z.get_mpz_t(), z.get_mpz_t(), g.get_mpz_t());
+  return v;
+}
+
+int sign_det(const std::array<mpz_class, 3>& u, const std::array<mpz_class, 3>& v,
+             const std::array<mpz_class, 3>& w) {
+  const mpz_class d = (u[1] * v[2] - u[2] * v[1]) * w[0] + (u[2] * v[0] - u[0] * v[2]) * w[1] +
+                      (u[0] * v[1] - u[1] * v[0]) * w[2];
+  return sgn(d);
+}
+
+}  // namespace
+
+WrenchTable::WrenchTable(const ContactSet& set) : exact_(boundary_wrenches(set)) { prepare(); }
+WrenchTable::WrenchTable(std::vector<Wrench> wrenches) : exact_(std::move(wrenches)) { prepare(); }
+
+void WrenchTable::prepare() {
+  scaled_.reserve(exact_.size());
+  approx_.reserve(exact_.size());
+  for (const auto& w : exact_) {
+    scaled_.push_back(primitive(w));
+    Approx a{};
+    a.ok = true;
+    for (int k = 0; k < 3; ++k) {
+      const mpz_class& z = scaled_.back()[static_cast<std::size_t>(k)];
+      if (mpz_sizeinbase(z.get_mpz_t(), 2) > kMaxBits) a.ok = false;
+      // mpz_get_d truncates: |fl(z) − z| < 2^-52 |z| (exact for |z| < 2^53).
+      a.v[k] = a.ok ? mpz_get_d(z.get_mpz_t()) : 0.0;
+      a.abs[k] = std::fabs(a.v[k]);
+    }
+    approx_.push_back(a);
+  }
+}
+
+WrenchTable::PairApprox WrenchTable::pair(std::size_t a, std::size_t b) const {
+  const Approx& u = approx_[a];
+  const Approx& v = approx_[b];
+  PairApprox p{};
+  p.ok = u.ok && v.ok;
+  p.c[0] = u.v[1] * v.v[2] - u.v[2] * v.v[1];
+  p.c[1] = u.v[2] * v.v[0] - u.v[0] * v.v[2];
+  p.c[2] = u.v[0] * v.v[1] - u.v[1] * v.v[0];
+  p.C[0] = u.abs[1] * v.abs[2] + u.abs[2] * v.abs[1];
+  p.C[1] = u.abs[2] * v.abs[0] + u.abs[0] * v.abs[2];
+  p.C[2] = u.abs[0] * v.abs[1] + u.abs[1] * v.abs[0];
+  return p;
+}
+
+int WrenchTable::orient(const PairApprox& ab, std::size_t a, std::size_t b, std::size_t c) const {
+  const Approx& w = approx_[c];
+  if (ab.ok && w.ok) {
+    const double d = ab.c[0] * w.v[0] + ab.c[1] * w.v[1] + ab.c[2] * w.v[2];
+    const double perm = ab.C[0] * w.abs[0] + ab.C[1] * w.abs[1] + ab.C[2] * w.abs[2];
+    // perm == 0: every term of the determinant has an exactly zero factor.
+    if (perm == 0) {
+      ++stats.filtered;
+      return 0;
+    }
+    const double bound = kErr * perm;
+    if (d > bound) {
+      ++stats.filtered;
+      return 1;
+    }
+    if (d < -bound) {
+      ++stats.filtered;
+      return -1;
+    }
+  }
+  ++stats.exact;
+  return orient_exact(a, b, c);
+}
+
+int WrenchTable::orient(std::size_t a, std::size_t b, std::size_t c) const {
+  return orient(pair(a, b), a, b, c);
+}
+
+int WrenchTable::orient_exact(std::size_t a, std::size_t b, std::size_t c) const {
+  return sign_det(scaled_[a], scaled_[b], scaled_[c]);
+}
+
+bool WrenchTable::parallel(std::size_t a, std::size_t b) const {
+  const auto& u = scaled_[a];
+  const auto& v = scaled_[b];
+  return u[1] * v[2] == u[2] * v[1] && u[2] * v[0] == u[0] * v[2] && u[0] * v[1] == u[1] * v[0];
+}
+
+}  // namespace exactgrasp

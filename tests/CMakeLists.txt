@@ -1,0 +1,18 @@
+# One doctest executable per area; each is one ctest test.
+add_library(exactgrasp_doctest_main OBJECT doctest_main.cpp)
+target_link_libraries(exactgrasp_doctest_main PUBLIC doctest::doctest exactgrasp_warnings)
+
+function(exactgrasp_test name)
+  add_executable(${name} ${ARGN} $<TARGET_OBJECTS:exactgrasp_doctest_main>)
+  target_link_libraries(${name} PRIVATE doctest::doctest exactgrasp_verify exactgrasp_exact
+                        exactgrasp_fast exactgrasp_fuzz exactgrasp_warnings)
+  target_compile_definitions(${name} PRIVATE EXACTGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             EXACTGRASP_BINARY="$<TARGET_FILE:exactgrasp>")
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src IN LISTS test_sources)
+  get_filename_component(stem ${src} NAME_WE)
+  exactgrasp_test(${stem} ${src})
+endforeach()

@@ -1,0 +1,8 @@
+# verify/: grasp lists, certificate I/O, the independent certificate checker, and the diff
+# of a reported grasp set against the exact truth.
+file(GLOB verify_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(exactgrasp_verify ${verify_sources})
+target_include_directories(exactgrasp_verify PUBLIC include)
+target_link_libraries(exactgrasp_verify
+  PUBLIC exactgrasp_exact exactgrasp_warnings
+  PRIVATE nlohmann_json::nlohmann_json)
