@@ -56,7 +56,7 @@ void with_output(const Args& args, F&& body) {
 
 std::vector<ReportedGrasp> load_grasps(const std::string& path, std::size_t arity, std::size_t n) {
   std::vector<ReportedGrasp> out;
-  for (auto& g : read_grasp_list(read_file(path), path, arity, n)) out.push_back({g.grasp, g.line});
+  for (auto& g : read_grasp_file(path, arity, n).grasps) out.push_back({g.indices, g.line});
   return out;
 }
 

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Installs the Debian packages exactgrasp needs, if any is missing. Safe to run again.
+set -euo pipefail
+packages=(cmake ninja-build g++ pkg-config libcgal-dev libgmp-dev libmpfr-dev libboost-dev
+          libeigen3-dev doctest-dev nlohmann-json3-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+echo "setup: installing ${missing[*]}" >&2
+sudo=""
+[ "$(id -u)" -ne 0 ] && sudo="sudo"
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
