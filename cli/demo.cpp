@@ -62,8 +62,8 @@ int cmd_demo(Args& args) {
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   os << "1. The exact truth (exactgrasp enumerate demo.txt): " << truth.size() << " force-closure triples and "
      << pairs.size() << " FC pairs of " << set.size() * (set.size() - 1) * (set.size() - 2) / 6
-     << " triples, in " << ms << " ms;\n   " << table.stats.filtered << " signs decided by the filter, "
-     << table.stats.exact << " needed exact arithmetic.\n\n";
+     << " triples, in " << ms << " ms;\n   every sign exact: " << table.stats.exact
+     << " of them needed exact integer arithmetic, the filters decided the rest.\n\n";
 
   os << "2. What a typical floating-point implementation reports, diffed against the truth\n"
         "   (exactgrasp verify demo.txt theirs.txt):\n";

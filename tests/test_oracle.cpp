@@ -179,16 +179,24 @@ TEST_CASE("grid-sampled rectangle with mu = 1/2 has the FC triples an independen
 }
 
 TEST_CASE("the filter: signs equal the exact determinant, exact path taken only when needed") {
+  // Random positions and random normals: no three determinants are forced to vanish (on a polygon
+  // edge, contacts share their normal and their wrenches are dependent: not generic).
   fuzz::Rng rng(11);
-  const ContactSet generic = fuzz::random_polygon(rng, 12, 6, Q(1, 5));
+  ContactSet generic;
+  for (int k = 0; k < 12; ++k)
+    generic.contacts.push_back(normal_contact(Q(rng.between(-999, 999), 997), Q(rng.between(-999, 999), 991),
+                                              Q(rng.between(-99, 99), 7), Q(rng.between(1, 99), 5), Q(1, 5)));
   const WrenchTable t(generic);
   const auto w = boundary_wrenches(generic);
   for (std::size_t a = 0; a < w.size(); ++a)
     for (std::size_t b = 0; b < w.size(); ++b)
-      for (std::size_t c = 0; c < w.size(); c += 3) CHECK(t.orient(a, b, c) == det_sign(w[a], w[b], w[c]));
-  // Generic input: only the truly zero determinants (repeated wrenches) need the exact path...
-  // and those are decided by the filter's zero test when a factor is zero, else exactly.
-  CHECK(t.stats.filtered > 0);
+      for (std::size_t c = 0; c < w.size(); ++c)
+        if (a != b && b != c && a != c) CHECK(t.orient(a, b, c) == det_sign(w[a], w[b], w[c]));
+  // Generic input: the filters decide every sign of three distinct wrenches.
+  CHECK(t.stats.exact == 0);
+  // A repeated wrench gives an exactly zero determinant with nonzero terms: exact path.
+  CHECK(t.orient(0, 0, 1) == 0);
+  CHECK(t.stats.exact == 1);
 
   // Degenerate: a wrench exactly on the plane of two others, with huge and tiny components.
   const Q big(mpz_class(1) << 300), tiny(1, mpz_class(1) << 300);
@@ -204,6 +212,13 @@ TEST_CASE("the filter: signs equal the exact determinant, exact path taken only 
   CHECK(d.parallel(0, 5));
   CHECK_FALSE(d.parallel(0, 1));
   CHECK(d.stats.exact > 0);
+  // Magnitudes far apart: the table-wide static bound is too coarse for the small wrenches, the
+  // per-determinant bound decides.
+  const Q huge(mpz_class(1) << 150);
+  const WrenchTable m(std::vector<Wrench>{{Q(1), Q(2), Q(3)}, {Q(4), Q(5), Q(7)}, {Q(7), Q(8), Q(8)}, {huge, Q(1), Q(1)}, {Q(1), huge, Q(1)}, {Q(1), Q(1), huge}});
+  CHECK(m.orient(0, 1, 2) == det_sign({Q(1), Q(2), Q(3)}, {Q(4), Q(5), Q(7)}, {Q(7), Q(8), Q(8)}));
+  CHECK(m.stats.semi_static == 1);
+  CHECK(m.stats.exact == 0);
   // Small integers: a zero determinant with no zero factor still needs the exact path.
   const WrenchTable z(std::vector<Wrench>{{Q(1), Q(2), Q(3)}, {Q(4), Q(5), Q(6)}, {Q(7), Q(8), Q(9)}});
   CHECK(z.orient(0, 1, 2) == 0);

@@ -1,5 +1,6 @@
 #include "exactgrasp/exact/wrench_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace exactgrasp {
@@ -55,41 +56,31 @@ void WrenchTable::prepare() {
     }
     approx_.push_back(a);
   }
+  double m[3] = {0, 0, 0};
+  for (const auto& a : approx_)
+    if (a.ok)
+      for (int k = 0; k < 3; ++k) m[k] = std::max(m[k], a.abs[k]);
+  // Every term of a determinant is at most max|x̃|·max|ỹ|·max|t̃| (one factor per component),
+  // so the per-determinant bound 16u·P̃ is at most this (docs/filter.md, static stage).
+  static_bound_ = kErr * (6 * m[0] * m[1] * m[2]) * (1 + 0x1p-50);
 }
 
-WrenchTable::PairApprox WrenchTable::pair(std::size_t a, std::size_t b) const {
+int WrenchTable::orient_slow(const PairApprox& ab, std::size_t a, std::size_t b, std::size_t c) const {
   const Approx& u = approx_[a];
   const Approx& v = approx_[b];
-  PairApprox p{};
-  p.ok = u.ok && v.ok;
-  p.c[0] = u.v[1] * v.v[2] - u.v[2] * v.v[1];
-  p.c[1] = u.v[2] * v.v[0] - u.v[0] * v.v[2];
-  p.c[2] = u.v[0] * v.v[1] - u.v[1] * v.v[0];
-  p.C[0] = u.abs[1] * v.abs[2] + u.abs[2] * v.abs[1];
-  p.C[1] = u.abs[2] * v.abs[0] + u.abs[0] * v.abs[2];
-  p.C[2] = u.abs[0] * v.abs[1] + u.abs[1] * v.abs[0];
-  return p;
-}
-
-int WrenchTable::orient(const PairApprox& ab, std::size_t a, std::size_t b, std::size_t c) const {
   const Approx& w = approx_[c];
   if (ab.ok && w.ok) {
     const double d = ab.c[0] * w.v[0] + ab.c[1] * w.v[1] + ab.c[2] * w.v[2];
-    const double perm = ab.C[0] * w.abs[0] + ab.C[1] * w.abs[1] + ab.C[2] * w.abs[2];
+    const double perm = (u.abs[1] * v.abs[2] + u.abs[2] * v.abs[1]) * w.abs[0] +
+                        (u.abs[2] * v.abs[0] + u.abs[0] * v.abs[2]) * w.abs[1] +
+                        (u.abs[0] * v.abs[1] + u.abs[1] * v.abs[0]) * w.abs[2];
+    ++stats.semi_static;
     // perm == 0: every term of the determinant has an exactly zero factor.
-    if (perm == 0) {
-      ++stats.filtered;
-      return 0;
-    }
+    if (perm == 0) return 0;
     const double bound = kErr * perm;
-    if (d > bound) {
-      ++stats.filtered;
-      return 1;
-    }
-    if (d < -bound) {
-      ++stats.filtered;
-      return -1;
-    }
+    if (d > bound) return 1;
+    if (d < -bound) return -1;
+    --stats.semi_static;
   }
   ++stats.exact;
   return orient_exact(a, b, c);

@@ -14,9 +14,10 @@
 
 namespace exactgrasp {
 
-// How often the filter decided and how often the exact path ran.
+// How often a sign needed more than the static filter: the per-determinant filter decided it
+// (`semi_static`) or exact integer arithmetic ran (`exact`). Counted off the fast path only.
 struct FilterStats {
-  std::uint64_t filtered = 0;
+  std::uint64_t semi_static = 0;
   std::uint64_t exact = 0;
 };
 
@@ -35,15 +36,29 @@ class WrenchTable {
   // Whether w_a × w_b = 0 (the two wrenches are parallel), exact.
   bool parallel(std::size_t a, std::size_t b) const;
 
-  // The filter's view of one pair: approximate cross product and its error scale.
+  // The filter's view of one pair: the approximate cross product fl(ũ × ṽ).
   struct PairApprox {
-    double c[3];   // fl(ũ × ṽ)
-    double C[3];   // fl(|ũ| ×₊ |ṽ|): the cross product of absolute values with + in place of −
-    bool ok;       // both wrenches filterable
+    double c[3];
+    bool ok;  // both wrenches filterable
   };
-  PairApprox pair(std::size_t a, std::size_t b) const;
-  // sign of det[w_a, w_b, w_c] given the precomputed pair (a, b); exact fallback if needed.
-  int orient(const PairApprox& ab, std::size_t a, std::size_t b, std::size_t c) const;
+  PairApprox pair(std::size_t a, std::size_t b) const {
+    const Approx& u = approx_[a];
+    const Approx& v = approx_[b];
+    return {{u.v[1] * v.v[2] - u.v[2] * v.v[1], u.v[2] * v.v[0] - u.v[0] * v.v[2],
+             u.v[0] * v.v[1] - u.v[1] * v.v[0]},
+            u.ok && v.ok};
+  }
+  // sign det[w_a, w_b, w_c] given the precomputed pair (a, b). Three stages (docs/filter.md):
+  // a static bound for the whole table, a per-determinant bound, then exact integers.
+  int orient(const PairApprox& ab, std::size_t a, std::size_t b, std::size_t c) const {
+    const Approx& w = approx_[c];
+    if (ab.ok && w.ok) {
+      const double d = ab.c[0] * w.v[0] + ab.c[1] * w.v[1] + ab.c[2] * w.v[2];
+      if (d > static_bound_) return 1;
+      if (d < -static_bound_) return -1;
+    }
+    return orient_slow(ab, a, b, c);
+  }
 
   mutable FilterStats stats;
 
@@ -53,12 +68,14 @@ class WrenchTable {
     double abs[3];
     bool ok;
   };
+  int orient_slow(const PairApprox& ab, std::size_t a, std::size_t b, std::size_t c) const;
   int orient_exact(std::size_t a, std::size_t b, std::size_t c) const;
   void prepare();
 
   std::vector<Wrench> exact_;
   std::vector<std::array<mpz_class, 3>> scaled_;  // primitive integer multiple of each wrench
   std::vector<Approx> approx_;
+  double static_bound_ = 0;  // 16u · fl(6 · max|x̃| · max|ỹ| · max|t̃|) over filterable wrenches
 };
 
 }  // namespace exactgrasp
