@@ -1,0 +1,58 @@
+// Output and input helpers shared by the subcommands.
+#pragma once
+#include <charconv>
+#include <cstdint>
+#include <initializer_list>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli.hpp"
+#include "exactgrasp/verify/verify.hpp"
+
+namespace exactgrasp::cli {
+
+// Writes canonical grasp lines ("i j k\n") through a buffer.
+class GraspOut {
+ public:
+  explicit GraspOut(std::ostream& os) : os_(os) {}
+  ~GraspOut() { flush(); }
+  void put(std::initializer_list<std::uint32_t> g) {
+    if (buf_.size() > (1u << 16)) flush();
+    bool first = true;
+    for (auto c : g) {
+      if (!first) buf_.push_back(' ');
+      first = false;
+      char tmp[16];
+      auto r = std::to_chars(tmp, tmp + sizeof tmp, c);
+      buf_.append(tmp, r.ptr);
+    }
+    buf_.push_back('\n');
+  }
+  void flush() {
+    os_.write(buf_.data(), static_cast<std::streamsize>(buf_.size()));
+    buf_.clear();
+  }
+
+ private:
+  std::ostream& os_;
+  std::string buf_;
+};
+
+// Runs `body` on stdout, or on an atomically written file if -o was given.
+template <class F>
+void with_output(const Args& args, F&& body) {
+  if (auto path = args.value("-o")) {
+    AtomicFile f(*path);
+    body(f.stream());
+    f.commit();
+  } else {
+    body(std::cout);
+    std::cout.flush();
+  }
+}
+
+// A grasp-list file (spec/formats.md) as the verifier's input.
+std::vector<ReportedGrasp> load_grasps(const std::string& path, std::size_t arity, std::size_t n);
+
+}  // namespace exactgrasp::cli
