@@ -28,13 +28,6 @@ std::array<mpz_class, 3> primitive(const Wrench& w) {
   return v;
 }
 
-int sign_det(const std::array<mpz_class, 3>& u, const std::array<mpz_class, 3>& v,
-             const std::array<mpz_class, 3>& w) {
-  const mpz_class d = (u[1] * v[2] - u[2] * v[1]) * w[0] + (u[2] * v[0] - u[0] * v[2]) * w[1] +
-                      (u[0] * v[1] - u[1] * v[0]) * w[2];
-  return sgn(d);
-}
-
 }  // namespace
 
 WrenchTable::WrenchTable(const ContactSet& set) : exact_(boundary_wrenches(set)) { prepare(); }
@@ -86,18 +79,43 @@ int WrenchTable::orient_slow(const PairApprox& ab, std::size_t a, std::size_t b,
   return orient_exact(a, b, c);
 }
 
-int WrenchTable::orient(std::size_t a, std::size_t b, std::size_t c) const {
-  return orient(pair(a, b), a, b, c);
-}
-
 int WrenchTable::orient_exact(std::size_t a, std::size_t b, std::size_t c) const {
-  return sign_det(scaled_[a], scaled_[b], scaled_[c]);
-}
-
-bool WrenchTable::parallel(std::size_t a, std::size_t b) const {
   const auto& u = scaled_[a];
   const auto& v = scaled_[b];
-  return u[1] * v[2] == u[2] * v[1] && u[2] * v[0] == u[0] * v[2] && u[0] * v[1] == u[1] * v[0];
+  const auto& w = scaled_[c];
+  // det = (u_y v_t − u_t v_y) w_x + (u_t v_x − u_x v_t) w_y + (u_x v_y − u_y v_x) w_t, in scratch
+  // integers (no allocation once they have grown).
+  mpz_mul(t0_.get_mpz_t(), u[1].get_mpz_t(), v[2].get_mpz_t());
+  mpz_submul(t0_.get_mpz_t(), u[2].get_mpz_t(), v[1].get_mpz_t());
+  mpz_mul(t1_.get_mpz_t(), t0_.get_mpz_t(), w[0].get_mpz_t());
+  mpz_mul(t0_.get_mpz_t(), u[2].get_mpz_t(), v[0].get_mpz_t());
+  mpz_submul(t0_.get_mpz_t(), u[0].get_mpz_t(), v[2].get_mpz_t());
+  mpz_addmul(t1_.get_mpz_t(), t0_.get_mpz_t(), w[1].get_mpz_t());
+  mpz_mul(t0_.get_mpz_t(), u[0].get_mpz_t(), v[1].get_mpz_t());
+  mpz_submul(t0_.get_mpz_t(), u[1].get_mpz_t(), v[0].get_mpz_t());
+  mpz_addmul(t1_.get_mpz_t(), t0_.get_mpz_t(), w[2].get_mpz_t());
+  return mpz_sgn(t1_.get_mpz_t());
+}
+
+bool WrenchTable::parallel_exact(std::size_t a, std::size_t b) const {
+  const auto& u = scaled_[a];
+  const auto& v = scaled_[b];
+  for (int k = 0; k < 3; ++k) {
+    const int i1 = (k + 1) % 3, i2 = (k + 2) % 3;
+    mpz_mul(t0_.get_mpz_t(), u[i1].get_mpz_t(), v[i2].get_mpz_t());
+    mpz_mul(t2_.get_mpz_t(), u[i2].get_mpz_t(), v[i1].get_mpz_t());
+    if (mpz_cmp(t0_.get_mpz_t(), t2_.get_mpz_t()) != 0) return false;
+  }
+  return true;
+}
+
+int WrenchTable::coef_sign(std::size_t r, std::size_t p, std::size_t q) const {
+  const auto cr = [&](const std::array<mpz_class, 3>& u, const std::array<mpz_class, 3>& v) {
+    return std::array<mpz_class, 3>{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  };
+  const auto x = cr(scaled_[p], scaled_[r]);
+  const auto y = cr(scaled_[p], scaled_[q]);
+  return sgn(mpz_class(x[0] * y[0] + x[1] * y[1] + x[2] * y[2]));
 }
 
 }  // namespace exactgrasp

@@ -32,9 +32,26 @@ class WrenchTable {
   const Wrench& wrench(std::size_t a) const { return exact_[a]; }
 
   // sign det[w_a, w_b, w_c]: +1, 0 or −1, always exact.
-  int orient(std::size_t a, std::size_t b, std::size_t c) const;
-  // Whether w_a × w_b = 0 (the two wrenches are parallel), exact.
-  bool parallel(std::size_t a, std::size_t b) const;
+  int orient(std::size_t a, std::size_t b, std::size_t c) const { return orient(pair(a, b), a, b, c); }
+  // Whether w_a × w_b = 0 (the two wrenches are parallel), exact. Filtered: a cross-product
+  // component of the approximations that exceeds its error bound proves "not parallel".
+  bool parallel(std::size_t a, std::size_t b) const {
+    const Approx& u = approx_[a];
+    const Approx& v = approx_[b];
+    if (u.ok && v.ok) {
+      const PairApprox p = pair(a, b);
+      // |fl(u_y v_t − u_t v_y) − (u_y v_t − u_t v_y)| ≤ 8u (|u_y v_t| + |u_t v_y|) (docs/filter.md)
+      for (int k = 0; k < 3; ++k) {
+        const int i1 = (k + 1) % 3, i2 = (k + 2) % 3;
+        const double bound = 0x1p-50 * (u.abs[i1] * v.abs[i2] + u.abs[i2] * v.abs[i1]);
+        if (p.c[k] > bound || p.c[k] < -bound) return false;
+      }
+    }
+    return parallel_exact(a, b);
+  }
+  // For w_r in the plane of independent w_p, w_q (w_r = α w_p + β w_q): the sign of β, that is
+  // sign((w_p × w_r)·(w_p × w_q)). Exact; meant for degenerate (coplanar) situations only.
+  int coef_sign(std::size_t r, std::size_t p, std::size_t q) const;
 
   // The filter's view of one pair: the approximate cross product fl(ũ × ṽ).
   struct PairApprox {
@@ -70,10 +87,12 @@ class WrenchTable {
   };
   int orient_slow(const PairApprox& ab, std::size_t a, std::size_t b, std::size_t c) const;
   int orient_exact(std::size_t a, std::size_t b, std::size_t c) const;
+  bool parallel_exact(std::size_t a, std::size_t b) const;
   void prepare();
 
   std::vector<Wrench> exact_;
   std::vector<std::array<mpz_class, 3>> scaled_;  // primitive integer multiple of each wrench
+  mutable mpz_class t0_, t1_, t2_;  // scratch for the exact path (a table is not shared between threads)
   std::vector<Approx> approx_;
   double static_bound_ = 0;  // 16u · fl(6 · max|x̃| · max|ỹ| · max|t̃|) over filterable wrenches
 };

@@ -39,6 +39,13 @@ class DoubleSigns {
     const Pair p = pair(a, b);
     return std::abs(p.c[0]) + std::abs(p.c[1]) + std::abs(p.c[2]) <= tol_;
   }
+  int orient(std::size_t a, std::size_t b, std::size_t c) const { return orient(pair(a, b), a, b, c); }
+  // sign((w_p × w_r)·(w_p × w_q)), |.| <= tolerance counted as zero.
+  int coef_sign(std::size_t r, std::size_t p, std::size_t q) const {
+    const Pair x = pair(p, r), y = pair(p, q);
+    const double d = x.c[0] * y.c[0] + x.c[1] * y.c[1] + x.c[2] * y.c[2];
+    return d > tol_ ? 1 : d < -tol_ ? -1 : 0;
+  }
 
  private:
   std::vector<W> w_;

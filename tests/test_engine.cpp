@@ -1,0 +1,118 @@
+// The output-sensitive engine equals the brute-force oracle: on every family of degenerate
+// configurations, and on random small-integer configurations (which are degenerate everywhere).
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+
+#include "exactgrasp/exact/exact_engine.hpp"
+#include "exactgrasp/exact/oracle.hpp"
+#include "exactgrasp/fuzz/generators.hpp"
+
+using namespace exactgrasp;
+
+namespace {
+
+using Triples = std::vector<std::array<std::uint32_t, 3>>;
+
+Triples brute(const ContactSet& s) {
+  Triples t;
+  for_each_fc_triple(WrenchTable(s), [&](auto i, auto j, auto k) { t.push_back({i, j, k}); });
+  return t;
+}
+Triples engine(const ContactSet& s, EngineStats* st = nullptr) {
+  Triples t;
+  exact_fc_triples(WrenchTable(s), [&](auto i, auto j, auto k) { t.push_back({i, j, k}); }, st);
+  return t;
+}
+
+// Contacts with small integer positions, normals and μ ∈ {0, 1/2, 1, 2}, or explicit edges:
+// coincidences of every kind (equal positions, parallel edges, edges through other contacts).
+ContactSet small_integer_set(fuzz::Rng& rng, std::size_t n) {
+  ContactSet s;
+  const Q mus[] = {Q(0), Q(1, 2), Q(1), Q(2), Q(1, 3)};
+  while (s.size() < n) {
+    const Vec2 p{Q(rng.between(-2, 2)), Q(rng.between(-2, 2))};
+    if (rng.below(4) == 0) {
+      const Vec2 l{Q(rng.between(-2, 2)), Q(rng.between(-2, 2))};
+      const Vec2 r{Q(rng.between(-2, 2)), Q(rng.between(-2, 2))};
+      if (edge_problem(l, r)) continue;
+      Contact c;
+      c.p = p, c.left = l, c.right = r;
+      s.contacts.push_back(c);
+    } else {
+      const Vec2 nrm{Q(rng.between(-1, 1)), Q(rng.between(-1, 1))};
+      if (is_zero(nrm)) continue;
+      s.contacts.push_back(contact_from_normal(p, nrm, mus[rng.below(5)]));
+    }
+  }
+  return s;
+}
+
+std::size_t runs_from_env(std::size_t dflt) {
+  if (const char* e = std::getenv("EXACTGRASP_ENGINE_RUNS")) return std::strtoul(e, nullptr, 10);
+  return dflt;
+}
+
+}  // namespace
+
+TEST_CASE("engine equals brute force on grid-sampled, polygonal, perturbed and corner sets") {
+  fuzz::Rng rng(2026);
+  std::vector<ContactSet> sets = {
+      fuzz::grid_rectangle(2, 1, 2, Q(1, 2)), fuzz::grid_rectangle(2, 2, 2, Q(1)),
+      fuzz::grid_rectangle(3, 2, 2, Q(1, 2)), fuzz::grid_rectangle(1, 1, 3, Q(0)),
+      fuzz::grid_rectangle(2, 1, 3, Q(1, 3)), fuzz::random_polygon(rng, 12, 5, Q(1, 5)),
+      fuzz::random_polygon(rng, 15, 4, Q(1)), fuzz::random_polygon(rng, 10, 3, Q(0))};
+  sets.push_back(fuzz::perturb(sets[0], rng, 43));
+  sets.push_back(fuzz::perturb(sets[1], rng, 60));
+  for (const auto& s : sets) {
+    EngineStats st;
+    const Triples want = brute(s), got = engine(s, &st);
+    CHECK(got == want);
+    CHECK(st.triples == want.size());
+    // Pairs too.
+    CHECK(exact_fc_pairs(WrenchTable(s)) == fc_pairs(WrenchTable(s)));
+  }
+}
+
+TEST_CASE("engine equals brute force on random small-integer configurations") {
+  fuzz::Rng rng(7);
+  const std::size_t runs = runs_from_env(1500);
+  std::size_t fc_total = 0, degenerate_anchor_sets = 0;
+  for (std::size_t r = 0; r < runs; ++r) {
+    const ContactSet s = small_integer_set(rng, 3 + rng.below(6));
+    EngineStats st;
+    const Triples want = brute(s), got = engine(s, &st);
+    fc_total += want.size();
+    degenerate_anchor_sets += st.anchors_without_frame > 0;
+    if (got != want) {
+      std::string text;
+      for (const auto& c : s.contacts)
+        text += c.p.x.get_str() + " " + c.p.y.get_str() + " " + c.left.x.get_str() + " " + c.left.y.get_str() +
+                " " + c.right.x.get_str() + " " + c.right.y.get_str() + "\n";
+      FAIL_CHECK("engine differs from brute force on run " << r << ":\n" << text);
+      break;
+    }
+    const auto pe = exact_fc_pairs(WrenchTable(s));
+    CHECK(pe == fc_pairs(WrenchTable(s)));
+  }
+  CHECK(fc_total > 0);
+  CHECK(degenerate_anchor_sets > 0);
+}
+
+TEST_CASE("triangle corners: cones exactly the interior angles, FC through the degenerate sources") {
+  ContactSet s;
+  auto edge = [](Q px, Q py, Q lx, Q ly, Q rx, Q ry) {
+    Contact c;
+    c.p = {px, py};
+    c.left = {lx, ly};
+    c.right = {rx, ry};
+    return c;
+  };
+  s.contacts = {edge(0, 0, 0, 1, 1, 0), edge(4, 0, -1, 0, -4, 3), edge(0, 3, 4, -3, 0, -1)};
+  EngineStats st;
+  const Triples got = engine(s, &st);
+  REQUIRE(got.size() == 1);
+  // Every anchor edge passes through another contact: found by the (b) span source only.
+  CHECK(st.found[EngineStats::kSpan] == 1);
+  CHECK(st.found[EngineStats::kCrossing] == 0);
+}
