@@ -6,27 +6,58 @@ namespace exactgrasp::cli {
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"enumerate", "print every force-closure triple (or pair) of a contact set",
-       "usage: exactgrasp enumerate [--engine brute|double-brute] [--tolerance T] [--pairs] [-o FILE] CONTACTS\n\n"
+       "usage: exactgrasp enumerate [--engine exact|fast|brute|double-brute] [--tolerance T] [--pairs]\n"
+       "                           [--stats] [-o FILE] CONTACTS\n\n"
        "Prints the canonical grasp list (spec/formats.md) of all force-closure triples of\n"
        "CONTACTS (.json, or .txt/.csv plain text), or with --pairs of all FC pairs.\n\n"
-       "  --engine brute         the exact brute-force oracle (default): O(n^3) filtered exact tests\n"
-       "  --engine double-brute  the same test in plain doubles, |det| <= T counted as 0 (a peer to\n"
-       "                         compare against; not trusted). --tolerance T, default 0\n"
-       "  --engine exact|fast    the output-sensitive engines (not built yet)\n"
+       "  --engine exact         the output-sensitive engine, every decision exact (default)\n"
+       "  --engine brute         the exact brute-force oracle: every triple tested, O(n^3)\n"
+       "  --engine fast          the output-sensitive engine in doubles, |det| <= T counted as 0\n"
+       "  --engine double-brute  the brute force in doubles (a peer to compare against)\n"
+       "  --tolerance T          for fast and double-brute; default 0 (the plain double sign)\n"
+       "  --stats                per case: candidates proposed, FC triples found, found by it alone;\n"
+       "                         time per phase; how often exact arithmetic was needed (stderr)\n"
        "  -o FILE                write FILE atomically instead of stdout\n\n"
+       "The exact and brute engines print the same list; fast and double-brute may differ from it\n"
+       "on degenerate input (see 'exactgrasp verify').\n\n"
        "Exit status: 0 success, 2 bad input or usage.\n",
        cmd_enumerate},
-      {"verify", "diff a grasp list from any implementation against the exact truth",
-       "usage: exactgrasp verify [--pairs] CONTACTS GRASPS\n\n"
+      {"verify", "diff a grasp list from any implementation against the exact truth, explained",
+       "usage: exactgrasp verify [--pairs] [grasp-list options] [--max-explained N] [--json]\n"
+       "                         [--certificates FILE] [--draw DIR] CONTACTS GRASPS\n\n"
        "Compares GRASPS (one grasp per line, 0-based contact indices; spec/formats.md) with\n"
        "the exact set of force-closure triples (--pairs: FC pairs) of CONTACTS.\n"
-       "Output: 'missing M extra E agree A', then for each difference a line 'missing i j k'\n"
-       "or 'extra i j k' followed by indented lines that explain it: for an extra grasp its\n"
-       "separating plane and the wrenches on it (degenerate when three or more lie on it),\n"
-       "for a missing grasp its smallest force-closure margin. Grasps listed twice follow as\n"
-       "'duplicate i j k' with their line numbers.\n\n"
+       "Output (grammar: docs/formats.md): 'missing M extra E agree A', then one line per\n"
+       "difference in grasp order, 'missing i j k' or 'extra i j k', each followed by indented\n"
+       "lines that explain it: 'reason KEY: ...' (on the force-closure boundary, exact zero\n"
+       "triple products such as a cone edge through another contact, near the boundary, or a\n"
+       "clear margin), 'margin EXACT (~DECIMAL)' (> 0 FC, 0 on the boundary, < 0 not FC), the\n"
+       "separating plane and the wrenches on it, the exact zeros. Grasps listed twice follow as\n"
+       "'duplicate i j k' with their lines; then a 'summary' by reason when M + E > 0.\n\n"
+       "Grasp-list options (for CSV files other tools write):\n"
+       "  --header            the first line names the columns (skipped)\n"
+       "  --columns LIST      the fields holding the contacts, 1-based numbers or header names,\n"
+       "                      e.g. --columns 2,3,4 or --columns i,j,k; other fields are ignored\n"
+       "  --one-based         indices count from 1\n"
+       "  --ids               fields are contact ids (the 'id' of the contact set)\n"
+       "Reports:\n"
+       "  --max-explained N   explain the first N differences (default 1000); all are listed\n"
+       "  --json              one JSON document on stdout instead (docs/formats.md)\n"
+       "  --certificates FILE a certificate (spec/formats.md) for every reported and every\n"
+       "                      missing grasp, written atomically; re-check with 'exactgrasp check'\n"
+       "  --draw DIR          an SVG picture per explained difference, DIR/missing-i-j-k.svg\n\n"
        "Exit status: 0 iff M = E = 0; 1 if there are differences; 2 bad input or usage.\n",
        cmd_verify},
+      {"draw", "draw a contact set, its friction cones and one grasp with its witness (SVG)",
+       "usage: exactgrasp draw [--grasp i,j,k] [--one-based | --ids] [-o FILE.svg] CONTACTS\n\n"
+       "Writes an SVG picture of CONTACTS: every contact with its index (and id) and its\n"
+       "friction cone as a wedge. With --grasp (2 or 3 contacts, as on a grasp-list line) the\n"
+       "grasp is highlighted with its verdict and witness: for a grasp that is not FC the pivot\n"
+       "of the separating plane and the friction-cone edge lines through it; the edge lines of\n"
+       "exact zero triple products (e.g. a cone edge passing exactly through another contact);\n"
+       "for an FC grasp its weakest pivot. -o writes FILE atomically (default: stdout).\n\n"
+       "Exit status: 0 success, 2 bad input or usage.\n",
+       cmd_draw},
       {"certify", "write a certificate (proof of FC or not FC) for each grasp",
        "usage: exactgrasp certify [--pairs] [-o CERTS] CONTACTS [GRASPS]\n\n"
        "Writes one JSON-lines certificate (spec/formats.md) per grasp of GRASPS, or for every\n"
