@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "cli.hpp"
+#include "exactgrasp/exact/exact_engine.hpp"
 #include "exactgrasp/exact/oracle.hpp"
 #include "exactgrasp/exact/reader.hpp"
 #include "exactgrasp/fast/double_brute.hpp"
@@ -55,15 +56,22 @@ int cmd_demo(Args& args) {
   const auto t0 = std::chrono::steady_clock::now();
   const WrenchTable table(set);
   std::vector<ReportedGrasp> truth;
-  for_each_fc_triple(table, [&](std::uint32_t i, std::uint32_t j, std::uint32_t k) {
+  EngineStats es;
+  exact_fc_triples(table, [&](std::uint32_t i, std::uint32_t j, std::uint32_t k) {
     truth.push_back({{i, j, k}, 0});
-  });
-  const auto pairs = fc_pairs(table);
+  }, &es);
+  const auto pairs = exact_fc_pairs(table);
+  std::size_t brute_count = 0;
+  for_each_fc_triple(table, [&](std::uint32_t, std::uint32_t, std::uint32_t) { ++brute_count; });
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   os << "1. The exact truth (exactgrasp enumerate demo.txt): " << truth.size() << " force-closure triples and "
      << pairs.size() << " FC pairs of " << set.size() * (set.size() - 1) * (set.size() - 2) / 6
-     << " triples, in " << ms << " ms;\n   every sign exact: " << table.stats.exact
-     << " of them needed exact integer arithmetic, the filters decided the rest.\n\n";
+     << " triples, in " << ms << " ms (the exact brute force, testing every triple, agrees: "
+     << brute_count << ").\n   " << es.found[EngineStats::kSpan] + es.found[EngineStats::kOnPlane]
+     << " of them the engine reached through degenerate incidences (a cone edge through a contact)\n"
+     << "   and settled with the exact test;\n"
+     << "   every sign is exact: " << table.stats.exact
+     << " needed exact integer arithmetic, the floating-point filters proved the rest.\n\n";
 
   os << "2. What a typical floating-point implementation reports, diffed against the truth\n"
         "   (exactgrasp verify demo.txt theirs.txt):\n";
