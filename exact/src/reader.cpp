@@ -280,6 +280,14 @@ ContactSet read_contacts(std::string_view text, const std::string& name) {
 // Plain text
 // ---------------------------------------------------------------------------------------------
 namespace {
+// The friction cone of two nonzero, non-opposite edges is the same set whichever is called left:
+// if the cone from `right` counter-clockwise to `left` would span more than π, the labels are
+// swapped (formats.md's own example lists them that way round). Opposite edges are left as they
+// are, for edge_problem to reject.
+void orient_edges(Vec2& left, Vec2& right) {
+  if (sgn(cross(right, left)) < 0) std::swap(left, right);
+}
+
 bool is_text_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 }  // namespace
 
@@ -380,6 +388,7 @@ ContactSet read_contacts_text(std::string_view text, const std::string& name) {
       c.right = {v[4], v[5]};
       if (is_zero(c.left)) throw InputError(at(2), "the left edge (lx, ly) is the zero vector");
       if (is_zero(c.right)) throw InputError(at(4), "the right edge (rx, ry) is the zero vector");
+      orient_edges(c.left, c.right);
       if (const auto problem = edge_problem(c.left, c.right)) {
         throw InputError(Where{name, tl.line, tl.fields[2].column, "fields 3-6 (lx ly rx ry)"},
                          *problem);
@@ -394,6 +403,35 @@ ContactSet read_contacts_text(std::string_view text, const std::string& name) {
 // ---------------------------------------------------------------------------------------------
 // JSON
 // ---------------------------------------------------------------------------------------------
+namespace {
+std::size_t json_number_end(std::string_view s, std::size_t i);
+std::size_t json_string_end(std::string_view s, std::size_t i);
+}  // namespace
+
+// A copy of `s` in which every complete number token outside strings reads "0" + spaces. Scanning
+// stops at the first token the lexer will reject (nothing after it is parsed anyway).
+std::string neutralize_json_numbers(std::string_view s, std::vector<std::string_view>* originals) {
+  std::string out(s);
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const char c = s[i];
+    if (c == '"') {
+      i = json_string_end(s, i);
+    } else if (c == '-' || (c >= '0' && c <= '9')) {
+      const std::size_t e = json_number_end(s, i);
+      if (e == std::string_view::npos) break;
+      if (originals) originals->push_back(s.substr(i, e - i));
+      out[i] = '0';
+      std::fill(out.begin() + static_cast<std::ptrdiff_t>(i + 1),
+                out.begin() + static_cast<std::ptrdiff_t>(e), ' ');
+      i = e;
+    } else {
+      ++i;
+    }
+  }
+  return out;
+}
+
 namespace {
 
 bool is_json_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
@@ -441,28 +479,7 @@ std::size_t json_string_end(std::string_view s, std::size_t i) {
   return s.size() + 1;
 }
 
-// A copy of `s` in which every complete number token outside strings reads "0" + spaces. Scanning
-// stops at the first token the lexer will reject (nothing after it is parsed anyway).
-std::string neutralize_numbers(std::string_view s) {
-  std::string out(s);
-  std::size_t i = 0;
-  while (i < s.size()) {
-    const char c = s[i];
-    if (c == '"') {
-      i = json_string_end(s, i);
-    } else if (c == '-' || is_digit(c)) {
-      const std::size_t e = json_number_end(s, i);
-      if (e == npos) break;
-      out[i] = '0';
-      std::fill(out.begin() + static_cast<std::ptrdiff_t>(i + 1),
-                out.begin() + static_cast<std::ptrdiff_t>(e), ' ');
-      i = e;
-    } else {
-      ++i;
-    }
-  }
-  return out;
-}
+std::string neutralize_numbers(std::string_view s) { return neutralize_json_numbers(s, nullptr); }
 
 struct JKey {
   std::string name;
@@ -503,13 +520,15 @@ std::string index_path(const std::string& parent, std::size_t i) {
 
 // Builds a JNode tree from SAX events, with the position of every token.
 class Builder final : public nlohmann::json_sax<nlohmann::json> {
+  static constexpr char kNumberStart = '\0';  // token(): a number starts with '-' or a digit
+
  public:
   Builder(std::string_view original, const std::string& name)
       : s_(original), name_(name), positions_(original), pos_(has_bom(original) ? 3 : 0) {}
 
-  bool null() override { return scalar(JNode::Kind::Null, 'n', 4); }
+  bool null() override { return scalar(JNode::Kind::Null, 'n'); }
   bool boolean(bool v) override {
-    return v ? scalar(JNode::Kind::True, 't', 4) : scalar(JNode::Kind::False, 'f', 5);
+    return v ? scalar(JNode::Kind::True, 't') : scalar(JNode::Kind::False, 'f');
   }
   bool number_integer(number_integer_t) override { return number(); }
   bool number_unsigned(number_unsigned_t) override { return number(); }
@@ -552,7 +571,10 @@ class Builder final : public nlohmann::json_sax<nlohmann::json> {
     while (pos_ < s_.size() && (is_json_space(s_[pos_]) || s_[pos_] == ',' || s_[pos_] == ':')) {
       ++pos_;
     }
-    if (pos_ >= s_.size() || s_[pos_] != first) {
+    const bool ok = pos_ < s_.size() && (first == kNumberStart
+                                             ? s_[pos_] == '-' || is_digit(s_[pos_])
+                                             : s_[pos_] == first);
+    if (!ok) {
       throw std::logic_error("JSON reader: position tracking lost step with the parser");
     }
     JNode node;
@@ -583,22 +605,13 @@ class Builder final : public nlohmann::json_sax<nlohmann::json> {
     return node;
   }
 
-  bool scalar(JNode::Kind kind, char first, std::size_t) {
+  bool scalar(JNode::Kind kind, char first) {
     add(token(first, kind));
     return true;
   }
 
   bool number() {
-    const char c = pos_ < s_.size() ? s_[pos_] : '\0';
-    (void)c;
-    // The token may start with '-' or a digit; token() checks the first char, so peek it.
-    std::size_t p = pos_;
-    while (p < s_.size() && (is_json_space(s_[p]) || s_[p] == ',' || s_[p] == ':')) ++p;
-    const char first = p < s_.size() && s_[p] == '-' ? '-' : (p < s_.size() ? s_[p] : '\0');
-    if (first != '-' && !is_digit(first)) {
-      throw std::logic_error("JSON reader: number token out of step");
-    }
-    add(token(first, JNode::Kind::Number));
+    add(token(kNumberStart, JNode::Kind::Number));
     return true;
   }
 
@@ -640,10 +653,14 @@ class Builder final : public nlohmann::json_sax<nlohmann::json> {
   // The path of the value being parsed, from the open containers.
   std::string current_path() const {
     std::string path;
-    for (const JNode& c : stack_) {
+    for (std::size_t d = 0; d < stack_.size(); ++d) {
+      const JNode& c = stack_[d];
+      const bool innermost = d + 1 == stack_.size();
       if (c.kind == JNode::Kind::Object) {
         if (c.keys.empty()) break;
         path = key_path(path, c.keys.back().name);
+      } else if (innermost && skip_ > 0) {  // inside a container deeper than the schema
+        path = index_path(path, c.items.size() - 1) + "...";
       } else {
         path = index_path(path, c.items.size());
       }
@@ -804,6 +821,7 @@ class Validator {
             throw InputError(at(value.items[1], index_path(kpath, 1)),
                              "the right edge is the zero vector");
           }
+          orient_edges(left, right);
           if (const auto problem = edge_problem(left, right)) {
             throw InputError(at(value, kpath), *problem);
           }

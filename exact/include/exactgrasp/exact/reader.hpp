@@ -46,6 +46,7 @@ ContactSet read_contact_file(const std::string& path);
 //   Numbers are JSON numbers (read at their written decimal text, never as a double) or strings
 //   holding a number of parse_rational's grammar. "mu" is required with "n" (use 0 for a
 //   frictionless contact) and forbidden with "edges"; "id" is optional and must be a string.
+//   Edges: see "Edge labels" below.
 //   Unknown keys, duplicate keys, "n" together with "edges", wrong types and wrong array lengths
 //   are errors; so is a missing "contacts" key. An empty "contacts" array is zero contacts.
 //   Field paths in messages look like "contacts[2].mu" or "contacts[0].edges[1][0]"; errors
@@ -53,6 +54,12 @@ ContactSet read_contact_file(const std::string& path);
 //   object's "{". Each Contact's `where` is the position of its "{" with field "contacts[i]".
 //   Malformed JSON (including trailing garbage) is reported at the start of the offending token.
 // Plain text: see read_contacts_text.
+//
+// Edge labels (both formats): explicit edges must be nonzero and not opposite. The cone they span
+// is the same set whichever one is called left, so if the cone from the given right edge
+// counter-clockwise to the given left edge would span more than π, the two are relabelled
+// (formats.md's own example writes them that way round); the stored Contact always has the cone
+// from `right` counter-clockwise to `left` spanning [0, π), i.e. edge_problem() holds for it.
 ContactSet read_contacts(std::string_view text, const std::string& name);
 ContactSet read_contacts_json(std::string_view text, const std::string& name);
 // Plain text: one contact per line, `x y nx ny mu` (5 fields) or `x y lx ly rx ry` (6 fields);
@@ -84,6 +91,12 @@ struct TextLine {
 };
 void for_each_text_line(std::string_view text, const std::string& name,
                         const std::function<void(const TextLine&)>& visit);
+
+// A copy of JSON text in which every complete number token (outside strings) reads "0" padded with
+// spaces to the same length, so that a JSON parser never converts a number (no overflow on 1e400,
+// offsets unchanged). If `originals` is given, it receives each number's written text in order:
+// the k-th number event of a parse of the copy is the k-th entry.
+std::string neutralize_json_numbers(std::string_view text, std::vector<std::string_view>* originals);
 
 // Throws an InputError at the first NUL byte of `text` (if any), naming its line and column.
 void reject_nul_bytes(std::string_view text, const std::string& name);
