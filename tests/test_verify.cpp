@@ -1,0 +1,311 @@
+// Tests of verify/verify and report_writer/draw: the truth set, the streaming diff, explanations
+// and margins, the text and JSON reports, certificates, pictures.
+#include <doctest/doctest.h>
+
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "exactgrasp/exact/oracle.hpp"
+#include "exactgrasp/exact/reader.hpp"
+#include "exactgrasp/fuzz/generators.hpp"
+#include "exactgrasp/verify/certificate_io.hpp"
+#include "exactgrasp/verify/checker.hpp"
+#include "exactgrasp/verify/draw.hpp"
+#include "exactgrasp/verify/grasp_list.hpp"
+#include "exactgrasp/verify/report_writer.hpp"
+#include "exactgrasp/verify/verify.hpp"
+
+using namespace exactgrasp;
+
+namespace {
+
+ContactSet box5() { return read_contact_file(std::string(EXACTGRASP_SOURCE_DIR) + "/tests/data/cli/box5.txt"); }
+
+std::vector<Grasp> all_triples(std::size_t n) {
+  std::vector<Grasp> out;
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t j = i + 1; j < n; ++j)
+      for (std::uint32_t k = j + 1; k < n; ++k) out.push_back({i, j, k});
+  return out;
+}
+
+Q l1(const Wrench& w) { return abs(w.x) + abs(w.y) + abs(w.t); }
+
+}  // namespace
+
+TEST_CASE("truth set: ranks, dense and sparse storage, lookups, order") {
+  for (std::size_t arity : {2u, 3u}) {
+    TruthSet t(9, arity);
+    std::uint64_t r = 0;
+    std::uint32_t g[3], h[3];
+    // Lexicographic ranks are 0, 1, 2, ... in lexicographic order and unrank inverts them.
+    for (std::uint32_t i = 0; i < 9; ++i)
+      for (std::uint32_t j = i + 1; j < 9; ++j)
+        for (std::uint32_t k = arity == 2 ? 9 : j + 1; k < 9 || (arity == 2 && k == 9); ++k) {
+          g[0] = i, g[1] = j, g[2] = k;
+          CHECK(t.rank(g) == r);
+          t.unrank(r, h);
+          CHECK(h[0] == i);
+          CHECK(h[1] == j);
+          if (arity == 3) CHECK(h[2] == k);
+          ++r;
+          if (arity == 2) break;
+        }
+    CHECK(r == (arity == 2 ? 36u : 84u));
+  }
+  // Sparse (C(400,3) > 2^23) and dense, with the same members.
+  for (std::size_t n : {30u, 400u}) {
+    TruthSet t(n, 3);
+    CHECK(t.dense() == (n == 30));
+    const std::vector<std::array<std::uint32_t, 3>> members = {{0, 1, 2}, {0, 1, 29}, {3, 7, 8}, {27, 28, 29}};
+    for (const auto& m : members) t.push(m.data());
+    t.finish();
+    CHECK(t.size() == 4);
+    std::vector<std::array<std::uint32_t, 3>> seen;
+    t.for_each([&](const std::uint32_t* g, std::uint64_t slot) {
+      seen.push_back({g[0], g[1], g[2]});
+      CHECK(t.find(g) == slot);
+    });
+    CHECK(seen == members);
+    const std::uint32_t no[3] = {0, 1, 3}, no2[3] = {3, 7, 9};
+    CHECK(t.find(no) == TruthSet::npos);
+    CHECK(t.find(no2) == TruthSet::npos);
+  }
+  CHECK_THROWS_AS(TruthSet(std::size_t{1} << 21, 3), std::length_error);
+}
+
+TEST_CASE("compute_truth equals the definition, triples and pairs") {
+  const ContactSet set = fuzz::grid_rectangle(1, 1, 4, Q(1, 2));
+  const TruthSet t = compute_truth(set, 3);
+  std::uint64_t count = 0;
+  for (const auto& g : all_triples(set.size())) {
+    const bool fc = positively_spans(grasp_wrenches(set, g));
+    CHECK((t.find(g.data()) != TruthSet::npos) == fc);
+    count += fc;
+  }
+  CHECK(t.size() == count);
+  CHECK(count > 0);
+  const TruthSet p = compute_truth(set, 2);
+  CHECK(p.size() == fc_pairs(WrenchTable(set)).size());
+}
+
+TEST_CASE("verification: counts, duplicates (FC and not), lines, differences in order") {
+  const ContactSet set = box5();  // FC triples: 012 034 134 234 (tests/test_cli.cpp derives them)
+  Verification v(set, 3);
+  const std::vector<std::pair<Grasp, std::uint64_t>> lines = {
+      {{0, 1, 2}, 1}, {{1, 2, 3}, 2}, {{0, 3, 4}, 3}, {{0, 1, 2}, 4}, {{1, 2, 3}, 5}, {{0, 1, 2}, 9}, {{0, 1, 3}, 10}};
+  for (const auto& [g, l] : lines) v.add(g.data(), l);
+  v.finish();
+  CHECK(v.counts().reported == 7);
+  CHECK(v.counts().agree == 2);
+  CHECK(v.counts().missing == 2);
+  CHECK(v.counts().extra == 2);
+  CHECK(v.counts().duplicate_lines == 3);
+  CHECK(v.counts().duplicate_grasps == 2);
+  REQUIRE(v.wants_second_pass());
+  for (const auto& [g, l] : lines) v.note_line(g.data(), l);
+  const auto dups = v.duplicates();
+  REQUIRE(dups.size() == 2);
+  CHECK(dups[0].grasp == Grasp{0, 1, 2});
+  CHECK(dups[0].times == 3);
+  CHECK(dups[0].lines == std::vector<std::uint64_t>{1, 4, 9});
+  CHECK(dups[1].grasp == Grasp{1, 2, 3});
+  CHECK(dups[1].lines == std::vector<std::uint64_t>{2, 5});
+  std::vector<std::string> diffs;
+  v.for_each_difference([&](const std::uint32_t* g, bool missing, std::uint64_t line) {
+    diffs.push_back(std::string(missing ? "missing " : "extra ") + format_grasp(Grasp(g, g + 3)) + std::to_string(line));
+  });
+  CHECK(diffs == std::vector<std::string>{"extra 0 1 3\n10", "extra 1 2 3\n2", "missing 1 3 4\n0", "missing 2 3 4\n0"});
+  std::vector<Grasp> all;
+  v.for_each_grasp([&](const std::uint32_t* g) { all.emplace_back(g, g + 3); });
+  CHECK(all == std::vector<Grasp>{{0, 1, 2}, {0, 1, 3}, {0, 3, 4}, {1, 2, 3}, {1, 3, 4}, {2, 3, 4}});
+}
+
+TEST_CASE("margin: positive iff FC; attained by its direction; separating for non-FC grasps") {
+  std::vector<ContactSet> sets = {box5(), fuzz::grid_rectangle(1, 1, 3, Q(1))};
+  fuzz::Rng rng(3);
+  sets.push_back(fuzz::random_polygon(rng, 7, 5, Q(1, 3)));
+  std::size_t fc = 0, zero = 0, negative = 0;
+  for (const auto& set : sets)
+    for (const auto& g : all_triples(set.size())) {
+      Wrench v;
+      const Q d = grasp_margin(set, g, &v);
+      const auto w = grasp_wrenches(set, g);
+      CHECK((sgn(d) > 0) == positively_spans(w));
+      // |v|_max = 1 and d = max_k -v.w_k/|w_k|_1 (the minimum over v is attained by v).
+      CHECK(std::max({abs(v.x), abs(v.y), abs(v.t)}) == 1);
+      Q worst = -dot(v, w[0]) / l1(w[0]);
+      for (const auto& x : w) worst = std::max(worst, Q(-dot(v, x) / l1(x)));
+      CHECK(worst == d);
+      if (sgn(d) > 0) ++fc;
+      if (sgn(d) == 0) ++zero;
+      if (sgn(d) < 0) ++negative;
+    }
+  CHECK(fc > 0);
+  CHECK(zero > 0);  // the grids sit on the boundary often
+  CHECK(negative > 0);
+}
+
+TEST_CASE("explanations: the boundary, exact zeros, a cone edge through a contact") {
+  const ContactSet set = box5();
+  // 1 2 3 (tests/test_cli.cpp): v = (2,-2,1), zero on c1's left edge, both of c2's edges, c3's left edge.
+  GraspExplanation e = explain_grasp(set, {1, 2, 3});
+  CHECK_FALSE(e.fc);
+  CHECK(e.key == "on-boundary");
+  CHECK(e.margin == 0);
+  REQUIRE(e.plane.has_value());
+  CHECK(*e.plane == Wrench{Q(2), Q(-2), Q(1)});
+  CHECK(e.on_plane == std::vector<std::size_t>{0, 2, 3, 4});
+  const auto lines = explanation_lines(e);
+  CHECK(lines[0] == "reason on-boundary: on the force-closure boundary (3+ wrenches on the separating plane)");
+  CHECK(lines[1] == "margin 0 (~0)");
+  // The separating plane's pivot: q = (-v_y/v_t, v_x/v_t) = (2, 2), the point c2 sits on.
+  bool pivot = false;
+  for (const auto& l : lines) pivot |= l.rfind("pivot (2, 2):", 0) == 0;
+  CHECK(pivot);
+  // 0 1 3 is not FC by a clear margin (every force in the open half-plane of (1,1)); its wrench
+  // points are coplanar in fours (c0, c1 have parallel edges), which a hull-based code trips on.
+  e = explain_grasp(set, {0, 1, 3});
+  CHECK(e.key == "hull-degenerate");
+  CHECK(sgn(e.margin) < 0);
+  bool coplanar = false;
+  for (const auto& d : e.details) coplanar |= d.rfind("coplanar points: ", 0) == 0;
+  CHECK(coplanar);
+  // 0 1 4 by symmetry; 1 3 4 is FC (via the pair 3 4).
+  CHECK(sgn(explain_grasp(set, {0, 1, 4}).margin) < 0);
+  CHECK(explain_grasp(set, {1, 3, 4}).fc);
+  // A cone edge through another contact: c0 at (0,0), mu = 1: its right edge (1,1) passes through
+  // c1 at (1/2,1/2).
+  ContactSet s;
+  s.contacts.push_back(contact_from_normal({Q(0), Q(0)}, {Q(0), Q(1)}, Q(1)));
+  s.contacts.push_back(contact_from_normal({Q(1, 2), Q(1, 2)}, {Q(-1), Q(0)}, Q(1, 2)));
+  s.contacts.push_back(contact_from_normal({Q(0), Q(1)}, {Q(0), Q(-1)}, Q(1, 2)));
+  e = explain_grasp(s, {0, 1, 2});
+  bool through = false;
+  for (const auto& d : e.details)
+    through |= d.find("the line of the right edge of contact 0 passes exactly through contact 1") != std::string::npos;
+  CHECK(through);
+  CHECK(!e.zero_dets.empty());
+}
+
+TEST_CASE("reports: text grammar, JSON, --max-explained, certificates that check") {
+  const ContactSet set = fuzz::grid_rectangle(1, 1, 4, Q(1, 2));
+  // Report every non-FC triple containing contact 0 and no FC one: many differences.
+  Verification v(set, 3);
+  const TruthSet truth = compute_truth(set, 3);
+  std::uint64_t line = 0, want_extra = 0;
+  for (const auto& g : all_triples(set.size())) {
+    ++line;
+    if (g[0] == 0 && truth.find(g.data()) == TruthSet::npos) {
+      v.add(g.data(), line);
+      ++want_extra;
+    }
+  }
+  v.finish();
+  REQUIRE(want_extra > 3);
+  ReportOptions opt;
+  opt.max_explained = 3;
+  std::ostringstream text;
+  std::size_t hooked = 0;
+  const ReasonSummary sum = write_text_report(text, v, opt, [&](const GraspExplanation&, bool) { ++hooked; });
+  CHECK(hooked == 3);
+  CHECK(sum.unexplained == truth.size() + want_extra - 3);
+  // The grammar of docs/formats.md, line by line.
+  std::istringstream in(text.str());
+  std::string l;
+  std::getline(in, l);
+  CHECK(l == "missing " + std::to_string(truth.size()) + " extra " + std::to_string(want_extra) + " agree 0");
+  const std::regex diff(R"((missing|extra) \d+ \d+ \d+)"), expl(R"(  (reason [a-z-]+: .+|margin -?\d+(/\d+)? \(~.+\)|.+))"),
+      sumline(R"(  (reported \d+ lines, .*|(missing|extra) [a-z-]+ \d+: .+|unexplained \d+: beyond --max-explained 3))");
+  std::size_t diffs = 0, reasons = 0;
+  bool in_summary = false;
+  while (std::getline(in, l)) {
+    if (l == "summary") {
+      in_summary = true;
+      continue;
+    }
+    if (in_summary) {
+      CHECK_MESSAGE(std::regex_match(l, sumline), l);
+      continue;
+    }
+    if (std::regex_match(l, diff)) {
+      ++diffs;
+      continue;
+    }
+    CHECK_MESSAGE(std::regex_match(l, expl), l);
+    reasons += l.rfind("  reason ", 0) == 0;
+  }
+  CHECK(in_summary);
+  CHECK(diffs == truth.size() + want_extra);
+  CHECK(reasons == 3);
+  // JSON: the same numbers; margins are exact rationals.
+  std::ostringstream js;
+  write_json_report(js, v, opt);
+  const auto j = nlohmann::json::parse(js.str());
+  CHECK(j["missing"] == truth.size());
+  CHECK(j["extra"] == want_extra);
+  CHECK(j["differences"].size() == truth.size() + want_extra);
+  std::size_t explained = 0;
+  for (const auto& d : j["differences"]) {
+    if (!d["explained"].get<bool>()) continue;
+    ++explained;
+    const Q m(d["margin"].get<std::string>());
+    CHECK((sgn(m) > 0) == d["fc"].get<bool>());
+    CHECK(d["kind"] == (d["fc"].get<bool>() ? "missing" : "extra"));
+  }
+  CHECK(explained == 3);
+  CHECK(j["summary"]["unexplained"] == truth.size() + want_extra - 3);
+  // Certificates for truth ∪ reported, each checked by the independent checker.
+  std::ostringstream certs;
+  const std::uint64_t n_certs = write_certificates(certs, v);
+  CHECK(n_certs == truth.size() + want_extra);
+  const auto read = read_certificates(certs.str(), "c.jsonl", set.size());
+  CHECK(read.size() == n_certs);
+  std::size_t fc = 0;
+  for (const auto& c : read) {
+    CHECK(check_certificate(set, c).empty());
+    fc += c.fc;
+  }
+  CHECK(fc == truth.size());
+}
+
+TEST_CASE("verify_grasps (the in-memory API) and explain_fc / explain_not_fc") {
+  const ContactSet set = box5();
+  const VerifyReport r = verify_grasps(set, {{{2, 1, 0}, 1}, {{3, 2, 1}, 2}, {{1, 2, 3}, 3}}, 3);
+  CHECK(r.missing == 3);
+  CHECK(r.extra == 1);
+  CHECK(r.agree == 1);
+  REQUIRE(r.duplicates.size() == 1);
+  CHECK(r.duplicates[0].lines == std::vector<std::size_t>{2, 3});
+  REQUIRE(r.differences.size() == 4);
+  CHECK(r.differences[0].grasp == Grasp{0, 3, 4});
+  CHECK(r.differences[0].missing);
+  CHECK(r.differences[0].reasons[0].rfind("reason ", 0) == 0);
+  CHECK_THROWS_AS(verify_grasps(set, {{{0, 0, 1}, 1}}, 3), std::invalid_argument);
+  CHECK(explain_not_fc(set, {1, 2, 3})[0].find("on-boundary") != std::string::npos);
+}
+
+TEST_CASE("draw: an SVG with every contact, the grasp and its witness") {
+  const ContactSet set = box5();
+  const GraspExplanation e = explain_grasp(set, {1, 2, 3});
+  DrawOptions opt;
+  opt.grasp = Grasp{1, 2, 3};
+  opt.explanation = &e;
+  opt.title = "extra 1 2 3 <&>";
+  const std::string svg = draw_svg(set, opt);
+  CHECK(svg.rfind("<?xml", 0) == 0);
+  CHECK(svg.find("</svg>") != std::string::npos);
+  std::size_t circles = 0;
+  for (std::size_t p = svg.find("<circle"); p != std::string::npos; p = svg.find("<circle", p + 1)) ++circles;
+  CHECK(circles == set.size() + 1);  // the contacts and the pivot
+  CHECK(svg.find("pivot of the separating plane") != std::string::npos);
+  CHECK(svg.find("w_2l (on the separating plane)") != std::string::npos);
+  CHECK(svg.find("extra 1 2 3 &lt;&amp;&gt;") != std::string::npos);  // escaped
+  CHECK(svg.find("<&>") == std::string::npos);
+  // Without a grasp: just the contacts and cones.
+  const std::string plain = draw_svg(set, DrawOptions{});
+  CHECK(plain.find("<polygon") != std::string::npos);
+  CHECK(plain.find("pivot") == std::string::npos);
+}
