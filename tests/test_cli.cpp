@@ -1,0 +1,701 @@
+// Golden tests of the exactgrasp command (spec/formats.md "Command line"): every command, every
+// exit status, exact stdout. Each run happens in a fresh temporary directory, with a timeout.
+//
+// The goldens live in tests/data/golden/. They were produced once by the tool and then checked:
+//  * box5 (tests/data/cli/box5.txt, a 4 x 2 box; contacts c0 (1,0) n=(0,1), c1 (3,0) n=(0,1),
+//    c2 (2,2) n=(0,-1), c3 (0,1) n=(1,0), c4 (4,1) n=(-1,0), all mu = 1/2) BY HAND:
+//    Pairs. c3-c4 is FC: the segment joining them lies along both normals (strictly inside both
+//    cones); its four wrenches (1,1/2,-1), (1,-1/2,-1), (-1,1/2,3), (-1,-1/2,-1) have rank 3 and
+//    sum to 0. c0-c2 and c1-c2 are not: the segment has slope 2 = 1/mu, i.e. it lies exactly on a
+//    cone edge of both (the boundary, not FC; v = (0,1,-1) separates c0-c2). Every other pair has
+//    both cones in one open half-plane of force directions, or the segment outside a cone.
+//    So the FC pairs are exactly {3 4}.
+//    Triples. Every triple containing {3,4} is FC: 034, 134, 234. Write a = (1/2,1,1) (c0's right
+//    edge), b = (-1/2,1,3) (c1's left edge); c2's edges give exactly -b and -a. For 012 the wrenches
+//    are e0 = (-1/2,1,1), a, b, e1 = (1/2,1,3), -b, -a; the plane of a, b has normal a x b =
+//    (2,-2,1) with e0 below (-2) and e1 above (+2), so they positively span R^3: FC (indeed
+//    e0 + a + b + e1 + 2(-b) + 2(-a) = 0, the certificate's lambda 1 1 1 1 2 2). Not FC: 013 and
+//    014 (all forces in the open half-plane v = (1,1) resp. (-1,1)), 023 (v = (0,1,-1): 0 on a,
+//    -a, e0, > 0 on the rest), 123 (v = (2,-2,1): 0 on b, -b, -a and c3's left edge, 2 on the
+//    others), and by the mirror x -> 4 - x (which swaps c0/c1 and c3/c4) 124 and 024.
+//    So the FC triples are exactly 012 034 134 234.
+//  * frictionless4: with mu = 0 everywhere three contacts have three wrenches, which cannot
+//    positively span R^3 (that needs at least four), and a pair has two: nothing is FC.
+//  * demo, edges6, and box5 again: by the independent exact test in cli_support.hpp
+//    (a separating plane through two wrenches, written from the definition), in-process below.
+//  * verify for box5: the goldens keep the lines the spec fixes (summary, differences,
+//    duplicates); of the explanations the tests check the facts above: the separating normals
+//    (2,-2,1) of 1 2 3 and (0,1,-1) of the pair 0 2, and the wrenches lying on those planes.
+//  * check on box5.tampered.jsonl: lambda 2 of 012 changed to 3 leaves the sum 1*(-a) =
+//    (-1/2,-1,-1); 013's normal negated to (-2,1,0) gives w[4] = c3's left edge (1,1/2,-1) the
+//    product -3/2 < 0, and w[0..3] products 2, 0, 2, 0 >= 0: so w[4] is the first it cuts.
+#include <doctest/doctest.h>
+
+
+#include "cli_support.hpp"
+#include "exactgrasp/exact/reader.hpp"
+
+using namespace cli_test;
+
+namespace {
+
+// The commands formats.md and the README name; the build may have more (see all_commands).
+const std::vector<std::string> kCommands = {"enumerate", "verify", "certify", "check", "demo"};
+
+// Every command the top-level help lists ("  name   summary" lines).
+std::vector<std::string> all_commands() {
+  TempDir dir;
+  const Result r = run_in(dir, {"--help"});
+  std::vector<std::string> out;
+  for (const auto& line : lines_of(r.out)) {
+    if (line.size() < 3 || line[0] != ' ' || line[1] != ' ' || line[2] == ' ') continue;
+    const auto end = line.find(' ', 2);
+    if (end == std::string::npos) continue;
+    out.push_back(line.substr(2, end - 2));
+  }
+  return out;
+}
+
+std::string golden(const std::string& name) { return slurp(data("golden/" + name)); }
+
+exactgrasp::ContactSet load(const std::string& fixture) {
+  return exactgrasp::read_contact_file(data(fixture));
+}
+
+std::size_t count_lines(const std::string& s) {
+  return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
+}
+
+// verify's report reduced to the lines the spec fixes: the summary line, one line per difference
+// ("missing i j k" / "extra i j k") and the duplicates, in order; explanations dropped.
+std::string skeleton(const std::string& report) {
+  std::string out;
+  for (const auto& line : lines_of(report))
+    if (starts_with(line, "missing") || starts_with(line, "extra") || starts_with(line, "duplicate"))
+      out += line + "\n";
+  return out;
+}
+
+// The indented explanation lines that follow the line `header` in a verify report.
+std::string explanation(const std::string& report, const std::string& header) {
+  const auto lines = lines_of(report);
+  std::string out;
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    if (lines[k] != header) continue;
+    for (std::size_t j = k + 1; j < lines.size() && starts_with(lines[j], "  "); ++j) out += lines[j] + "\n";
+    break;
+  }
+  return out;
+}
+
+// The decimal number that starts right after the first `prefix` in `text` (npos if none).
+std::size_t number_after(const std::string& text, const std::string& prefix) {
+  const auto at = text.find(prefix);
+  if (at == std::string::npos) return std::string::npos;
+  const auto from = at + prefix.size();
+  const auto to = text.find_first_not_of("0123456789", from);
+  if (to == from) return std::string::npos;
+  return std::stoul(text.substr(from, to - from));
+}
+
+// The decimal number that ends right before the first `suffix` in `text` (npos if none).
+std::size_t number_before(const std::string& text, const std::string& suffix) {
+  const auto at = text.find(suffix);
+  if (at == std::string::npos || at == 0) return std::string::npos;
+  auto from = at;
+  while (from > 0 && text[from - 1] >= '0' && text[from - 1] <= '9') --from;
+  if (from == at) return std::string::npos;
+  return std::stoul(text.substr(from, at - from));
+}
+
+// The rest of the line after the first `prefix` in `text` ("" if none).
+std::string rest_of_line_after(const std::string& text, const std::string& prefix) {
+  const auto at = text.find(prefix);
+  if (at == std::string::npos) return "";
+  const auto from = at + prefix.size();
+  return text.substr(from, text.find('\n', from) - from);
+}
+
+// Runs and requires a clean exit with `status`; returns the result.
+Result expect(const TempDir& dir, const std::vector<std::string>& args, int status) {
+  Result r = run_in(dir, args);
+  CLI_REQUIRE_CLEAN(r);
+  REQUIRE_MESSAGE(r.status == status, r);
+  return r;
+}
+
+}  // namespace
+
+// ---- the runner itself -----------------------------------------------------------------------
+
+TEST_CASE("the runner sees exit status, both streams, and honours its timeout") {
+  TempDir dir;
+  const Result ok = run_in(dir, {"--version"});
+  CHECK(ok.exited());
+  CHECK(ok.status == 0);
+  CHECK(starts_with(ok.out, "exactgrasp "));
+  CHECK(ok.err.empty());
+  const Result bad = run_in(dir, {});
+  CHECK(bad.status == 2);
+  CHECK(bad.out.empty());
+  CHECK(starts_with(bad.err, "usage:"));
+  // A child that does not finish in time is killed and reported, not waited for. The tool never
+  // blocks on stdin, so use a tiny timeout on a run that needs more than that: the demo.
+  const Result slow = run_in(dir, {"demo"}, 0.0);
+  CHECK(slow.timed_out);
+  CHECK_FALSE(clean(slow));
+  CHECK(dir.entries().empty());  // runs happen in the directory and left nothing there
+}
+
+// ---- usage, help, exit status 2 for bad usage ----------------------------------------------
+
+TEST_CASE("top-level help and usage") {
+  TempDir dir;
+  for (const std::string h : {"--help", "-h", "help"}) {
+    CAPTURE(h);
+    const Result r = expect(dir, {h}, 0);
+    CHECK(starts_with(r.out, "usage: exactgrasp <command>"));
+    CHECK(r.err.empty());
+    for (const auto& c : kCommands) CHECK_MESSAGE(contains(r.out, "\n  " + c + " "), c);
+    CHECK(contains(r.out, "Exit status: 0 success, 1"));
+  }
+  SUBCASE("no command at all: usage on stderr, exit 2") {
+    const Result r = expect(dir, {}, 2);
+    CHECK(r.out.empty());
+    CHECK(starts_with(r.err, "usage: exactgrasp <command>"));
+  }
+  SUBCASE("an unknown command: exit 2, named on stderr, nothing on stdout") {
+    const Result r = expect(dir, {"enumerat", "x.txt"}, 2);
+    CHECK(r.out.empty());
+    CHECK(contains(r.err, "unknown command 'enumerat'"));
+    CHECK(contains(r.err, "usage:"));
+  }
+  SUBCASE("an option where the command should be") {
+    const Result r = expect(dir, {"--pairs"}, 2);
+    CHECK(r.out.empty());
+    CHECK(contains(r.err, "'--pairs'"));
+  }
+}
+
+TEST_CASE("every command's --help: exit 0, stdout starts with its usage line") {
+  TempDir dir;
+  const auto commands = all_commands();
+  for (const auto& c : kCommands) CHECK_MESSAGE(std::find(commands.begin(), commands.end(), c) != commands.end(), c);
+  for (const auto& c : commands) {
+    CAPTURE(c);
+    for (const std::string h : {"--help", "-h"}) {
+      const Result r = expect(dir, {c, h}, 0);
+      CHECK(starts_with(r.out, "usage: exactgrasp " + c));
+      CHECK(r.err.empty());
+    }
+    // --help wins wherever it stands, even after other (possibly bad) arguments.
+    const Result r = expect(dir, {c, "no-such-file.txt", "--help"}, 0);
+    CHECK(starts_with(r.out, "usage: exactgrasp " + c));
+  }
+  // The help texts name the exit statuses the spec fixes.
+  CHECK(contains(expect(dir, {"verify", "--help"}, 0).out, "0 iff M = E = 0; 1 if there are differences; 2"));
+  CHECK(contains(expect(dir, {"check", "--help"}, 0).out, "0 iff every certificate holds; 1 otherwise; 2"));
+}
+
+TEST_CASE("bad usage of every command: exit 2, a message on stderr, nothing on stdout") {
+  TempDir dir;
+  dir.copy("cli/box5.txt", "box5.txt");
+  dir.copy("golden/box5.triples", "box5.triples");
+  dir.copy("golden/box5.certs.jsonl", "certs.jsonl");
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {{"enumerate", "--frobnicate", "box5.txt"}, "unknown option '--frobnicate'"},
+      {{"enumerate", "-x", "box5.txt"}, "unknown option '-x'"},
+      {{"enumerate"}, "expected CONTACTS, got 0 argument(s)"},
+      {{"enumerate", "box5.txt", "box5.txt"}, "expected CONTACTS, got 2 argument(s)"},
+      {{"enumerate", "box5.txt", "-o"}, "-o needs a value"},
+      {{"enumerate", "--pairs=yes", "box5.txt"}, "--pairs takes no value"},
+      {{"enumerate", "--engine", "quantum", "box5.txt"}, "unknown engine 'quantum'"},
+      {{"enumerate", "--engine=quantum", "box5.txt"}, "unknown engine 'quantum'"},
+      {{"verify", "box5.txt"}, "expected CONTACTS GRASPS, got 1 argument(s)"},
+      {{"verify", "box5.txt", "box5.triples", "box5.triples"}, "expected CONTACTS GRASPS"},
+      {{"verify", "-o", "out.txt", "box5.txt", "box5.triples"}, "unknown option '-o'"},
+      {{"verify", "--engine", "brute", "box5.txt", "box5.triples"}, "unknown option '--engine'"},
+      {{"certify"}, "expected CONTACTS [GRASPS], got 0 argument(s)"},
+      {{"certify", "box5.txt", "box5.triples", "box5.triples"}, "expected CONTACTS [GRASPS]"},
+      {{"certify", "--frobnicate", "box5.txt"}, "unknown option '--frobnicate'"},
+      {{"check", "box5.txt"}, "expected CONTACTS CERTIFICATES, got 1 argument(s)"},
+      {{"check", "--pairs", "box5.txt", "certs.jsonl"}, "unknown option '--pairs'"},
+      {{"demo", "box5.txt"}, "got 1 argument(s)"},
+      {{"demo", "--frobnicate"}, "unknown option '--frobnicate'"},
+  };
+  for (const auto& c : cases) {
+    const Result r = run_in(dir, c.args);
+    CLI_REQUIRE_CLEAN(r);
+    CHECK_MESSAGE(r.status == 2, r);
+    CHECK_MESSAGE(r.out.empty(), r);
+    CHECK_MESSAGE(contains(r.err, c.message), r);
+    CHECK_MESSAGE(starts_with(r.err, "exactgrasp " + c.args[0] + ": "), r);
+  }
+  CHECK(dir.entries() == std::vector<std::string>{"box5.triples", "box5.txt", "certs.jsonl"});
+}
+
+// ---- enumerate -------------------------------------------------------------------------------
+
+TEST_CASE("the goldens are what an independent exact test says") {
+  // The in-process half of the goldens' review (see the top of this file): the reader turns the
+  // fixture into contacts, cli_support.hpp's independent test decides each grasp.
+  struct Fixture {
+    const char* contacts;
+    const char* triples;
+    const char* pairs;
+  };
+  for (const Fixture f : {Fixture{"cli/box5.txt", "box5.triples", "box5.pairs"},
+                          Fixture{"cli/box5.json", "box5.triples", "box5.pairs"},
+                          Fixture{"cli/demo.txt", "demo.triples", "demo.pairs"},
+                          Fixture{"cli/edges6.txt", "edges6.triples", "edges6.pairs"}}) {
+    CAPTURE(f.contacts);
+    const auto set = load(f.contacts);
+    CHECK(independent::canonical_list(set, false) == golden(f.triples));
+    CHECK(independent::canonical_list(set, true) == golden(f.pairs));
+  }
+  const auto none = load("cli/frictionless4.csv");
+  CHECK(none.size() == 4);
+  CHECK(independent::canonical_list(none, false).empty());
+  CHECK(independent::canonical_list(none, true).empty());
+  // The hand-derived answer for box5 (top of this file), spelled out rather than read.
+  CHECK(golden("box5.triples") == "0 1 2\n0 3 4\n1 3 4\n2 3 4\n");
+  CHECK(golden("box5.pairs") == "3 4\n");
+  // Non-trivial goldens: some grasps FC, some not.
+  CHECK(count_lines(golden("demo.triples")) == 93);
+  CHECK(count_lines(golden("demo.pairs")) == 9);
+  CHECK(count_lines(golden("edges6.triples")) == 10);
+  CHECK(golden("edges6.pairs") == "0 5\n3 5\n");
+}
+
+TEST_CASE("enumerate: exact canonical stdout, every engine spelling, text and JSON alike") {
+  TempDir dir;
+  for (const auto& [fixture, name] : std::vector<std::pair<std::string, std::string>>{
+           {"cli/box5.txt", "box5.txt"},
+           {"cli/box5.json", "box5.json"},
+           {"cli/demo.txt", "demo.txt"},
+           {"cli/edges6.txt", "edges6.txt"}}) {
+    dir.copy(fixture, name);
+    const std::string stem = name.substr(0, name.find('.'));
+    CAPTURE(name);
+    const std::string triples = golden(stem + ".triples"), pairs = golden(stem + ".pairs");
+    for (const auto& engine : std::vector<std::vector<std::string>>{
+             {}, {"--engine", "brute"}, {"--engine=brute"}}) {
+      std::vector<std::string> args{"enumerate"};
+      args.insert(args.end(), engine.begin(), engine.end());
+      args.push_back(name);
+      Result r = expect(dir, args, 0);
+      CHECK(r.out == triples);
+      CHECK(r.err.empty());
+      args.insert(args.begin() + 1, "--pairs");
+      r = expect(dir, args, 0);
+      CHECK(r.out == pairs);
+      CHECK(r.err.empty());
+    }
+    // Options after the positional work too.
+    CHECK(expect(dir, {"enumerate", name, "--pairs"}, 0).out == pairs);
+    // "--" ends the options.
+    CHECK(expect(dir, {"enumerate", "--", name}, 0).out == triples);
+  }
+  SUBCASE("frictionless contacts: no FC triple, no FC pair, empty output, success") {
+    dir.copy("cli/frictionless4.csv", "f.csv");
+    Result r = expect(dir, {"enumerate", "f.csv"}, 0);
+    CHECK(r.out.empty());
+    CHECK(r.err.empty());
+    r = expect(dir, {"enumerate", "--pairs", "f.csv"}, 0);
+    CHECK(r.out.empty());
+  }
+}
+
+TEST_CASE("enumerate: the same contacts spelled differently give the same bytes") {
+  TempDir dir;
+  const std::string triples = golden("box5.triples"), pairs = golden("box5.pairs");
+  const std::string bom = "\xEF\xBB\xBF";
+  const std::vector<std::pair<std::string, std::string>> spellings = {
+      // CRLF endings, a byte-order mark, tabs, commas, fractions and decimals for the same values.
+      {"crlf.txt", bom + "1 0 0 1 0.5\r\n3,0,0,1,1/2\r\n\t2\t2\t0\t-1\t5e-1\r\n0 1 2 0 2/4\r\n"
+                   "4 1 -1 0 0.50 # a comment\r\n"},
+      // The same cones as explicit edges (left, right), and a scaled normal.
+      {"edges.csv", "1,0, -1/2,1, 1/2,1\n3,0, -1,2, 1,2\n2,2, 1/2,-1, -1/2,-1\n0,1, 1,1/2, 1,-1/2\n"
+                    "4,1, -1,-1/2, -1,1/2\n"},
+      // Left and right given the other way round on three lines: the same cones (exact/reader.hpp
+      // "Edge labels": relabelled when right -> left counter-clockwise would exceed pi).
+      {"swapped.txt", "1 0  1/2 1  -1/2 1\n3 0 -1 2 1 2\n2 2  -1/2 -1  1/2 -1\n0 1 1 1/2 1 -1/2\n"
+                      "4 1 -1 1/2 -1 -1/2\n"},
+      // JSON numbers and strings, mixed; keys in any order; an id.
+      {"mixed.json", R"({"contacts": [{"mu": 0.5, "n": [0, 1], "p": [1, 0]},
+        {"p": ["3", 0], "n": [0, 7], "mu": "1/2", "id": "c1"},
+        {"p": [2.0, 2e0], "edges": [["1/2", -1], [-0.5, "-1"]]},
+        {"p": [0, 1], "n": [1, 0], "mu": 0.5},
+        {"p": [4, 1], "n": [-1, 0], "mu": 5E-1}]})"},
+      // The file name's case does not hide JSON.
+      {"upper.JSON", slurp(data("cli/box5.json"))},
+  };
+  for (const auto& [name, text] : spellings) {
+    CAPTURE(name);
+    dir.write(name, text);
+    CHECK(expect(dir, {"enumerate", name}, 0).out == triples);
+    CHECK(expect(dir, {"enumerate", "--pairs", name}, 0).out == pairs);
+  }
+}
+
+TEST_CASE("enumerate -o FILE: the file gets exactly stdout's bytes, stdout stays empty") {
+  TempDir dir;
+  dir.copy("cli/demo.txt", "demo.txt");
+  Result r = expect(dir, {"enumerate", "-o", "out.txt", "demo.txt"}, 0);
+  CHECK(r.out.empty());
+  CHECK(r.err.empty());
+  CHECK(dir.read("out.txt") == golden("demo.triples"));
+  r = expect(dir, {"enumerate", "demo.txt", "--pairs", "-o=pairs.txt"}, 2);  // "-o=" is not a spelling
+  CHECK(r.out.empty());
+  r = expect(dir, {"enumerate", "demo.txt", "--pairs", "-o", "pairs.txt"}, 0);
+  CHECK(dir.read("pairs.txt") == golden("demo.pairs"));
+  SUBCASE("an existing file is replaced, not appended to") {
+    dir.write("old.txt", std::string(100000, 'x'));
+    expect(dir, {"enumerate", "demo.txt", "-o", "old.txt"}, 0);
+    CHECK(dir.read("old.txt") == golden("demo.triples"));
+  }
+  SUBCASE("an empty result is an empty file") {
+    dir.copy("cli/frictionless4.csv", "f.csv");
+    expect(dir, {"enumerate", "f.csv", "-o", "empty.txt"}, 0);
+    CHECK(dir.exists("empty.txt"));
+    CHECK(dir.read("empty.txt").empty());
+  }
+  // Whatever happened, no temporary file is left beside the output.
+  for (const auto& e : dir.entries()) CHECK_MESSAGE(!contains(e, ".tmp"), e);
+}
+
+TEST_CASE("-o into a place that cannot be written: exit 2, the path named, nothing left") {
+  TempDir dir;
+  dir.copy("cli/box5.txt", "box5.txt");
+  fs::create_directory(dir.path() / "sub");
+  for (const std::string target : {"no-such-dir/out.txt", "sub"}) {
+    for (const std::string cmd : {"enumerate", "certify"}) {
+      CAPTURE(target);
+      CAPTURE(cmd);
+      const Result r = expect(dir, {cmd, "box5.txt", "-o", target}, 2);
+      CHECK(r.out.empty());
+      CHECK(contains(r.err, "'" + target + "'"));
+    }
+  }
+  CHECK(dir.entries() == std::vector<std::string>{"box5.txt", "sub"});
+  CHECK(fs::is_empty(dir.path() / "sub"));
+}
+
+TEST_CASE("enumerate: a coordinate of 1e100000 (the documented largest exponent) works, quickly") {
+  // reader.hpp: kMaxExponent = 100000, "1e100000 is fine". A far-away contact pushing left.
+  TempDir dir;
+  const std::string text = slurp(data("cli/box5.txt")) + "1e100000 1 -1 0 1/2\n";
+  dir.write("huge.txt", text);
+  const auto set = exactgrasp::read_contacts(text, "huge.txt");
+  const std::string truth = independent::canonical_list(set, false);
+  CHECK(count_lines(truth) > 4);  // the new contact takes part in FC triples
+  const Result r = expect(dir, {"enumerate", "huge.txt"}, 0);
+  CHECK(r.out == truth);
+  CHECK(expect(dir, {"enumerate", "--pairs", "huge.txt"}, 0).out ==
+        independent::canonical_list(set, true));
+  // And one past the limit is a clean error naming the place.
+  dir.write("huger.txt", slurp(data("cli/box5.txt")) + "1e100001 1 -1 0 1/2\n");
+  const Result e = expect(dir, {"enumerate", "huger.txt"}, 2);
+  CHECK(e.out.empty());
+  CHECK(contains(e.err, "huger.txt:8:1: field 1 (x): "));
+}
+
+// ---- verify ----------------------------------------------------------------------------------
+
+TEST_CASE("verify: an agreeing list, in any order and spelling, exits 0 with the summary only") {
+  TempDir dir;
+  dir.copy("cli/box5.txt", "box5.txt");
+  dir.copy("cli/box5.json", "box5.json");
+  dir.copy("cli/box5.grasps", "theirs.txt");  // scrambled, commas, CRLF, comments, blank line
+  for (const std::string contacts : {"box5.txt", "box5.json"}) {
+    const Result r = expect(dir, {"verify", contacts, "theirs.txt"}, 0);
+    CHECK(r.out == "missing 0 extra 0 agree 4\n");
+    CHECK(r.err.empty());
+  }
+  dir.copy("golden/box5.pairs", "pairs.txt");
+  CHECK(expect(dir, {"verify", "--pairs", "box5.txt", "pairs.txt"}, 0).out == "missing 0 extra 0 agree 1\n");
+  SUBCASE("enumerate's own output verifies, on the demo set too") {
+    dir.copy("cli/demo.txt", "demo.txt");
+    expect(dir, {"enumerate", "demo.txt", "-o", "mine.txt"}, 0);
+    CHECK(expect(dir, {"verify", "demo.txt", "mine.txt"}, 0).out == "missing 0 extra 0 agree 93\n");
+    expect(dir, {"enumerate", "--pairs", "demo.txt", "-o", "mine2.txt"}, 0);
+    CHECK(expect(dir, {"verify", "--pairs", "demo.txt", "mine2.txt"}, 0).out == "missing 0 extra 0 agree 9\n");
+  }
+}
+
+TEST_CASE("verify: one FC triple left out, one non-FC added, one listed twice -> exit 1, golden") {
+  // The golden holds the lines the spec fixes; the explanations' wording is the verifier's to
+  // design, so of them this checks the facts derived by hand (top of this file).
+  TempDir dir;
+  dir.copy("cli/box5.txt", "box5.txt");
+  dir.copy("cli/box5.theirs", "theirs.txt");  // drops 1 3 4, adds 1 2 3 (twice: lines 5 and 7)
+  const Result r = expect(dir, {"verify", "box5.txt", "theirs.txt"}, 1);
+  CHECK(skeleton(r.out) == golden("box5.verify-theirs.skeleton"));
+  CHECK(golden("box5.verify-theirs.skeleton") ==
+        "missing 1 extra 1 agree 3\nextra 1 2 3\nmissing 1 3 4\nduplicate 1 2 3\n");
+  CHECK(r.err.empty());
+  CHECK(first_line(r.out) == "missing 1 extra 1 agree 3");
+  // Each difference line is followed by at least one indented explanation line.
+  const auto lines = lines_of(r.out);
+  std::size_t diffs = 0;
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    if (starts_with(lines[k], "missing ") || starts_with(lines[k], "extra ")) {
+      ++diffs;
+      REQUIRE(k + 1 < lines.size());
+      CHECK(starts_with(lines[k + 1], "  "));
+      CHECK(lines[k + 1].find_first_not_of(' ') != std::string::npos);
+    }
+  }
+  CHECK(diffs == 2);
+  // 1 2 3 is not FC: the separating normal (2,-2,1) found by hand, exactly on the boundary.
+  const std::string extra = explanation(r.out, "extra 1 2 3");
+  CHECK_MESSAGE(contains(extra, "(2, -2, 1)"), extra);
+  CHECK_MESSAGE(contains(extra, "degenerate"), extra);
+  CHECK_MESSAGE(contains(extra, "w_1l, w_2l, w_2r, w_3l"), extra);  // the wrenches on that plane
+  const std::string missing = explanation(r.out, "missing 1 3 4");
+  CHECK_MESSAGE(contains(missing, "force closure"), missing);
+  CHECK_MESSAGE(!contains(missing, "not force closure"), missing);
+  const std::string dup = explanation(r.out, "duplicate 1 2 3");
+  CHECK_MESSAGE(contains(dup, "5, 7"), dup);
+}
+
+TEST_CASE("verify --pairs: a non-FC pair listed twice -> exit 1, golden") {
+  TempDir dir;
+  dir.copy("cli/box5.json", "box5.json");
+  dir.copy("cli/box5.pairs-theirs", "theirs.txt");
+  const Result r = expect(dir, {"verify", "--pairs", "box5.json", "theirs.txt"}, 1);
+  CHECK(skeleton(r.out) == golden("box5.verify-pairs-theirs.skeleton"));
+  CHECK(golden("box5.verify-pairs-theirs.skeleton") == "missing 0 extra 1 agree 1\nextra 0 2\nduplicate 0 2\n");
+  // 0 2 touch along a cone edge: v = (0,1,-1), 0 on c0's two wrenches and c2's right one.
+  const std::string extra = explanation(r.out, "extra 0 2");
+  CHECK_MESSAGE(contains(extra, "(0, 1, -1)"), extra);
+  CHECK_MESSAGE(contains(extra, "w_0l, w_0r, w_2r"), extra);
+  CHECK_MESSAGE(contains(explanation(r.out, "duplicate 0 2"), "3, 4"), r);
+  // A pair list is not a triple list: read as triples it is bad input (line 2 has two indices).
+  const Result e = expect(dir, {"verify", "box5.json", "theirs.txt"}, 2);
+  CHECK(e.out.empty());
+  CHECK(contains(e.err, "theirs.txt:2:4: index 3: "));
+}
+
+TEST_CASE("verify: an empty list misses everything; an exact FC set twice over is all duplicates") {
+  TempDir dir;
+  dir.copy("cli/box5.txt", "box5.txt");
+  dir.write("empty.txt", "# nothing found\n\n");
+  Result r = expect(dir, {"verify", "box5.txt", "empty.txt"}, 1);
+  auto lines = lines_of(r.out);
+  REQUIRE(!lines.empty());
+  CHECK(lines[0] == "missing 4 extra 0 agree 0");
+  CHECK(skeleton(r.out) == "missing 4 extra 0 agree 0\nmissing 0 1 2\nmissing 0 3 4\nmissing 1 3 4\nmissing 2 3 4\n");
+  for (const std::string g : {"0 1 2", "0 3 4", "1 3 4", "2 3 4"}) CHECK(!explanation(r.out, "missing " + g).empty());
+  // Duplicates alone are reported but are not differences: exit 0.
+  dir.write("twice.txt", golden("box5.triples") + golden("box5.triples"));
+  r = expect(dir, {"verify", "box5.txt", "twice.txt"}, 0);
+  CHECK(skeleton(r.out) == "missing 0 extra 0 agree 4\nduplicate 0 1 2\nduplicate 0 3 4\nduplicate 1 3 4\n"
+                           "duplicate 2 3 4\n");
+  CHECK(contains(explanation(r.out, "duplicate 0 1 2"), "1, 5"));
+  CHECK(contains(explanation(r.out, "duplicate 2 3 4"), "4, 8"));
+}
+
+// ---- certify and check -----------------------------------------------------------------------
+
+TEST_CASE("certify then check: a round trip, to stdout and with -o") {
+  TempDir dir;
+  dir.copy("cli/box5.txt", "box5.txt");
+  Result r = expect(dir, {"certify", "box5.txt"}, 0);
+  CHECK(r.out == golden("box5.certs.jsonl"));
+  CHECK(r.err.empty());
+  CHECK(count_lines(r.out) == 10);  // every triple of 5 contacts
+  // The hand-checked certificate of 012 (top of this file).
+  CHECK(contains(r.out, R"({"basis":[0,1,2],"fc":true,"grasp":[0,1,2],"lambda":["1","1","1","1","2","2"]})"));
+  r = expect(dir, {"certify", "-o", "certs.jsonl", "box5.txt"}, 0);
+  CHECK(r.out.empty());
+  CHECK(dir.read("certs.jsonl") == golden("box5.certs.jsonl"));
+  r = expect(dir, {"check", "box5.txt", "certs.jsonl"}, 0);
+  CHECK(r.out == "certificates 10 hold 10 fail 0\n");
+  CHECK(r.err.empty());
+  // The certificates' verdicts are enumerate's: the FC ones are exactly the golden triples.
+  std::string fc;
+  for (const auto& line : lines_of(dir.read("certs.jsonl"))) {
+    const auto at = line.find("\"grasp\":[");
+    REQUIRE(at != std::string::npos);
+    const auto from = at + 9, to = line.find(']', from);
+    REQUIRE(to != std::string::npos);
+    std::string g = line.substr(from, to - from);
+    std::replace(g.begin(), g.end(), ',', ' ');
+    if (contains(line, "\"fc\":true")) fc += g + "\n";
+  }
+  CHECK(fc == golden("box5.triples"));
+
+  SUBCASE("pairs") {
+    r = expect(dir, {"certify", "--pairs", "box5.txt", "-o", "pairs.jsonl"}, 0);
+    CHECK(dir.read("pairs.jsonl") == golden("box5.pair-certs.jsonl"));
+    CHECK(expect(dir, {"check", "box5.txt", "pairs.jsonl"}, 0).out == "certificates 10 hold 10 fail 0\n");
+  }
+  SUBCASE("the demo set: every one of its 220 triples") {
+    dir.copy("cli/demo.txt", "demo.txt");
+    expect(dir, {"certify", "demo.txt", "-o", "demo.jsonl"}, 0);
+    CHECK(count_lines(dir.read("demo.jsonl")) == 220);
+    CHECK(expect(dir, {"check", "demo.txt", "demo.jsonl"}, 0).out == "certificates 220 hold 220 fail 0\n");
+  }
+  SUBCASE("the grasps of a list, in its order, duplicates kept") {
+    dir.copy("cli/box5.theirs", "theirs.txt");
+    r = expect(dir, {"certify", "box5.txt", "theirs.txt"}, 0);
+    const auto lines = lines_of(r.out);
+    REQUIRE(lines.size() == 5);
+    CHECK(contains(lines[0], "\"grasp\":[2,3,4]"));
+    CHECK(contains(lines[1], "\"grasp\":[0,1,2]"));
+    CHECK(contains(lines[2], "\"fc\":false,\"grasp\":[1,2,3]"));
+    CHECK(lines[4] == lines[2]);
+    dir.write("some.jsonl", r.out);
+    CHECK(expect(dir, {"check", "box5.txt", "some.jsonl"}, 0).out == "certificates 5 hold 5 fail 0\n");
+  }
+  SUBCASE("certificates of one set do not prove anything about another") {
+    // box5 with c2 moved up from (2,2) to (2,3). 012's certificate still holds (its lambdas are
+    // equal on c2's two edges, a net force along c2's normal line, which the move keeps), but
+    // 234's lambdas on c2 are 47 (left edge, f = (1/2,-1)) and 15 (right, f = (-1/2,-1)); moving a
+    // force f by (0,1) adds -f_x to its torque, so the sum gains 47*(-1/2) + 15*(1/2) = -16 in
+    // torque. The separating planes through c2's old wrenches cut its new ones.
+    dir.write("moved.txt", "1 0 0 1 1/2\n3 0 0 1 1/2\n2 3 0 -1 1/2\n0 1 1 0 1/2\n4 1 -1 0 1/2\n");
+    r = expect(dir, {"check", "moved.txt", "certs.jsonl"}, 1);
+    CHECK(first_line(r.out) == "certificates 10 hold 5 fail 5");
+    CHECK_FALSE(contains(r.out, "\nfails 0 1 2: "));
+    CHECK(contains(r.out, "\nfails 2 3 4: sum of lambda*w is (0, 0, -16), not 0\n"));
+  }
+}
+
+TEST_CASE("check: tampered certificates fail, exit 1, golden report") {
+  TempDir dir;
+  dir.copy("cli/box5.txt", "box5.txt");
+  dir.copy("cli/box5.tampered.jsonl", "t.jsonl");
+  Result r = expect(dir, {"check", "box5.txt", "t.jsonl"}, 1);
+  CHECK(r.out == golden("box5.check-tampered.out"));
+  CHECK(first_line(r.out) == "certificates 10 hold 8 fail 2");
+  CHECK(r.err.empty());
+  // Claims about the wrong verdict fail too: "not FC" for the FC triple 012 with its
+  // neighbour's normal, "FC" for the non-FC 013 with 012's lambdas.
+  dir.write("lies.jsonl",
+            "{\"fc\":false,\"grasp\":[0,1,2],\"normal\":[\"0\",\"1\",\"-1\"]}\n"
+            "{\"basis\":[0,1,2],\"fc\":true,\"grasp\":[0,1,3],\"lambda\":[\"1\",\"1\",\"1\",\"1\",\"2\",\"2\"]}\n"
+            "{\"fc\":false,\"grasp\":[0,2,3],\"normal\":[\"0\",\"2\",\"-2\"]}\n");
+  r = expect(dir, {"check", "box5.txt", "lies.jsonl"}, 1);
+  const auto lines = lines_of(r.out);
+  REQUIRE(lines.size() == 3);
+  CHECK(lines[0] == "certificates 3 hold 1 fail 2");  // the third is 023's normal, doubled: it holds
+  CHECK(starts_with(lines[1], "fails 0 1 2: "));
+  CHECK(starts_with(lines[2], "fails 0 1 3: "));
+  // An empty certificate file holds vacuously.
+  dir.write("none.jsonl", "");
+  CHECK(expect(dir, {"check", "box5.txt", "none.jsonl"}, 0).out == "certificates 0 hold 0 fail 0\n");
+}
+
+// ---- demo ------------------------------------------------------------------------------------
+
+TEST_CASE("demo: exit 0, and its numbers are what the other commands say about its example") {
+  TempDir dir;
+  const Result ex = expect(dir, {"demo", "--print-example"}, 0);
+  CHECK(ex.out == slurp(data("cli/demo.txt")));
+  dir.write("demo.txt", ex.out);
+  const Result d = expect(dir, {"demo"}, 0);
+  CHECK(d.err.empty());
+
+  const auto set = exactgrasp::read_contacts(ex.out, "demo.txt");
+  const std::size_t n = set.size();
+  const std::size_t all = n * (n - 1) * (n - 2) / 6;
+  const std::size_t triples = count_lines(expect(dir, {"enumerate", "demo.txt"}, 0).out);
+  const std::size_t pairs = count_lines(expect(dir, {"enumerate", "--pairs", "demo.txt"}, 0).out);
+  CHECK(triples == 93);
+
+  CHECK(number_after(d.out, "exactgrasp demo: ") == n);
+  CHECK(number_before(d.out, " force-closure triples and ") == triples);
+  CHECK(number_before(d.out, " FC pairs of ") == pairs);
+  CHECK(number_before(d.out, " triples, in ") == all);
+  CHECK(number_before(d.out, " certificates (FC") == all);
+  CHECK(number_after(d.out, "independent checker: ") == all);
+  expect(dir, {"certify", "demo.txt", "-o", "certs.jsonl"}, 0);
+  CHECK(expect(dir, {"check", "demo.txt", "certs.jsonl"}, 0).out ==
+        "certificates " + std::to_string(all) + " hold " + std::to_string(all) + " fail 0\n");
+
+  // The floating-point peer it diffs: the same numbers through the commands it names.
+  const std::string claim0 = rest_of_line_after(d.out, "|det| <= 0 counted as zero:  ");
+  CHECK(starts_with(claim0, "missing "));
+  expect(dir, {"enumerate", "--engine", "double-brute", "demo.txt", "-o", "theirs.txt"}, 0);
+  const Result v = run_in(dir, {"verify", "demo.txt", "theirs.txt"});
+  CLI_REQUIRE_CLEAN(v);
+  CHECK(first_line(v.out) == claim0);
+  CHECK(v.status == (first_line(v.out) == "missing 0 extra 0 agree " + std::to_string(triples) ? 0 : 1));
+  // The point of the demo: doubles get this degenerate set wrong.
+  CHECK(v.status == 1);
+  const std::string claim9 = rest_of_line_after(d.out, "|det| <= 1e-09 counted as zero:  ");
+  CHECK(starts_with(claim9, "missing "));
+  expect(dir, {"enumerate", "--engine", "double-brute", "--tolerance", "1e-9", "demo.txt", "-o", "t9.txt"}, 0);
+  const Result v9 = run_in(dir, {"verify", "demo.txt", "t9.txt"});
+  CLI_REQUIRE_CLEAN(v9);
+  CHECK(first_line(v9.out) == claim9);
+  // Each difference the demo shows ("     missing i j k" / "     extra i j k") is one verify
+  // reports.
+  std::size_t shown = 0;
+  for (const auto& line : lines_of(d.out)) {
+    if (!starts_with(line, "     missing ") && !starts_with(line, "     extra ")) continue;
+    const std::string diff = line.substr(5);
+    ++shown;
+    CHECK_MESSAGE(contains(v.out + v9.out, "\n" + diff + "\n"), diff);
+  }
+  CHECK(shown > 0);
+}
+
+// ---- the spec's own example -------------------------------------------------------------------
+
+TEST_CASE("the contact set printed in spec/formats.md is accepted") {
+  // Its "thumb" lists the edges [-1,1], [-1,-1]: the cone between them is the quarter-plane
+  // around -x; the two contacts touch along c1's cone edge (the segment from (1,0) to (0,1/2) has
+  // slope -1/2, and c0's cone is +-atan(1/2) around +x): exactly on the boundary, not FC.
+  TempDir dir;
+  dir.write("spec.json", R"({
+  "contacts": [
+    { "p": ["0", "1/2"], "n": ["1", "0"], "mu": "1/2" },
+    { "p": ["1", "0"], "edges": [["-1", "1"], ["-1", "-1"]], "id": "thumb" }
+  ]
+}
+)");
+  Result r = expect(dir, {"enumerate", "--pairs", "spec.json"}, 0);
+  CHECK(r.out.empty());
+  CHECK(r.err.empty());
+  r = expect(dir, {"enumerate", "spec.json"}, 0);
+  CHECK(r.out.empty());  // two contacts: no triple
+  r = expect(dir, {"certify", "--pairs", "spec.json", "-o", "c.jsonl"}, 0);
+  CHECK(contains(dir.read("c.jsonl"), "\"fc\":false,\"grasp\":[0,1]"));
+  CHECK(expect(dir, {"check", "spec.json", "c.jsonl"}, 0).out == "certificates 1 hold 1 fail 0\n");
+}
+
+// ---- once known bugs, now fixed: kept as regression tests ------------------------------------
+
+TEST_CASE("verify: a failed write to stdout is an error, not success") {
+  TempDir dir;
+  dir.copy("cli/demo.txt", "demo.txt");
+  dir.copy("golden/demo.triples", "mine.txt");
+  const Result r = run_in(dir.path(), {"verify", "demo.txt", "mine.txt"}, default_timeout(), "/dev/full");
+  CLI_REQUIRE_CLEAN(r);
+  CHECK_MESSAGE(r.status == 2, r);
+  CHECK_MESSAGE(contains(r.err, "error writing"), r);
+}
+
+TEST_CASE("a failed write to stdout is an error, not success") {
+  // With stdout on a full device the output is lost: that is an error (status 2, a message),
+  // never a silent success. (Was a bug in enumerate, certify, check and demo.)
+  TempDir dir;
+  dir.copy("cli/box5.txt", "box5.txt");
+  dir.copy("golden/box5.certs.jsonl", "certs.jsonl");
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"enumerate", "box5.txt"},
+                                              {"certify", "box5.txt"},
+                                              {"check", "box5.txt", "certs.jsonl"},
+                                              {"demo"}}) {
+    const Result r = run_in(dir.path(), args, default_timeout(), "/dev/full");
+    CLI_REQUIRE_CLEAN(r);
+    CHECK_MESSAGE(r.status != 0, r);
+    CHECK_MESSAGE(!r.err.empty(), r);
+  }
+}
