@@ -8,6 +8,7 @@
 #include "exactgrasp/exact/reader.hpp"
 #include "exactgrasp/fast/double_brute.hpp"
 #include "exactgrasp/fast/fast_engine.hpp"
+#include "exactgrasp/fast/shadow.hpp"
 
 namespace exactgrasp::cli {
 namespace {
@@ -39,6 +40,8 @@ void print_stats(const std::string& engine, const EngineStats* es, const FilterS
 int cmd_enumerate(Args& args) {
   args.flag("--pairs");
   args.flag("--stats");
+  args.flag("--shadow");
+  args.flag("--json");
   args.option("--engine");
   args.option("--tolerance");
   args.option("-o");
@@ -47,7 +50,8 @@ int cmd_enumerate(Args& args) {
   const std::string engine = args.value("--engine").value_or("exact");
   if (engine != "exact" && engine != "brute" && engine != "fast" && engine != "double-brute")
     throw UsageError("unknown engine '" + engine + "' (expected exact, fast, brute or double-brute)");
-  double tol = 0;
+  // fast: the careful default; double-brute: the naive peer, plain signs.
+  double tol = engine == "fast" ? fast::kDefaultTolerance : 0.0;
   if (auto t = args.value("--tolerance")) {
     if (engine != "fast" && engine != "double-brute")
       throw UsageError("--tolerance applies to the floating-point engines only (fast, double-brute)");
@@ -57,6 +61,24 @@ int cmd_enumerate(Args& args) {
   }
   const ContactSet set = read_contact_file(args.positionals()[0]);
   const bool pairs = args.has("--pairs");
+  if (args.has("--json") && !args.has("--shadow")) throw UsageError("--json goes with --shadow");
+  if (args.has("--shadow")) {
+    if (engine != "fast") throw UsageError("--shadow runs with --engine fast");
+    const fast::ShadowReport r = fast::run_shadow(set, tol, pairs);
+    if (auto path = args.value("-o")) {  // the fast engine's grasp list, as without --shadow
+      AtomicFile f(*path);
+      GraspOut out(f.stream());
+      for (const auto& g : r.fast_grasps) {
+        if (g.size() == 2) out.put({g[0], g[1]});
+        else out.put({g[0], g[1], g[2]});
+      }
+      out.flush();
+      f.commit();
+    }
+    if (args.has("--json")) std::cout << fast::shadow_json(r).dump(2) << "\n";
+    else std::cout << fast::shadow_text(r);
+    return r.disagreements ? 1 : 0;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   EngineStats es;
   const EngineStats* esp = nullptr;

@@ -54,7 +54,13 @@ int main(int argc, char** argv) {
     }
   try {
     Args args(name, rest);
-    return cmd->run(args);
+    const int status = cmd->run(args);
+    std::cout.flush();
+    if (!std::cout) {
+      std::cerr << "exactgrasp " << name << ": error writing standard output\n";
+      return 2;
+    }
+    return status;
   } catch (const exactgrasp::InputError& e) {
     std::cout.flush();
     std::cerr << "exactgrasp " << name << ": " << e.what() << "\n";

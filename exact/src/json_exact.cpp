@@ -23,19 +23,27 @@ using json = nlohmann::json;
 
 // nlohmann's DOM builder, except that floats keep their text and duplicate keys are refused.
 struct ExactDom {
-  explicit ExactDom(json& root) : dom(root, true) {}
+  ExactDom(json& root, const std::vector<std::string_view>& numbers) : dom(root, true), numbers_(numbers) {}
   nlohmann::detail::json_sax_dom_parser<json> dom;
   std::vector<std::vector<std::string>> keys;  // keys seen per open object
   std::string duplicate;
 
   bool null() { return dom.null(); }
   bool boolean(bool b) { return dom.boolean(b); }
-  bool number_integer(json::number_integer_t v) { return dom.number_integer(v); }
-  bool number_unsigned(json::number_unsigned_t v) { return dom.number_unsigned(v); }
-  bool number_float(json::number_float_t, const json::string_t& text) {
-    json::string_t copy = text;
+  // Numbers were neutralised to "0" before parsing; each event takes the next written text.
+  // Plain integers that fit 64 bits stay integers; everything else becomes its text, a string.
+  bool number() {
+    const std::string_view t = next < numbers_.size() ? numbers_[next++] : std::string_view("0");
+    const bool plain = !t.empty() && t.size() <= 18 &&
+                       t.find_first_not_of("0123456789", t[0] == '-' ? 1 : 0) == std::string_view::npos &&
+                       t != "-";
+    if (plain) return dom.number_integer(std::stoll(std::string(t)));
+    json::string_t copy(t);
     return dom.string(copy);
   }
+  bool number_integer(json::number_integer_t) { return number(); }
+  bool number_unsigned(json::number_unsigned_t) { return number(); }
+  bool number_float(json::number_float_t, const json::string_t&) { return number(); }
   bool string(json::string_t& s) { return dom.string(s); }
   bool binary(json::binary_t& b) { return dom.binary(b); }
   bool start_object(std::size_t n) {
@@ -64,6 +72,8 @@ struct ExactDom {
   }
   std::size_t error_pos = 0;
   std::string error_text;
+  const std::vector<std::string_view>& numbers_;
+  std::size_t next = 0;
 };
 
 // Position counting input: nlohmann reads through this iterator, so we know how far it got.
@@ -89,9 +99,11 @@ struct CountingIterator {
 
 json parse_json_exact(std::string_view text, const Where& where) {
   json root;
-  ExactDom sax(root);
+  std::vector<std::string_view> numbers;
+  const std::string masked = neutralize_json_numbers(text, &numbers);
+  ExactDom sax(root, numbers);
   std::size_t consumed = 0;
-  CountingIterator first{text.data(), &consumed}, last{text.data() + text.size(), &consumed};
+  CountingIterator first{masked.data(), &consumed}, last{masked.data() + masked.size(), &consumed};
   const bool ok = json::sax_parse(first, last, &sax, json::input_format_t::json, true);
   if (ok) return root;
   Where w = where;

@@ -5,7 +5,10 @@
 namespace exactgrasp::fast {
 
 DoubleSigns::DoubleSigns(const ContactSet& set, double tolerance) : tol_(tolerance) {
-  for (const auto& w : boundary_wrenches(set)) w_.push_back({w.x.get_d(), w.y.get_d(), w.t.get_d()});
+  for (const auto& w : boundary_wrenches(set)) {
+    w_.emplace_back(w.x.get_d(), w.y.get_d(), w.t.get_d());
+    abs_.push_back(w_.back().cwiseAbs());
+  }
 }
 
 std::vector<std::array<std::uint32_t, 3>> double_fc_triples(const ContactSet& set, double tolerance) {

@@ -38,6 +38,33 @@
 
 namespace exactgrasp {
 
+// The kinds of decision the engine makes, for a kernel that wants to know (the shadow kernel of
+// fast/shadow.hpp attributes each orientation it compares to the decision it served). A kernel
+// opts in by providing `void decide(Decision) const`.
+enum class Decision : unsigned {
+  kPairs,          // FC-pair candidates and their exact test
+  kSpan,           // (b) a ∈ span(F_j): an anchor edge in the plane of a fan
+  kSide,           // side of Π_i: the class V_L / V_R / V_M of a wrench
+  kOnPlane,        // (b) a wrench on Π_i inside −F_i
+  kAlphaOrder,     // the angular (α) order around a
+  kBetaOrder,      // the β order of the wrenches below Π_i
+  kCrossing,       // (a) α_u + α_v < π and β_u + β_v < π (FINDINTS)
+  kConeArc,        // (c) the arc −P(F_l) in the α order
+  kConeInside,     // (c) w on a's side of the plane of F_l, strictly or not
+  kVerify,         // the brute-force test of an uncertain candidate
+  kCount
+};
+inline constexpr const char* kDecisionNames[static_cast<unsigned>(Decision::kCount)] = {
+    "FC pairs (candidates and test)", "(b) anchor edge in a fan's plane (A.1-A.4 incidences)",
+    "side of the anchor plane (V_L/V_R/V_M)", "(b) wrench on the anchor plane inside -F_i",
+    "alpha order", "beta order", "(a) crossing: alpha+alpha<pi, beta+beta<pi", "(c) arc of -F_l around a",
+    "(c) inside SPAN+{a,-w_ll,-w_lr}", "exact test of a candidate"};
+
+template <class K>
+void note_decision(const K& k, Decision d) {
+  if constexpr (requires { k.decide(d); }) k.decide(d);
+}
+
 // Where each FC triple came from, for --stats.
 struct EngineStats {
   enum Source : unsigned { kCrossing = 0, kOnPlane, kSpan, kCone, kPair, kSources };
@@ -126,6 +153,7 @@ class Engine {
     const auto t0 = Clock::now();
     pairs_.clear();
     std::vector<std::uint32_t> cand;
+    note_decision(k_, Decision::kPairs);
     for (std::uint32_t i = 0; i + 1 < n_; ++i) {
       const Anchor A{i, !fan_is_ray(i), 2 * std::size_t{i}, 2 * std::size_t{i} + 1};
       cand.clear();
@@ -198,6 +226,7 @@ class Engine {
       cand_.push_back(((std::uint64_t{j} * n_ + k) << 4) | (certain ? 8u : 0u) | src);
     };
     // Contacts in span: (b), with every third contact.
+    note_decision(k_, Decision::kSpan);
     std::vector<char> in_span(n_, 0);
     for (std::uint32_t l = i + 1; l < n_; ++l)
       if (a_in_span(i, l)) {
@@ -207,6 +236,7 @@ class Engine {
       }
     // The wrenches of the later contacts, off the line of a, in angular order around a.
     ang_.clear();
+    note_decision(k_, Decision::kSide);
     std::size_t n1 = A.ir;
     bool have_n1 = A.frame;
     for (std::size_t w = 2 * std::size_t{i} + 2; w < 2 * std::size_t{n_}; ++w) {
@@ -219,12 +249,14 @@ class Engine {
     }
     if (A.frame) {
       // (b): a wrench on Π_i inside the open sector S.
+      note_decision(k_, Decision::kOnPlane);
       for (const auto& e : ang_)
         if (e.x == 0 && in_open_sector(A, e.w))
           for (std::uint32_t m = i + 1; m < n_; ++m)
             if (m != contact(e.w)) propose(contact(e.w), m, EngineStats::kOnPlane, false);
     }
     // turn(p, q) = det[p, q, a] = −det[il, p, q]: q counter-clockwise from p.
+    note_decision(k_, Decision::kAlphaOrder);
     std::sort(ang_.begin(), ang_.end(), [&](const Ang& p, const Ang& q) {
       if (p.half != q.half) return p.half < q.half;
       return k_.orient(p.pa, A.il, p.w, q.w) < 0;
@@ -233,6 +265,7 @@ class Engine {
     cones(A, in_span, propose);
 
     // Distinct candidates, their sources, and the exact test where no proposal was certain.
+    note_decision(k_, Decision::kVerify);
     radix_sort(cand_, 4 + bit_width(std::uint64_t{n_} * n_));
     verified_.clear();
     for (std::size_t p = 0; p < cand_.size();) {
@@ -355,6 +388,7 @@ class Engine {
     border_.resize(m);
     for (std::size_t p = 0; p < m; ++p) border_[p] = static_cast<std::uint32_t>(p);
     // orient(v, v', ir) = det[ir, v, v'].
+    note_decision(k_, Decision::kBetaOrder);
     std::sort(border_.begin(), border_.end(), [&](std::uint32_t p, std::uint32_t q) {
       return k_.orient(down_b_[p], A.ir, down_[p], down_[q]) > 0;
     });
@@ -366,6 +400,7 @@ class Engine {
       rank_[border_[q]] = tie ? rank_[border_[q - 1]] : static_cast<std::uint32_t>(q);
     }
     build_rmq(m);
+    note_decision(k_, Decision::kCrossing);
     for (std::size_t u : up_) {
       // prefix in α order: orient(u, v, il) = det[il, u, v] < 0 holds exactly for a prefix.
       const Pair ua = k_.pair(A.il, u), ub = k_.pair(A.ir, u);
@@ -471,8 +506,10 @@ class Engine {
         e = ll;
       }
       const int hs = 1 - half_index_[s], he = 1 - half_index_[e];
+      note_decision(k_, Decision::kConeArc);
       const std::size_t lo = bound(s, true, hs, false, A.il);
       const std::size_t hi = bound(e, true, he, true, A.il);
+      note_decision(k_, Decision::kConeInside);
       auto visit = [&](std::size_t p) {
         const std::size_t w = ang_[p].w;
         const std::uint32_t m = contact(w);

@@ -1,54 +1,74 @@
-// Brute-force force closure in plain doubles: the exact oracle's algorithm (exact/brute_force.hpp)
-// instantiated with a double sign kernel, each sign taken from a double determinant compared
-// against ±tolerance. This is what a typical implementation does; it is the baseline the filtered
-// exact oracle is benchmarked against, and a peer whose mistakes the verifier must explain.
+// The double sign kernel, and the brute force in doubles.
+//
+// DoubleSigns is a SignKernel (exact/brute_force.hpp, exact/engine.hpp) over the boundary wrenches
+// rounded to double (Eigen 3-vectors). A determinant counts as zero when it is within `tolerance`
+// of the sum of the absolute values of its six terms (a relative, scale-invariant test; 0 gives
+// the plain sign of the double value). This is what a careful floating-point implementation does.
+// `--engine fast` runs the output-sensitive engine on it, `--engine double-brute` the brute force;
+// both are peers to compare against, never trusted: `--shadow` and `verify` show where they err.
 #pragma once
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
 #include "exactgrasp/exact/contact.hpp"
 
 namespace exactgrasp::fast {
 
-// A SignKernel (exact/brute_force.hpp) over boundary wrenches rounded to double.
+// The default relative tolerance of the fast engine, justified in docs/fast.md: above the
+// rounding noise of decimal input (|relative error| ~ 1e-15 for exactly degenerate data given as
+// decimals), far below any genuine feature of a physical contact set.
+inline constexpr double kDefaultTolerance = 1e-12;
+
 class DoubleSigns {
  public:
-  struct W {
-    double x, y, t;
-  };
+  using V = Eigen::Vector3d;
   struct Pair {
-    double c[3];
+    V c;     // u × v
+    V cabs;  // |u| ×₊ |v|: the cross product of absolute values with + in place of −
   };
-  // |det| <= tolerance counts as zero; 0 gives the plain sign of the double determinant.
   DoubleSigns(const ContactSet& set, double tolerance);
 
   std::size_t contacts() const { return w_.size() / 2; }
+  const V& wrench(std::size_t a) const { return w_[a]; }
+  double tolerance() const { return tol_; }
+
   Pair pair(std::size_t a, std::size_t b) const {
-    const W& u = w_[a];
-    const W& v = w_[b];
-    return {{u.y * v.t - u.t * v.y, u.t * v.x - u.x * v.t, u.x * v.y - u.y * v.x}};
+    const V& u = w_[a];
+    const V& v = w_[b];
+    const V& ua = abs_[a];
+    const V& va = abs_[b];
+    return {u.cross(v), V(ua.y() * va.z() + ua.z() * va.y(), ua.z() * va.x() + ua.x() * va.z(),
+                          ua.x() * va.y() + ua.y() * va.x())};
   }
+  // sign det[w_a, w_b, w_c], zero within tolerance × (sum of |terms|).
   int orient(const Pair& p, std::size_t, std::size_t, std::size_t c) const {
-    const W& w = w_[c];
-    const double d = p.c[0] * w.x + p.c[1] * w.y + p.c[2] * w.t;
-    return d > tol_ ? 1 : d < -tol_ ? -1 : 0;
-  }
-  bool parallel(std::size_t a, std::size_t b) const {
-    const Pair p = pair(a, b);
-    return std::abs(p.c[0]) + std::abs(p.c[1]) + std::abs(p.c[2]) <= tol_;
+    const double d = p.c.dot(w_[c]);
+    const double scale = tol_ * p.cabs.dot(abs_[c]);
+    return d > scale ? 1 : d < -scale ? -1 : 0;
   }
   int orient(std::size_t a, std::size_t b, std::size_t c) const { return orient(pair(a, b), a, b, c); }
-  // sign((w_p × w_r)·(w_p × w_q)), |.| <= tolerance counted as zero.
+  // w_a × w_b = 0 within tolerance, component by component.
+  bool parallel(std::size_t a, std::size_t b) const {
+    const Pair p = pair(a, b);
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(p.c[k]) > tol_ * p.cabs[k]) return false;
+    return true;
+  }
+  // sign((w_p × w_r)·(w_p × w_q)), zero within tolerance.
   int coef_sign(std::size_t r, std::size_t p, std::size_t q) const {
     const Pair x = pair(p, r), y = pair(p, q);
-    const double d = x.c[0] * y.c[0] + x.c[1] * y.c[1] + x.c[2] * y.c[2];
-    return d > tol_ ? 1 : d < -tol_ ? -1 : 0;
+    const double d = x.c.dot(y.c);
+    const double scale = tol_ * x.cabs.dot(y.cabs);
+    return d > scale ? 1 : d < -scale ? -1 : 0;
   }
 
  private:
-  std::vector<W> w_;
+  std::vector<V> w_, abs_;
   double tol_;
 };
 
