@@ -74,5 +74,7 @@ int cmd_certify(Args&);
 int cmd_check(Args&);
 int cmd_verify(Args&);
 int cmd_demo(Args&);
+int cmd_draw(Args&);
+int cmd_explain(Args&);
 
 }  // namespace exactgrasp::cli

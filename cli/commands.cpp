@@ -7,16 +7,22 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"enumerate", "print every force-closure triple (or pair) of a contact set",
        "usage: exactgrasp enumerate [--engine exact|fast|brute|double-brute] [--tolerance T] [--pairs]\n"
-       "                           [--stats] [-o FILE] CONTACTS\n\n"
+       "                           [--stats] [--shadow [--json]] [-o FILE] CONTACTS\n\n"
        "Prints the canonical grasp list (spec/formats.md) of all force-closure triples of\n"
        "CONTACTS (.json, or .txt/.csv plain text), or with --pairs of all FC pairs.\n\n"
        "  --engine exact         the output-sensitive engine, every decision exact (default)\n"
        "  --engine brute         the exact brute-force oracle: every triple tested, O(n^3)\n"
-       "  --engine fast          the output-sensitive engine in doubles, |det| <= T counted as 0\n"
+       "  --engine fast          the output-sensitive engine in doubles: a determinant within T times\n"
+       "                         the sum of its terms' absolute values counts as 0 (docs/fast.md)\n"
        "  --engine double-brute  the brute force in doubles (a peer to compare against)\n"
-       "  --tolerance T          for fast and double-brute; default 0 (the plain double sign)\n"
+       "  --tolerance T          relative tolerance of fast (default 1e-12) and double-brute (default 0)\n"
        "  --stats                per case: candidates proposed, FC triples found, found by it alone;\n"
        "                         time per phase; how often exact arithmetic was needed (stderr)\n"
+       "  --shadow [--json]      with --engine fast: run the exact conditions alongside it, decision by\n"
+       "                         decision; print per decision how many were made and how many\n"
+       "                         disagreed, the first disagreements, and the fast-vs-exact grasp\n"
+       "                         difference (-o FILE still receives the fast grasp list); exit 1 if\n"
+       "                         any decision disagreed\n"
        "  -o FILE                write FILE atomically instead of stdout\n\n"
        "The exact and brute engines print the same list; fast and double-brute may differ from it\n"
        "on degenerate input (see 'exactgrasp verify').\n\n"
@@ -58,6 +64,14 @@ const std::vector<Command>& commands() {
        "for an FC grasp its weakest pivot. -o writes FILE atomically (default: stdout).\n\n"
        "Exit status: 0 success, 2 bad input or usage.\n",
        cmd_draw},
+      {"explain", "which case condition of the thesis algorithm makes a triple FC, per anchor",
+       "usage: exactgrasp explain [--json] CONTACTS i j k\n\n"
+       "For each anchor of the triple {i, j, k} (0-based) and each case of the thesis algorithm\n"
+       "((a) fan crossing, (b1-i), (b1-ii), (b2-ii), (b2-iii) with A.1-A.4, (c)), whether its condition\n"
+       "holds, with the witnessing wrenches, the conditions that sit exactly on their boundary\n"
+       "(the exact ties), and the oracle's verdict with its certificate (docs/theory.md).\n\n"
+       "Exit status: 0 success, 2 bad input or usage.\n",
+       cmd_explain},
       {"certify", "write a certificate (proof of FC or not FC) for each grasp",
        "usage: exactgrasp certify [--pairs] [-o CERTS] CONTACTS [GRASPS]\n\n"
        "Writes one JSON-lines certificate (spec/formats.md) per grasp of GRASPS, or for every\n"
