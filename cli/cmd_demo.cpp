@@ -79,7 +79,7 @@ int cmd_demo(Args& args) {
     std::vector<ReportedGrasp> theirs;
     for (const auto& g : fast::double_fc_triples(set, tol)) theirs.push_back({{g[0], g[1], g[2]}, 0});
     const VerifyReport r = verify_grasps(set, theirs, 3);
-    os << "\n   doubles, |det| <= " << tol << " counted as zero:  missing " << r.missing << " extra " << r.extra
+    os << "\n   doubles, relative |det| <= " << tol << " counted as zero:  missing " << r.missing << " extra " << r.extra
        << " agree " << r.agree << "\n";
     std::size_t shown = 0;
     for (const auto& d : r.differences) {
