@@ -45,6 +45,7 @@ int cmd_enumerate(Args& args) {
   args.option("--engine");
   args.option("--tolerance");
   args.option("-o");
+  args.flag("--as-double");
   args.parse();
   args.expect_positionals(1, 1, "CONTACTS");
   const std::string engine = args.value("--engine").value_or("exact");
@@ -59,7 +60,7 @@ int cmd_enumerate(Args& args) {
     if (sgn(q) < 0) throw UsageError("--tolerance must be >= 0");
     tol = q.get_d();
   }
-  const ContactSet set = read_contact_file(args.positionals()[0]);
+  const ContactSet set = read_contact_file(args.positionals()[0], ReadOptions{args.has("--as-double")});
   const bool pairs = args.has("--pairs");
   if (args.has("--json") && !args.has("--shadow")) throw UsageError("--json goes with --shadow");
   if (args.has("--shadow")) {

@@ -54,12 +54,13 @@ int cmd_verify(Args& args) {
   args.option("--certificates");
   args.option("--draw");
   declare_grasp_format(args);
+  args.flag("--as-double");
   args.parse();
   args.expect_positionals(2, 2, "CONTACTS GRASPS");
   const std::size_t max_explained = count_option(args, "--max-explained", 1000);
   const std::string& contacts_path = args.positionals()[0];
   const std::string& grasps_path = args.positionals()[1];
-  const ContactSet set = read_contact_file(contacts_path);
+  const ContactSet set = read_contact_file(contacts_path, ReadOptions{args.has("--as-double")});
   const std::size_t arity = args.has("--pairs") ? 2 : 3;
   const ReportFormat format = grasp_format(args, set, arity);
   std::optional<std::filesystem::path> draw_dir;

@@ -7,7 +7,7 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"enumerate", "print every force-closure triple (or pair) of a contact set",
        "usage: exactgrasp enumerate [--engine exact|fast|brute|double-brute] [--tolerance T] [--pairs]\n"
-       "                           [--stats] [--shadow [--json]] [-o FILE] CONTACTS\n\n"
+       "                           [--stats] [--shadow [--json]] [--as-double] [-o FILE] CONTACTS\n\n"
        "Prints the canonical grasp list (spec/formats.md) of all force-closure triples of\n"
        "CONTACTS (.json, or .txt/.csv plain text), or with --pairs of all FC pairs.\n\n"
        "  --engine exact         the output-sensitive engine, every decision exact (default)\n"
@@ -23,6 +23,9 @@ const std::vector<Command>& commands() {
        "                         disagreed, the first disagreements, and the fast-vs-exact grasp\n"
        "                         difference (-o FILE still receives the fast grasp list); exit 1 if\n"
        "                         any decision disagreed\n"
+       "  --as-double            round every input number to the nearest double first (MPFR, correctly\n"
+       "                         rounded): tells \"my input was not what I thought\" from \"my\n"
+       "                         arithmetic was wrong\"\n"
        "  -o FILE                write FILE atomically instead of stdout\n\n"
        "The exact and brute engines print the same list; fast and double-brute may differ from it\n"
        "on degenerate input (see 'exactgrasp verify').\n\n"
@@ -30,7 +33,7 @@ const std::vector<Command>& commands() {
        cmd_enumerate},
       {"verify", "diff a grasp list from any implementation against the exact truth, explained",
        "usage: exactgrasp verify [--pairs] [grasp-list options] [--max-explained N] [--json]\n"
-       "                         [--certificates FILE] [--draw DIR] CONTACTS GRASPS\n\n"
+       "                         [--certificates FILE] [--draw DIR] [--as-double] CONTACTS GRASPS\n\n"
        "Compares GRASPS (one grasp per line, 0-based contact indices; spec/formats.md) with\n"
        "the exact set of force-closure triples (--pairs: FC pairs) of CONTACTS.\n"
        "Output (grammar: docs/formats.md): 'missing M extra E agree A', then one line per\n"
@@ -51,7 +54,10 @@ const std::vector<Command>& commands() {
        "  --json              one JSON document on stdout instead (docs/formats.md)\n"
        "  --certificates FILE a certificate (spec/formats.md) for every reported and every\n"
        "                      missing grasp, written atomically; re-check with 'exactgrasp check'\n"
-       "  --draw DIR          an SVG picture per explained difference, DIR/missing-i-j-k.svg\n\n"
+       "  --draw DIR          an SVG picture per explained difference, DIR/missing-i-j-k.svg\n"
+       "  --as-double         take the truth of CONTACTS with every number rounded to the nearest\n"
+       "                      double (MPFR): if the differences vanish, the other tool's arithmetic\n"
+       "                      was right and its input was not what you thought\n\n"
        "Exit status: 0 iff M = E = 0; 1 if there are differences; 2 bad input or usage.\n",
        cmd_verify},
       {"draw", "draw a contact set, its friction cones and one grasp with its witness (SVG)",

@@ -263,9 +263,22 @@ std::string read_file(const std::string& path) {
   return data;
 }
 
-ContactSet read_contact_file(const std::string& path) { return read_contacts(read_file(path), path); }
+ContactSet read_contact_file(const std::string& path, const ReadOptions& options) {
+  return read_contacts(read_file(path), path, options);
+}
 
-ContactSet read_contacts(std::string_view text, const std::string& name) {
+namespace {
+// The number as read, or its nearest double under --as-double.
+Q take(Q q, const ReadOptions& options, const Where& where) {
+  if (!options.as_double) return q;
+  bool overflow = false;
+  Q d = nearest_double(q, &overflow);
+  if (overflow) throw InputError(where, "beyond the range of a double (--as-double)");
+  return d;
+}
+}  // namespace
+
+ContactSet read_contacts(std::string_view text, const std::string& name, const ReadOptions& options) {
   const std::string_view ext = ".json";
   bool json = name.size() >= ext.size();
   for (std::size_t k = 0; json && k < ext.size(); ++k) {
@@ -273,7 +286,7 @@ ContactSet read_contacts(std::string_view text, const std::string& name) {
     if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
     json = c == ext[k];
   }
-  return json ? read_contacts_json(text, name) : read_contacts_text(text, name);
+  return json ? read_contacts_json(text, name, options) : read_contacts_text(text, name, options);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -337,7 +350,7 @@ void for_each_text_line(std::string_view text, const std::string& name,
   }
 }
 
-ContactSet read_contacts_text(std::string_view text, const std::string& name) {
+ContactSet read_contacts_text(std::string_view text, const std::string& name, const ReadOptions& options) {
   static constexpr const char* kNames5[5] = {"x", "y", "nx", "ny", "mu"};
   static constexpr const char* kNames6[6] = {"x", "y", "lx", "ly", "rx", "ry"};
   static constexpr const char* kShapes =
@@ -372,7 +385,7 @@ ContactSet read_contacts_text(std::string_view text, const std::string& name) {
                            plural(k, "field", "fields"));
     }
     Q v[6];
-    for (std::size_t i = 0; i < k; ++i) v[i] = parse_rational(tl.fields[i].text, at(i));
+    for (std::size_t i = 0; i < k; ++i) v[i] = take(parse_rational(tl.fields[i].text, at(i)), options, at(i));
     const Vec2 p{v[0], v[1]};
     Contact c;
     if (k == 5) {
@@ -720,7 +733,7 @@ class Builder final : public nlohmann::json_sax<nlohmann::json> {
 // Checks the tree against the schema and builds the contacts.
 class Validator {
  public:
-  explicit Validator(const std::string& name) : name_(name) {}
+  Validator(const std::string& name, const ReadOptions& options) : name_(name), options_(options) {}
 
   ContactSet run(const JNode& root) {
     ContactSet set;
@@ -873,8 +886,8 @@ class Validator {
   }
 
   Q number(const JNode& node, const std::string& path) {
-    if (node.kind == JNode::Kind::Number) return parse_rational(node.raw, at(node, path));
-    if (node.kind == JNode::Kind::String) return parse_rational(node.text, at(node, path));
+    if (node.kind == JNode::Kind::Number) return take(parse_rational(node.raw, at(node, path)), options_, at(node, path));
+    if (node.kind == JNode::Kind::String) return take(parse_rational(node.text, at(node, path)), options_, at(node, path));
     throw InputError(at(node, path),
                      "expected a number: integer, decimal or fraction n/d (a JSON number or a "
                      "string), got " + describe(node));
@@ -909,18 +922,19 @@ class Validator {
   }
 
   const std::string& name_;
+  const ReadOptions& options_;
 };
 
 }  // namespace
 
-ContactSet read_contacts_json(std::string_view text, const std::string& name) {
+ContactSet read_contacts_json(std::string_view text, const std::string& name, const ReadOptions& options) {
   reject_nul_bytes(text, name);
   const std::string neutral = neutralize_numbers(text);
   Builder builder(text, name);
   nlohmann::json::sax_parse(neutral.data(), neutral.data() + neutral.size(), &builder,
                             nlohmann::json::input_format_t::json, /*strict=*/true,
                             /*ignore_comments=*/false);
-  return Validator(name).run(builder.take_root());
+  return Validator(name, options).run(builder.take_root());
 }
 
 }  // namespace exactgrasp

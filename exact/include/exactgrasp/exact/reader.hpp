@@ -36,8 +36,15 @@ inline constexpr long kMaxExponent = 100000;
 // The largest number of characters in one number (keeps GMP from being asked for absurd sizes).
 inline constexpr std::size_t kMaxNumberLength = 100000;
 
+// How numbers are taken. `as_double`: every number is rounded to the nearest binary64 (correctly,
+// through MPFR, subnormals included) as it is read, before anything is computed from it — what a
+// double-based tool sees; a number beyond the double range is an InputError. (--as-double)
+struct ReadOptions {
+  bool as_double = false;
+};
+
 // A contact set from a file: .json, or plain text (.txt, .csv, anything else) per formats.md.
-ContactSet read_contact_file(const std::string& path);
+ContactSet read_contact_file(const std::string& path, const ReadOptions& options = {});
 // The same from text already in memory; `name` is used in messages and picks the format
 // (a name ending in .json, in any letter case, is JSON; anything else is plain text).
 //
@@ -60,13 +67,15 @@ ContactSet read_contact_file(const std::string& path);
 // counter-clockwise to the given left edge would span more than π, the two are relabelled
 // (formats.md's own example writes them that way round); the stored Contact always has the cone
 // from `right` counter-clockwise to `left` spanning [0, π), i.e. edge_problem() holds for it.
-ContactSet read_contacts(std::string_view text, const std::string& name);
-ContactSet read_contacts_json(std::string_view text, const std::string& name);
+ContactSet read_contacts(std::string_view text, const std::string& name, const ReadOptions& options = {});
+ContactSet read_contacts_json(std::string_view text, const std::string& name,
+                              const ReadOptions& options = {});
 // Plain text: one contact per line, `x y nx ny mu` (5 fields) or `x y lx ly rx ry` (6 fields);
 // fields as split by for_each_text_line. Field names in messages are "field 5 (mu)" etc. An
 // empty file (or one with only comments) is zero contacts. Each Contact's `where` is the line
 // and the column of its first field, with an empty field name.
-ContactSet read_contacts_text(std::string_view text, const std::string& name);
+ContactSet read_contacts_text(std::string_view text, const std::string& name,
+                              const ReadOptions& options = {});
 
 // Whole file into memory, byte for byte; InputError (line 0) if it is missing, a directory or
 // cannot be read.
