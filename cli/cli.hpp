@@ -76,5 +76,6 @@ int cmd_verify(Args&);
 int cmd_demo(Args&);
 int cmd_draw(Args&);
 int cmd_explain(Args&);
+int cmd_fuzz(Args&);
 
 }  // namespace exactgrasp::cli

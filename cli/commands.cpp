@@ -70,6 +70,36 @@ const std::vector<Command>& commands() {
        "for an FC grasp its weakest pivot. -o writes FILE atomically (default: stdout).\n\n"
        "Exit status: 0 success, 2 bad input or usage.\n",
        cmd_draw},
+      {"fuzz", "differential fuzzing of the engines (or your own tool) on degenerate contact sets",
+       "usage: exactgrasp fuzz [--family F[,F...]|list] [--engines T:R[,T:R...]] [--against CMD]\n"
+       "                       [--seed S] (--runs N | --seconds T) [--jobs J] [--shard k/N] [--out DIR]\n"
+       "                       [--max-n N] [--min-n N] [--tolerance T] [--timeout T] [--record N] [--keep N]\n"
+       "                       [--no-shrink] [--shrink-budget N] [--fresh] [--quiet]\n\n"
+       "Generates contact sets that hit the algorithm's case conditions exactly (and near-degenerate\n"
+       "copies), runs engine pairs on each and compares their FC triples and pairs (docs/fuzzing.md).\n\n"
+       "  --family F       generator families, comma-separated (default all; 'list' prints them)\n"
+       "  --engines T:R    test engine T against reference R (exact, brute, fast, double-brute, cmd);\n"
+       "                   default exact:brute. exact:brute must never differ; fast:exact may\n"
+       "  --against CMD    also test an outside command against exact: {contacts} is replaced by the\n"
+       "                   path of a JSON contact set ({contacts.txt}: plain text), stdout must be a\n"
+       "                   grasp list; a crash, nonzero exit, timeout or unparsable output is a finding\n"
+       "  --timeout T      seconds per outside run (default 10)\n"
+       "  --tolerance T    for fast and double-brute (default 0)\n"
+       "  --seed S         campaign seed (default 1); case i is the same on every machine\n"
+       "  --runs N         cases of the whole campaign (default 1000), or --seconds T of this run\n"
+       "  --jobs J         worker threads (default 1)\n"
+       "  --shard k/N      run the cases i = k (mod N), 0 <= k < N (array jobs)\n"
+       "  --out DIR        corpus: each difference shrunk and written as DIR/FAMILY-HASH.{json,triples,\n"
+       "                   pairs,note}, deduplicated; DIR/state-ID-k-of-N lets an interrupted campaign\n"
+       "                   resume (--fresh ignores it)\n"
+       "  --max-n N        contacts per case at most (default 8); --min-n at least (default 3)\n"
+       "  --record N       differences of an expected-to-differ pair recorded per family (default 2)\n"
+       "  --keep N         also record N cases per family that showed no difference (regression seeds)\n"
+       "  --no-shrink      record cases as generated; --shrink-budget N engine runs per shrink\n"
+       "  --quiet          no progress line on stderr\n\n"
+       "Exit status: 0 no must-never-differ pair differed (exact:brute, cmd:exact); 1 one did\n"
+       "(each such case is printed on stderr); 2 bad input or usage.\n",
+       cmd_fuzz},
       {"explain", "which case condition of the thesis algorithm makes a triple FC, per anchor",
        "usage: exactgrasp explain [--json] CONTACTS i j k\n\n"
        "For each anchor of the triple {i, j, k} (0-based) and each case of the thesis algorithm\n"

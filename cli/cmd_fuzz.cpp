@@ -1,0 +1,185 @@
+// exactgrasp fuzz: differential campaigns over the degenerate-configuration generators.
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include <sys/resource.h>
+
+#include "cli.hpp"
+#include "exactgrasp/exact/reader.hpp"
+#include "exactgrasp/fuzz/campaign.hpp"
+#include "exactgrasp/fuzz/engines.hpp"
+
+namespace exactgrasp::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop = true; }
+
+std::uint64_t parse_count(const Args& args, const std::string& name, std::uint64_t dflt, std::uint64_t min = 0) {
+  const auto v = args.value(name);
+  if (!v) return dflt;
+  if (v->empty() || v->find_first_not_of("0123456789") != std::string::npos || v->size() > 18)
+    throw UsageError(name + " expects a non-negative integer, got '" + *v + "'");
+  const std::uint64_t x = std::stoull(*v);
+  if (x < min) throw UsageError(name + " must be at least " + std::to_string(min));
+  return x;
+}
+
+double parse_seconds(const std::string& name, const std::string& text) {
+  const Q q = parse_rational(text, Where{"<command line>", 0, 0, name});
+  if (sgn(q) <= 0) throw UsageError(name + " must be > 0");
+  return q.get_d();
+}
+
+void list_families(std::ostream& os) {
+  os << "family            case condition / degeneracy it hits exactly\n";
+  for (const auto& f : fuzz::families()) {
+    if (f.near) continue;
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%-17s ", f.name.c_str());
+    os << buf << f.condition << "\n";
+    if (!f.roles.empty()) os << "                  roles: " << f.roles << "\n";
+  }
+  os << "near-NAME         each family above moved off its degeneracy by an exact offset of relative\n"
+        "                  size 2^-30 .. 2^-60, on either side of the boundary\n";
+}
+
+}  // namespace
+
+int cmd_fuzz(Args& args) {
+  for (const char* f : {"--fresh", "--no-shrink", "--quiet"}) args.flag(f);
+  for (const char* o : {"--family", "--engines", "--against", "--timeout", "--tolerance", "--seed", "--runs", "--seconds",
+                        "--jobs", "--shard", "--out", "--max-n", "--min-n", "--record", "--keep", "--shrink-budget"})
+    args.option(o);
+  args.parse();
+  args.expect_positionals(0, 0, "no positional arguments");
+
+  fuzz::CampaignOptions o;
+  if (auto f = args.value("--family")) {
+    if (*f == "list") {
+      list_families(std::cout);
+      return 0;
+    }
+    if (*f != "all") {
+      std::size_t pos = 0;
+      while (pos <= f->size()) {
+        std::size_t end = f->find(',', pos);
+        if (end == std::string::npos) end = f->size();
+        const std::string name = f->substr(pos, end - pos);
+        const fuzz::Family* fam = fuzz::find_family(name);
+        if (!fam) throw UsageError("unknown family '" + name + "' (see --family list)");
+        o.families.push_back(fam);
+        pos = end + 1;
+      }
+    }
+  }
+  double tol = 0;
+  std::string tol_text = "0";
+  if (auto t = args.value("--tolerance")) {
+    const Q q = parse_rational(*t, Where{"<command line>", 0, 0, "--tolerance"});
+    if (sgn(q) < 0) throw UsageError("--tolerance must be >= 0");
+    tol = q.get_d();
+    tol_text = to_text(q);
+  }
+  fuzz::Engines engines = fuzz::all_engines(tol);
+  std::string spec = args.value("--engines").value_or("");
+  double timeout = 10;
+  if (auto t = args.value("--timeout")) timeout = parse_seconds("--timeout", *t);
+  std::string settings = "tolerance=" + tol_text;
+  if (auto cmd = args.value("--against")) {
+    if (cmd->empty()) throw UsageError("--against needs a command, e.g. --against 'mytool {contacts}'");
+    engines.add("cmd", fuzz::command_engine(*cmd, timeout), false);
+    if (spec.empty()) spec = "cmd:exact";
+    else if (spec.find("cmd:") == std::string::npos && spec.find(":cmd") == std::string::npos) spec += ",cmd:exact";
+    settings += " command=" + *cmd;
+  }
+  if (spec.empty()) spec = "exact:brute";
+  try {
+    o.pairs = fuzz::parse_pairs(spec, engines);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--engines: ") + e.what());
+  }
+  o.seed = parse_count(args, "--seed", 1);
+  const bool has_runs = args.value("--runs").has_value(), has_secs = args.value("--seconds").has_value();
+  if (has_runs && has_secs) throw UsageError("give --runs N or --seconds T, not both");
+  o.runs = has_runs ? parse_count(args, "--runs", 0, 1) : (has_secs ? 0 : 1000);
+  if (has_secs) o.seconds = parse_seconds("--seconds", *args.value("--seconds"));
+  o.jobs = static_cast<unsigned>(parse_count(args, "--jobs", 1, 1));
+  if (o.jobs > 256) throw UsageError("--jobs must be at most 256");
+  if (auto s = args.value("--shard")) {
+    const auto slash = s->find('/');
+    auto num = [&](const std::string& t) -> unsigned {
+      if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos || t.size() > 9)
+        throw UsageError("--shard expects k/N (0 <= k < N), got '" + *s + "'");
+      return static_cast<unsigned>(std::stoul(t));
+    };
+    if (slash == std::string::npos) throw UsageError("--shard expects k/N (0 <= k < N), got '" + *s + "'");
+    o.shard = num(s->substr(0, slash));
+    o.shards = num(s->substr(slash + 1));
+    if (o.shards == 0 || o.shard >= o.shards) throw UsageError("--shard expects k/N with 0 <= k < N, got '" + *s + "'");
+  }
+  o.gen.max_n = parse_count(args, "--max-n", 8, 1);
+  o.gen.min_n = parse_count(args, "--min-n", std::min<std::uint64_t>(3, o.gen.max_n), 1);
+  if (o.gen.min_n > o.gen.max_n) throw UsageError("--min-n must not exceed --max-n");
+  if (o.gen.max_n > 200) throw UsageError("--max-n must be at most 200");
+  o.out_dir = args.value("--out").value_or("");
+  o.resume = !args.has("--fresh");
+  o.shrink = !args.has("--no-shrink");
+  o.shrink_budget = parse_count(args, "--shrink-budget", args.value("--against") ? 300 : 2000);
+  o.record_expected = parse_count(args, "--record", 2);
+  o.keep_per_family = parse_count(args, "--keep", 0);
+  if (o.keep_per_family && o.out_dir.empty()) throw UsageError("--keep needs --out DIR");
+  o.progress = !args.has("--quiet");
+  o.settings = settings;
+  o.stop = &g_stop;
+
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  fuzz::CampaignResult r;
+  try {
+    r = fuzz::run_campaign(o, engines, std::cerr);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+
+  // The summary, on stdout.
+  std::cout << "fuzz: seed " << o.seed << ", shard " << o.shard << "/" << o.shards << ", families "
+            << (o.families.empty() ? "all" : std::to_string(o.families.size())) << ", contacts " << o.gen.min_n << ".."
+            << o.gen.max_n << "\n";
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "cases %llu (this run %llu in %.2f s, %.0f cases/s%s)\n",
+                static_cast<unsigned long long>(r.cases), static_cast<unsigned long long>(r.cases_this_run), r.seconds,
+                r.seconds > 0 ? static_cast<double>(r.cases_this_run) / r.seconds : 0.0,
+                r.interrupted ? ", interrupted" : "");
+  std::cout << buf;
+  rusage ru{};
+  if (r.cases_this_run && ::getrusage(RUSAGE_SELF, &ru) == 0) {
+    const double cpu = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+                       1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+    if (cpu > 0) {
+      std::snprintf(buf, sizeof buf, "cpu %.2f s: %.0f cases per CPU-second (per core)\n", cpu,
+                    static_cast<double>(r.cases_this_run) / cpu);
+      std::cout << buf;
+    }
+  }
+  for (const auto& p : o.pairs) {
+    const auto& c = r.pairs[p.label()];
+    std::cout << "pair " << p.label() << (p.strict ? " (must never differ)" : " (differences expected)") << ": differ "
+              << c.differ << " of " << c.cases;
+    if (c.failed) std::cout << " (failed runs " << c.failed << ")";
+    std::cout << "\n";
+    for (const auto& [fam, n] : r.by_family[p.label()])
+      if (n) std::cout << "  " << fam << " " << n << " of " << r.family_cases[fam] << "\n";
+  }
+  if (!o.out_dir.empty())
+    std::cout << "corpus " << o.out_dir << ": " << r.recorded << " new case(s), " << r.duplicates
+              << " already there\n";
+  if (r.strict_failed) std::cout << "RESULT: a must-never-differ pair differed (see stderr and the corpus)\n";
+  return r.strict_failed ? 1 : 0;
+}
+
+}  // namespace exactgrasp::cli

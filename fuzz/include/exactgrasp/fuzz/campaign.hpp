@@ -1,0 +1,86 @@
+// Fuzz campaigns: many generated cases, every engine pair compared on each, disagreements shrunk
+// and written to a corpus; deterministic sharding and resumption (docs/fuzzing.md).
+//
+// Case `index` (0, 1, 2, …) of a campaign is fully determined by (seed, index, family list,
+// GenOptions): its family is families[index mod F], its contact set generate(family,
+// Rng(case_seed(seed, index))). Shard k of N runs the indices ≡ k (mod N), so an array job of N
+// shards covers exactly the cases one run would. With an output directory, the state file
+// (written atomically about once a second and at the end) holds the campaign's
+// parameters and the first index of the shard not yet completed (all before it are done; findings
+// are written before their case counts as done), so an interrupted campaign resumes where it
+// stopped, losing nothing it found. The state file is DIR/state-ID-k-of-N, ID a hash of the
+// campaign's parameters, so several campaigns can share one corpus directory.
+#pragma once
+#include <atomic>
+#include <cstdint>
+#include <map>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "exactgrasp/fuzz/differential.hpp"
+#include "exactgrasp/fuzz/generators.hpp"
+
+namespace exactgrasp::fuzz {
+
+struct CampaignOptions {
+  std::vector<const Family*> families;  // empty: all of families()
+  std::vector<PairSpec> pairs;
+  std::uint64_t seed = 1;
+  std::uint64_t runs = 0;   // total cases of the whole campaign (all shards); 0: no limit
+  double seconds = 0;       // wall-clock limit of this run; 0: none
+  unsigned jobs = 1;
+  unsigned shard = 0, shards = 1;
+  GenOptions gen;
+  std::string out_dir;      // "" : no corpus, no state
+  bool resume = true;       // continue from DIR's state file if it matches
+  bool shrink = true;
+  std::size_t shrink_budget = 2000;
+  std::size_t record_expected = 2;  // findings of a non-strict pair recorded per family (per run)
+  std::size_t keep_per_family = 0;  // also record this many cases per family that showed no difference
+  std::string fast_label = "fast";  // engine whose differences from "exact" each entry records
+  bool progress = true;
+  std::string settings;     // what else identifies the campaign (tolerance, command), for the state
+  const std::atomic<bool>* stop = nullptr;  // set asynchronously to end the campaign early
+};
+
+struct PairCounts {
+  std::uint64_t cases = 0, differ = 0, failed = 0;  // failed: crash, timeout, unparsable
+};
+
+struct CampaignResult {
+  std::uint64_t first = 0, next = 0;  // shard positions: resumed at `first`, stopped before `next`
+  std::uint64_t cases = 0;            // cases completed (including those of earlier runs)
+  std::uint64_t cases_this_run = 0;
+  double seconds = 0;
+  std::map<std::string, PairCounts> pairs;                            // by pair label
+  std::map<std::string, std::map<std::string, std::uint64_t>> by_family;  // pair label → family → differ
+  std::map<std::string, std::uint64_t> family_cases;
+  std::uint64_t recorded = 0, duplicates = 0;
+  bool strict_failed = false;  // a strict pair differed
+  bool interrupted = false;
+  std::vector<std::string> recorded_names;
+};
+
+// Runs the campaign; progress and every strict difference (with the shrunk case as JSON) go to
+// `log`. std::runtime_error if the state file belongs to another campaign.
+CampaignResult run_campaign(const CampaignOptions& options, const Engines& engines, std::ostream& log);
+
+// The name of the campaign's state file in its output directory.
+std::string state_file_name(const CampaignOptions& options);
+
+// The global index of shard position `pos`.
+inline std::uint64_t case_index(unsigned shard, unsigned shards, std::uint64_t pos) {
+  return shard + pos * static_cast<std::uint64_t>(shards);
+}
+// The case of a campaign: family families[index mod F] (F = the list, or all families).
+Generated campaign_case(const std::vector<const Family*>& families, std::uint64_t seed, std::uint64_t index,
+                        const GenOptions& gen);
+
+// Shrinks the case of a difference of `pair` and writes the note lines (explanations of the
+// first differing triples, from exact/explain.hpp). Used by the campaign and the tests.
+ContactSet shrink_difference(const ContactSet& set, const PairSpec& pair, const Engines& engines,
+                             std::size_t budget, std::size_t* runs = nullptr);
+std::vector<std::string> explain_lines(const ContactSet& set, const Difference& d, std::size_t max_triples = 3);
+
+}  // namespace exactgrasp::fuzz

@@ -1,0 +1,389 @@
+#include "exactgrasp/fuzz/campaign.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include <unistd.h>
+
+#include "exactgrasp/exact/explain.hpp"
+#include "exactgrasp/fuzz/corpus.hpp"
+#include "exactgrasp/fuzz/shrink.hpp"
+
+namespace exactgrasp::fuzz {
+
+Generated campaign_case(const std::vector<const Family*>& fams, std::uint64_t seed, std::uint64_t index,
+                        const GenOptions& gen) {
+  const Family* f;
+  if (fams.empty()) f = &families()[index % families().size()];
+  else f = fams[index % fams.size()];
+  Rng rng(case_seed(seed, index));
+  return generate(*f, rng, gen);
+}
+
+namespace {
+
+bool same_kind(const Difference& a, const Difference& b) {
+  if (a.status != b.status) return false;
+  if (a.status != Answer::Status::ok) return true;
+  // Keep the kind of list difference: triples, or pairs only.
+  const bool at = !a.missing.empty() || !a.extra.empty(), bt = !b.missing.empty() || !b.extra.empty();
+  return at == bt;
+}
+
+std::string grasp_text(const auto& g) {
+  std::string s;
+  for (auto x : g) s += (s.empty() ? "" : " ") + std::to_string(x);
+  return s;
+}
+
+std::string summary_text(const Difference& d) {
+  if (d.status != Answer::Status::ok) return std::string(status_name(d.status)) + " (" + d.message + ")";
+  std::string s = "missing " + std::to_string(d.missing.size()) + " extra " + std::to_string(d.extra.size());
+  if (!d.missing_pairs.empty() || !d.extra_pairs.empty())
+    s += ", pairs missing " + std::to_string(d.missing_pairs.size()) + " extra " + std::to_string(d.extra_pairs.size());
+  std::size_t shown = 0;
+  for (const auto& t : d.missing)
+    if (shown++ < 3) s += "; missing " + grasp_text(t);
+  for (const auto& t : d.extra)
+    if (shown++ < 3) s += "; extra " + grasp_text(t);
+  return s;
+}
+
+}  // namespace
+
+ContactSet shrink_difference(const ContactSet& set, const PairSpec& pair, const Engines& engines, std::size_t budget,
+                             std::size_t* runs) {
+  std::string scratch;
+  if (pair.test == "cmd" || pair.ref == "cmd") scratch = make_scratch_dir();
+  CaseContext c0(set, scratch);
+  const Difference d0 = compare(pair, engines, c0);
+  ShrinkStats st;
+  ContactSet out = set;
+  if (d0.any()) {
+    out = shrink(
+        set,
+        [&](const ContactSet& cand) {
+          CaseContext c(cand, scratch);
+          const Difference d = compare(pair, engines, c);
+          return d.any() && same_kind(d, d0);
+        },
+        budget, &st);
+  }
+  remove_tree(scratch);
+  if (runs) *runs = st.runs;
+  return out;
+}
+
+std::vector<std::string> explain_lines(const ContactSet& set, const Difference& d, std::size_t max_triples) {
+  std::vector<std::string> out;
+  std::size_t done = 0;
+  auto one = [&](const Triple& t, const char* what) {
+    if (done++ >= max_triples) return;
+    try {
+      const Explanation e = explain_triple(set, t[0], t[1], t[2]);
+      out.push_back(std::string("explain ") + what + " " + grasp_text(t) + ": " + (e.fc ? "FC" : "not FC") +
+                    (e.found ? ", found by a case condition" : ", no case condition holds"));
+      std::size_t lines = 0;
+      for (const auto& r : e.reasons)
+        if (lines++ < 4) out.push_back("  reason " + r);
+      for (const auto& r : e.degenerate)
+        if (lines++ < 8) out.push_back("  degenerate " + r);
+    } catch (const std::exception& ex) {
+      out.push_back(std::string("explain ") + what + " " + grasp_text(t) + ": (no explanation: " + ex.what() + ")");
+    }
+  };
+  for (const auto& t : d.missing) one(t, "missing");
+  for (const auto& t : d.extra) one(t, "extra");
+  return out;
+}
+
+namespace {
+
+std::string join_families(const std::vector<const Family*>& f) {
+  if (f.empty()) return "all";
+  std::string s;
+  for (auto* x : f) s += (s.empty() ? "" : ",") + x->name;
+  return s;
+}
+std::string join_pairs(const std::vector<PairSpec>& p) {
+  std::string s;
+  for (const auto& x : p) s += (s.empty() ? "" : ",") + x.label();
+  return s;
+}
+
+struct State {
+  std::uint64_t next = 0, cases = 0;
+  std::map<std::string, PairCounts> pairs;
+  std::map<std::string, std::map<std::string, std::uint64_t>> by_family;
+  std::map<std::string, std::uint64_t> family_cases;
+};
+
+std::string identity(const CampaignOptions& o) {
+  std::string s;
+  s += "seed " + std::to_string(o.seed) + "\n";
+  s += "families " + join_families(o.families) + "\n";
+  s += "engines " + join_pairs(o.pairs) + "\n";
+  s += "contacts " + std::to_string(o.gen.min_n) + " " + std::to_string(o.gen.max_n) + "\n";
+  s += "shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards) + "\n";
+  s += "settings " + o.settings + "\n";
+  return s;
+}
+
+std::string state_text(const CampaignOptions& o, const State& st) {
+  std::string s = "exactgrasp-fuzz-state 1\n" + identity(o);
+  s += "next " + std::to_string(st.next) + "\n";
+  s += "cases " + std::to_string(st.cases) + "\n";
+  for (const auto& [p, c] : st.pairs)
+    s += "pair " + p + " " + std::to_string(c.cases) + " " + std::to_string(c.differ) + " " + std::to_string(c.failed) + "\n";
+  for (const auto& [f, n] : st.family_cases) s += "family-cases " + f + " " + std::to_string(n) + "\n";
+  for (const auto& [p, m] : st.by_family)
+    for (const auto& [f, n] : m) s += "differ " + p + " " + f + " " + std::to_string(n) + "\n";
+  return s;
+}
+
+// Reads a state file; false if there is none. Throws if it belongs to another campaign.
+bool read_state(const std::string& path, const CampaignOptions& o, State& st) {
+  std::ifstream in(path);
+  if (!in) return false;
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const std::string text = buf.str();
+  const std::string want = "exactgrasp-fuzz-state 1\n" + identity(o);
+  if (text.compare(0, want.size(), want) != 0)
+    throw std::runtime_error("the state file '" + path +
+                             "' belongs to another campaign (seed, families, engines, contacts, shard or settings "
+                             "differ); use another --out directory, or --fresh to start over");
+  std::istringstream rest(text.substr(want.size()));
+  std::string key;
+  while (rest >> key) {
+    if (key == "next") rest >> st.next;
+    else if (key == "cases") rest >> st.cases;
+    else if (key == "pair") {
+      std::string p;
+      PairCounts c;
+      rest >> p >> c.cases >> c.differ >> c.failed;
+      st.pairs[p] = c;
+    } else if (key == "family-cases") {
+      std::string f;
+      std::uint64_t n = 0;
+      rest >> f >> n;
+      st.family_cases[f] = n;
+    } else if (key == "differ") {
+      std::string p, f;
+      std::uint64_t n = 0;
+      rest >> p >> f >> n;
+      st.by_family[p][f] = n;
+    } else {
+      std::string skip;
+      std::getline(rest, skip);
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string state_file_name(const CampaignOptions& o) {
+  return "state-" + hex16(content_hash(identity(o))).substr(0, 8) + "-" + std::to_string(o.shard) + "-of-" +
+         std::to_string(o.shards);
+}
+
+CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, std::ostream& log) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  if (o.shards == 0 || o.shard >= o.shards) throw std::invalid_argument("shard must be k/N with 0 <= k < N");
+  std::unique_ptr<Corpus> corpus;
+  std::string state_path;
+  State st;
+  if (!o.out_dir.empty()) {
+    corpus = std::make_unique<Corpus>(o.out_dir);
+    state_path = o.out_dir + "/" + state_file_name(o);
+    if (o.resume) read_state(state_path, o, st);
+  }
+  for (const auto& p : o.pairs) st.pairs[p.label()];
+  CampaignResult res;
+  res.first = st.next;
+
+  // Shard positions; pos is done once its case is compared and any finding written.
+  std::mutex mu;  // guards st, res, done, recorded counts
+  std::set<std::uint64_t> done;
+  std::atomic<std::uint64_t> next_pos{st.next};
+  std::atomic<bool> halt{false};
+  std::map<std::pair<std::string, std::string>, std::size_t> recorded_per;
+  const std::uint64_t limit_pos =
+      o.runs == 0 ? UINT64_MAX : (o.runs > o.shard ? (o.runs - o.shard + o.shards - 1) / o.shards : 0);
+
+  // A difference of `pair` on case `index` (pair == nullptr: a case kept without a difference).
+  auto finding = [&](const Generated& g, std::uint64_t index, const PairSpec* pp, const Difference& d) {
+    const PairSpec pair = pp ? *pp : PairSpec{"", "", false};
+    // Decide whether to shrink and record.
+    bool record;
+    {
+      std::lock_guard<std::mutex> lock(mu);
+      auto& n = recorded_per[{pair.label(), g.family}];
+      record = pair.strict || n < (pp ? o.record_expected : o.keep_per_family);
+      if (record && !pair.strict) ++n;
+    }
+    if (!record || (!pp && !corpus)) return;
+    std::size_t runs = 0;
+    const ContactSet small =
+        (o.shrink && pp) ? shrink_difference(g.set, pair, engines, o.shrink_budget, &runs) : g.set;
+    std::string scratch;
+    if (pair.test == "cmd" || pair.ref == "cmd") scratch = make_scratch_dir();
+    CaseContext c(small, scratch);
+    Finding f;
+    f.family = g.family;
+    f.pair = pp ? pair.label() : "";
+    f.seed = o.seed;
+    f.index = index;
+    f.original_n = g.set.size();
+    f.shrink_runs = runs;
+    if (pp) f.diff = compare(pair, engines, c);
+    if (pp && !f.diff.any()) f.diff = d;  // (the shrinker keeps the failure; a flaky command may not)
+    f.notes.push_back("condition " + (find_family(g.family) ? find_family(g.family)->condition : std::string("?")));
+    for (auto& line : explain_lines(small, f.diff)) f.notes.push_back(line);
+    std::vector<std::string> fast_lines;
+    if (engines.find(o.fast_label)) {  // the answer is cached when the pair was fast:exact
+      const Difference fd = compare(PairSpec{o.fast_label, "exact", false}, engines, c);
+      fast_lines.push_back("fast-engine " + o.fast_label + " " + o.settings);
+      for (const auto& t : fd.missing) fast_lines.push_back("fast missing " + grasp_text(t));
+      for (const auto& t : fd.extra) fast_lines.push_back("fast extra " + grasp_text(t));
+      for (const auto& t : fd.missing_pairs) fast_lines.push_back("fast missing-pair " + grasp_text(t));
+      for (const auto& t : fd.extra_pairs) fast_lines.push_back("fast extra-pair " + grasp_text(t));
+    }
+    std::string name;
+    if (corpus) {
+      const Answer& ex = engines.run("exact", c);
+      name = corpus->add(small, f, ex.triples, ex.pairs, fast_lines);
+    }
+    remove_tree(scratch);
+    std::lock_guard<std::mutex> lock(mu);
+    if (corpus) {
+      if (name.empty()) ++res.duplicates;
+      else ++res.recorded, res.recorded_names.push_back(name);
+    }
+    if (pp && pair.strict) {
+      log << "\nfuzz: DIFFERENCE " << pair.label() << " (must never differ) on case " << index << " (family "
+          << g.family << ", seed " << o.seed << "): " << summary_text(f.diff) << "\n";
+      log << "fuzz: shrunk from " << g.set.size() << " to " << small.size() << " contacts";
+      if (corpus) log << (name.empty() ? " (already in the corpus)" : ", written to " + o.out_dir + "/" + name + ".json");
+      log << ":\n" << canonical_json(small);
+      log.flush();
+    }
+  };
+
+  auto worker = [&]() {
+    for (;;) {
+      if (halt.load() || (o.stop && o.stop->load())) return;
+      const std::uint64_t pos = next_pos.fetch_add(1);
+      if (pos >= limit_pos) return;
+      const std::uint64_t index = case_index(o.shard, o.shards, pos);
+      const Generated g = campaign_case(o.families, o.seed, index, o.gen);
+      std::string scratch;
+      bool uses_cmd = false;
+      for (const auto& p : o.pairs) uses_cmd |= p.test == "cmd" || p.ref == "cmd";
+      if (uses_cmd) scratch = make_scratch_dir();
+      CaseContext c(g.set, scratch);
+      std::vector<std::pair<const PairSpec*, Difference>> found;
+      std::vector<bool> differ(o.pairs.size());
+      for (std::size_t k = 0; k < o.pairs.size(); ++k) {
+        Difference d = compare(o.pairs[k], engines, c);
+        if (d.any()) found.emplace_back(&o.pairs[k], std::move(d));
+        differ[k] = found.size() && found.back().first == &o.pairs[k];
+      }
+      remove_tree(scratch);
+      for (const auto& [p, d] : found) finding(g, index, p, d);
+      if (found.empty() && o.keep_per_family) finding(g, index, nullptr, Difference{});
+      std::lock_guard<std::mutex> lock(mu);
+      ++st.cases;
+      ++res.cases_this_run;
+      ++st.family_cases[g.family];
+      for (std::size_t k = 0; k < o.pairs.size(); ++k) {
+        PairCounts& pc = st.pairs[o.pairs[k].label()];
+        ++pc.cases;
+        if (differ[k]) {
+          ++pc.differ;
+          ++st.by_family[o.pairs[k].label()][g.family];
+          if (o.pairs[k].strict) res.strict_failed = true;
+        }
+      }
+      for (const auto& [p, d] : found)
+        if (d.status != Answer::Status::ok) ++st.pairs[p->label()].failed;
+      done.insert(pos);
+      while (!done.empty() && *done.begin() == st.next) {
+        done.erase(done.begin());
+        ++st.next;
+      }
+    }
+  };
+
+  const unsigned jobs = std::max(1u, o.jobs);
+  std::vector<std::thread> threads;
+  for (unsigned k = 0; k < jobs; ++k) threads.emplace_back(worker);
+
+  const bool tty = ::isatty(2);
+  auto last_state = Clock::now(), last_progress = Clock::now();
+  std::uint64_t last_cases = 0;
+  auto save_state = [&]() {
+    if (state_path.empty()) return;
+    std::string text;
+    {
+      std::lock_guard<std::mutex> lock(mu);
+      text = state_text(o, st);
+    }
+    write_file_atomic(state_path, text);
+  };
+  auto progress_line = [&](bool final) {
+    std::lock_guard<std::mutex> lock(mu);
+    const double el = std::chrono::duration<double>(Clock::now() - t0).count();
+    char head[160];
+    std::snprintf(head, sizeof head, "fuzz: %llu cases, %.0f cases/s", static_cast<unsigned long long>(st.cases),
+                  el > 0 ? static_cast<double>(res.cases_this_run) / el : 0.0);
+    std::string line = head;
+    for (const auto& p : o.pairs) line += ", " + p.label() + " differ " + std::to_string(st.pairs[p.label()].differ);
+    if (tty) log << "\r" << line << "   " << (final ? "\n" : "");
+    else log << line << "\n";
+    log.flush();
+  };
+  for (;;) {
+    bool running;
+    {
+      std::lock_guard<std::mutex> lock(mu);
+      running = next_pos.load() < limit_pos || st.next < std::min(next_pos.load(), limit_pos);
+    }
+    const double el = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (o.seconds > 0 && el >= o.seconds) halt = true;
+    if (o.stop && o.stop->load()) halt = true, res.interrupted = true;
+    if (halt || !running) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const auto now = Clock::now();
+    if (now - last_state > std::chrono::seconds(1)) save_state(), last_state = now;
+    if (o.progress && now - last_progress > std::chrono::seconds(tty ? 1 : 10)) {
+      progress_line(false);
+      last_progress = now;
+    }
+    (void)last_cases;
+  }
+  for (auto& t : threads) t.join();
+  save_state();
+  if (o.progress) progress_line(true);
+  res.next = st.next;
+  res.cases = st.cases;
+  res.pairs = st.pairs;
+  res.by_family = st.by_family;
+  res.family_cases = st.family_cases;
+  res.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  // Strict differences of earlier runs (resumed) count too.
+  for (const auto& p : o.pairs)
+    if (p.strict && st.pairs[p.label()].differ > 0) res.strict_failed = true;
+  return res;
+}
+
+}  // namespace exactgrasp::fuzz
