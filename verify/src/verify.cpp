@@ -203,7 +203,7 @@ struct Candidate {
 };
 
 // Calls f(cand, x, y, ok, conditioning) for every candidate; ok = the system was solvable (its
-// determinant nonzero in T). T = double (the filter) or Q (exact).
+// determinant nonzero). Exact (T = Q).
 template <class T, class F>
 void for_each_candidate(const std::vector<std::array<T, 3>>& u, F&& f) {
   const std::size_t m = u.size();
@@ -266,75 +266,19 @@ std::vector<std::array<T, 3>> normalised(const std::vector<Wrench>& w) {
   for (std::size_t k = 0; k < w.size(); ++k) {
     const Q norm = abs_q(w[k].x) + abs_q(w[k].y) + abs_q(w[k].t);
     const Q x = w[k].x / norm, y = w[k].y / norm, t = w[k].t / norm;
-    if constexpr (std::is_same_v<T, double>)
-      u[k] = {x.get_d(), y.get_d(), t.get_d()};
-    else
-      u[k] = {x, y, t};
+    u[k] = {x, y, t};
   }
   return u;
 }
 
-// One candidate, exactly: its point (x, y) on its face and h there; false if its system is singular
-// or the point is outside the square.
-bool eval_candidate(const std::vector<std::array<Q, 3>>& u, const Candidate& cd, Q& x, Q& y, Q& v) {
-  const int c = cd.c, a = (c + 1) % 3, b = (c + 2) % 3;
-  const auto al = [&](std::size_t k) { return Q(-Q(cd.sigma) * u[k][c]); };
-  const auto be = [&](std::size_t k) { return Q(-u[k][a]); };
-  const auto ga = [&](std::size_t k) { return Q(-u[k][b]); };
-  if (cd.kind == 0) {
-    x = cd.e1, y = cd.e2;
-  } else {
-    const Q db = be(cd.k) - be(cd.l), dg = ga(cd.k) - ga(cd.l), da = al(cd.l) - al(cd.k);
-    if (cd.kind == 1) {
-      if (sgn(dg) == 0) return false;
-      x = cd.e1;
-      y = (da - db * cd.e1) / dg;
-    } else if (cd.kind == 2) {
-      if (sgn(db) == 0) return false;
-      y = cd.e1;
-      x = (da - dg * cd.e1) / db;
-    } else {
-      const Q db2 = be(cd.k) - be(cd.q), dg2 = ga(cd.k) - ga(cd.q), da2 = al(cd.q) - al(cd.k);
-      const Q det = db * dg2 - dg * db2;
-      if (sgn(det) == 0) return false;
-      x = (da * dg2 - dg * da2) / det;
-      y = (db * da2 - da * db2) / det;
-    }
-  }
-  if (x > 1 || x < -1 || y > 1 || y < -1) return false;
-  for (std::size_t k = 0; k < u.size(); ++k) {
-    Q g = al(k) + be(k) * x + ga(k) * y;
-    if (k == 0 || g > v) v = g;
-  }
-  return true;
-}
-
-Q margin_of(const std::vector<Wrench>& w, Wrench* direction, bool fc) {
+Q margin_of(const std::vector<Wrench>& w, Wrench* direction) {
   // Normalised wrenches u_k = w_k / |w_k|_1. d = min over the 6 faces {v_c = ±1} of the cube of
   // min over (v_a, v_b) in [-1,1]^2 of h(v) = max_k g_k(v), g_k(v) = -v.u_k. h is convex and
   // piecewise linear: its minimum over the square is attained at a vertex of the LP
   // min s s.t. s >= g_k(v), |v_a|, |v_b| <= 1 — three independent tight constraints: three g's
   // equal, two g's equal on an edge of the square, or a corner.
-  // Filter: all candidates in doubles; exactly re-evaluated are those within 1e-9 of the double
-  // minimum and every one from a nearly singular system. Every candidate's exact value is >= d,
-  // so the result can only be too large; a sign that contradicts the certificate (fc) would
-  // reveal that, and then every candidate is evaluated exactly.
-  struct Kept {
-    Candidate cand;
-    double value;
-    bool shaky;
-  };
-  std::vector<Kept> kept;
-  double dmin = 1e300;
-  for_each_candidate(normalised<double>(w), [&](const Candidate& c, double, double, double v, double cond) {
-    const bool shaky = std::abs(cond) < 1e-7 || !std::isfinite(v);
-    kept.push_back({c, v, shaky});
-    if (std::isfinite(v)) dmin = std::min(dmin, v);
-  });
-  const double tol = 1e-9 + 1e-9 * std::abs(dmin);
-  std::vector<Candidate> wanted;
-  for (const auto& k : kept)
-    if (k.shaky || k.value <= dmin + tol) wanted.push_back(k.cand);
+  // Every candidate is enumerated and evaluated exactly (no floating-point pre-selection: which
+  // vertex is the minimum is itself a decision), about 500 small rational systems per triple.
   bool have = false;
   Q best;
   Wrench best_v;
@@ -348,15 +292,9 @@ Q margin_of(const std::vector<Wrench>& w, Wrench* direction, bool fc) {
     best_v = Wrench{comp[0], comp[1], comp[2]};
     have = true;
   };
-  const auto exact_u = normalised<Q>(w);
-  for (const auto& c : wanted) {
-    Q x, y, v;
-    if (eval_candidate(exact_u, c, x, y, v)) take(c, x, y, v);
-  }
-  if (!have || (sgn(best) > 0) != fc) {
-    have = false;
-    for_each_candidate(exact_u, [&](const Candidate& c, const Q& x, const Q& y, const Q& v, const Q&) { take(c, x, y, v); });
-  }
+  for_each_candidate(normalised<Q>(w), [&](const Candidate& c, const Q& x, const Q& y, const Q& v, const Q&) {
+    take(c, x, y, v);
+  });
   if (direction) *direction = best_v;
   return best;
 }
@@ -365,7 +303,7 @@ Q margin_of(const std::vector<Wrench>& w, Wrench* direction, bool fc) {
 
 Q grasp_margin(const ContactSet& set, const Grasp& grasp, Wrench* direction) {
   const auto w = grasp_wrenches(set, grasp);
-  return margin_of(w, direction, positively_spans(w));
+  return margin_of(w, direction);
 }
 
 GraspExplanation explain_grasp(const ContactSet& set, const Grasp& grasp) {
@@ -377,7 +315,7 @@ GraspExplanation explain_grasp(const ContactSet& set, const Grasp& grasp) {
   // one (it builds the lambdas): ask it only for the separating plane.
   e.fc = positively_spans(w);
   const Certificate cert = e.fc ? Certificate{} : certify_wrenches(w);
-  e.margin = margin_of(w, &e.direction, e.fc);
+  e.margin = margin_of(w, &e.direction);
   const auto name = [&](std::size_t k) { return wrench_name(grasp, k); };
   const auto edge = [&](std::size_t k) {
     return std::string(k % 2 ? "right" : "left") + " edge of contact " + std::to_string(grasp[k / 2]);
