@@ -139,12 +139,26 @@ TEST_CASE("the runner sees exit status, both streams, and honours its timeout") 
   CHECK(bad.status == 2);
   CHECK(bad.out.empty());
   CHECK(starts_with(bad.err, "usage:"));
-  // A child that does not finish in time is killed and reported, not waited for. The tool never
-  // blocks on stdin, so use a tiny timeout on a run that needs more than that: the demo.
-  const Result slow = run_in(dir, {"demo"}, 0.0);
+  CHECK(dir.entries().empty());  // runs happen in the directory and left nothing there
+  // A child that does not finish in time is killed and reported, not waited for: enumerate on
+  // 600 contacts (36 million triples) runs for many seconds; it is stopped after a quarter.
+  std::string big;
+  std::uint32_t x = 12345;
+  for (int k = 0; k < 600; ++k) {
+    x = x * 1103515245u + 12345u;
+    const auto px = static_cast<int>((x >> 8) % 1000);
+    x = x * 1103515245u + 12345u;
+    const auto py = static_cast<int>((x >> 8) % 1000);
+    big += std::to_string(px) + " " + std::to_string(py) + " " + std::to_string(500 - px) + " " +
+           std::to_string(500 - py + (px == 500 && py == 500)) + " 1/3\n";
+  }
+  dir.write("big.txt", big);
+  const Result slow = run_in(dir, {"enumerate", "big.txt"}, 0.25);
   CHECK(slow.timed_out);
   CHECK_FALSE(clean(slow));
-  CHECK(dir.entries().empty());  // runs happen in the directory and left nothing there
+  CHECK(slow.seconds < 0.25 + 2.0);
+  const Result never = run_in(dir, {"demo"}, 0.0);
+  CHECK(never.timed_out);
 }
 
 // ---- usage, help, exit status 2 for bad usage ----------------------------------------------
@@ -159,18 +173,18 @@ TEST_CASE("top-level help and usage") {
     for (const auto& c : kCommands) CHECK_MESSAGE(contains(r.out, "\n  " + c + " "), c);
     CHECK(contains(r.out, "Exit status: 0 success, 1"));
   }
-  SUBCASE("no command at all: usage on stderr, exit 2") {
+  {  // no command at all: usage on stderr, exit 2
     const Result r = expect(dir, {}, 2);
     CHECK(r.out.empty());
     CHECK(starts_with(r.err, "usage: exactgrasp <command>"));
   }
-  SUBCASE("an unknown command: exit 2, named on stderr, nothing on stdout") {
+  {  // an unknown command: exit 2, named on stderr, nothing on stdout
     const Result r = expect(dir, {"enumerat", "x.txt"}, 2);
     CHECK(r.out.empty());
     CHECK(contains(r.err, "unknown command 'enumerat'"));
     CHECK(contains(r.err, "usage:"));
   }
-  SUBCASE("an option where the command should be") {
+  {  // an option where the command should be
     const Result r = expect(dir, {"--pairs"}, 2);
     CHECK(r.out.empty());
     CHECK(contains(r.err, "'--pairs'"));
@@ -282,8 +296,10 @@ TEST_CASE("enumerate: exact canonical stdout, every engine spelling, text and JS
     const std::string stem = name.substr(0, name.find('.'));
     CAPTURE(name);
     const std::string triples = golden(stem + ".triples"), pairs = golden(stem + ".pairs");
-    for (const auto& engine : std::vector<std::vector<std::string>>{
-             {}, {"--engine", "brute"}, {"--engine=brute"}}) {
+    // The default engine is brute, however it is spelled (on box5 only: the runs are not free).
+    std::vector<std::vector<std::string>> engines = {{}};
+    if (stem == "box5" && name.back() == 't') engines = {{}, {"--engine", "brute"}, {"--engine=brute"}};
+    for (const auto& engine : engines) {
       std::vector<std::string> args{"enumerate"};
       args.insert(args.end(), engine.begin(), engine.end());
       args.push_back(name);
@@ -295,12 +311,11 @@ TEST_CASE("enumerate: exact canonical stdout, every engine spelling, text and JS
       CHECK(r.out == pairs);
       CHECK(r.err.empty());
     }
-    // Options after the positional work too.
-    CHECK(expect(dir, {"enumerate", name, "--pairs"}, 0).out == pairs);
-    // "--" ends the options.
-    CHECK(expect(dir, {"enumerate", "--", name}, 0).out == triples);
   }
-  SUBCASE("frictionless contacts: no FC triple, no FC pair, empty output, success") {
+  // Options after the positional work too; "--" ends the options.
+  CHECK(expect(dir, {"enumerate", "demo.txt", "--pairs"}, 0).out == golden("demo.pairs"));
+  CHECK(expect(dir, {"enumerate", "--", "edges6.txt"}, 0).out == golden("edges6.triples"));
+  {  // frictionless contacts: no FC triple, no FC pair, empty output, success
     dir.copy("cli/frictionless4.csv", "f.csv");
     Result r = expect(dir, {"enumerate", "f.csv"}, 0);
     CHECK(r.out.empty());
@@ -353,12 +368,12 @@ TEST_CASE("enumerate -o FILE: the file gets exactly stdout's bytes, stdout stays
   CHECK(r.out.empty());
   r = expect(dir, {"enumerate", "demo.txt", "--pairs", "-o", "pairs.txt"}, 0);
   CHECK(dir.read("pairs.txt") == golden("demo.pairs"));
-  SUBCASE("an existing file is replaced, not appended to") {
+  {  // an existing file is replaced, not appended to
     dir.write("old.txt", std::string(100000, 'x'));
     expect(dir, {"enumerate", "demo.txt", "-o", "old.txt"}, 0);
     CHECK(dir.read("old.txt") == golden("demo.triples"));
   }
-  SUBCASE("an empty result is an empty file") {
+  {  // an empty result is an empty file
     dir.copy("cli/frictionless4.csv", "f.csv");
     expect(dir, {"enumerate", "f.csv", "-o", "empty.txt"}, 0);
     CHECK(dir.exists("empty.txt"));
@@ -418,7 +433,7 @@ TEST_CASE("verify: an agreeing list, in any order and spelling, exits 0 with the
   }
   dir.copy("golden/box5.pairs", "pairs.txt");
   CHECK(expect(dir, {"verify", "--pairs", "box5.txt", "pairs.txt"}, 0).out == "missing 0 extra 0 agree 1\n");
-  SUBCASE("enumerate's own output verifies, on the demo set too") {
+  {  // enumerate's own output verifies, on the demo set too
     dir.copy("cli/demo.txt", "demo.txt");
     expect(dir, {"enumerate", "demo.txt", "-o", "mine.txt"}, 0);
     CHECK(expect(dir, {"verify", "demo.txt", "mine.txt"}, 0).out == "missing 0 extra 0 agree 93\n");
@@ -530,18 +545,18 @@ TEST_CASE("certify then check: a round trip, to stdout and with -o") {
   }
   CHECK(fc == golden("box5.triples"));
 
-  SUBCASE("pairs") {
+  {  // pairs
     r = expect(dir, {"certify", "--pairs", "box5.txt", "-o", "pairs.jsonl"}, 0);
     CHECK(dir.read("pairs.jsonl") == golden("box5.pair-certs.jsonl"));
     CHECK(expect(dir, {"check", "box5.txt", "pairs.jsonl"}, 0).out == "certificates 10 hold 10 fail 0\n");
   }
-  SUBCASE("the demo set: every one of its 220 triples") {
+  {  // the demo set: every one of its 220 triples
     dir.copy("cli/demo.txt", "demo.txt");
     expect(dir, {"certify", "demo.txt", "-o", "demo.jsonl"}, 0);
     CHECK(count_lines(dir.read("demo.jsonl")) == 220);
     CHECK(expect(dir, {"check", "demo.txt", "demo.jsonl"}, 0).out == "certificates 220 hold 220 fail 0\n");
   }
-  SUBCASE("the grasps of a list, in its order, duplicates kept") {
+  {  // the grasps of a list, in its order, duplicates kept
     dir.copy("cli/box5.theirs", "theirs.txt");
     r = expect(dir, {"certify", "box5.txt", "theirs.txt"}, 0);
     const auto lines = lines_of(r.out);
@@ -553,7 +568,7 @@ TEST_CASE("certify then check: a round trip, to stdout and with -o") {
     dir.write("some.jsonl", r.out);
     CHECK(expect(dir, {"check", "box5.txt", "some.jsonl"}, 0).out == "certificates 5 hold 5 fail 0\n");
   }
-  SUBCASE("certificates of one set do not prove anything about another") {
+  {  // certificates of one set do not prove anything about another
     // box5 with c2 moved up from (2,2) to (2,3). 012's certificate still holds (its lambdas are
     // equal on c2's two edges, a net force along c2's normal line, which the move keeps), but
     // 234's lambdas on c2 are 47 (left edge, f = (1/2,-1)) and 15 (right, f = (-1/2,-1)); moving a

@@ -64,7 +64,8 @@ bool has_command(const std::string& name) {
 
 // The runs of a case: {command line, the output file it would write or ""}. Every command that
 // reads the file's kind gets its turn; to keep the suite fast, contact sets go through enumerate
-// and certify (both with -o) and one more reader, chosen by the case's position.
+// and certify (both with -o) and one more reader, chosen by the case's position (in a sanitizer
+// build: enumerate and one more, certify among them).
 std::vector<std::pair<std::vector<std::string>, std::string>> runs_for(const Case& c, std::size_t k) {
   switch (c.kind) {
     case Kind::Contacts: {
@@ -73,9 +74,14 @@ std::vector<std::pair<std::vector<std::string>, std::string>> runs_for(const Cas
           {{"verify", c.file, "good.grasps"}, ""},
           {{"check", c.file, "good.jsonl"}, ""}};
       if (has_command("draw")) extra.push_back({{"draw", c.file, "-o", "out.svg"}, "out.svg"});
-      return {{{"enumerate", c.file, "-o", "out.txt"}, "out.txt"},
-              {{"certify", c.file, "-o", "certs.jsonl"}, "certs.jsonl"},
-              extra[k % extra.size()]};
+      const std::pair<std::vector<std::string>, std::string> certify{
+          {"certify", c.file, "-o", "certs.jsonl"}, "certs.jsonl"};
+      // A sanitizer build runs the binary some 5x slower: there certify takes its turn too.
+      if (sanitized()) extra.push_back(certify);
+      std::vector<std::pair<std::vector<std::string>, std::string>> runs = {
+          {{"enumerate", c.file, "-o", "out.txt"}, "out.txt"}, extra[k % extra.size()]};
+      if (!sanitized()) runs.push_back(certify);
+      return runs;
     }
     case Kind::Triples:
       return {{{"verify", "box5.txt", c.file}, ""},
@@ -444,7 +450,7 @@ TEST_CASE("a failed run leaves an existing output file as it was") {
 TEST_CASE("documented edge cases that are not errors") {
   TempDir dir;
   dir.write("box5.txt", box5());
-  SUBCASE("an empty or comment-only text contact set is zero contacts (exact/reader.hpp)") {
+  {  // an empty or comment-only text contact set is zero contacts (exact/reader.hpp)
     for (const std::string text : {"", "# nothing here\n\n   \n"}) {
       dir.write("none.txt", text);
       Result r = run_in(dir, {"enumerate", "none.txt"});
@@ -465,19 +471,19 @@ TEST_CASE("documented edge cases that are not errors") {
       CHECK(contains(r.err, "the contact set is empty"));
     }
   }
-  SUBCASE("an empty JSON contacts array is zero contacts") {
+  {  // an empty JSON contacts array is zero contacts
     dir.write("none.json", "{\"contacts\": []}");
     const Result r = run_in(dir, {"enumerate", "--pairs", "none.json"});
     CLI_CHECK_STATUS(r, 0);
     CHECK(r.out.empty());
   }
-  SUBCASE("leading zeros in indices, comments, blank lines") {
+  {  // leading zeros in indices, comments, blank lines
     dir.write("z.grasps", "# c\n\n004 003 002 # the same as 2 3 4\n");
     const Result r = run_in(dir, {"verify", "box5.txt", "z.grasps"});
     CLI_CHECK_STATUS(r, 1);
     CHECK(first_line(r.out) == "missing 3 extra 0 agree 1");
   }
-  SUBCASE("the largest exponent and a number of exactly the largest length are accepted") {
+  {  // the largest exponent and a number of exactly the largest length are accepted
     const std::string frac = "1/" + std::string(99998, '3');  // 100000 characters
     dir.write("lim.txt", box5() + "1e100000 " + frac + " -1 0 1e-100000\n");
     const Result r = run_in(dir, {"enumerate", "lim.txt"});

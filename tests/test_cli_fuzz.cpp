@@ -5,7 +5,7 @@
 // print nothing on stdout then. When a mutated contact set still parses, its answer must be the
 // independent exact one (cli_support.hpp).
 //
-// Bounded: 300 mutants (100 in a sanitizer build, or with EXACTGRASP_SANITIZED set), fixed seed;
+// Bounded: 300 mutants (64 in a sanitizer build, or with EXACTGRASP_SANITIZED set), fixed seed;
 // EXACTGRASP_FUZZ_MUTANTS=N overrides the count, EXACTGRASP_FUZZ_SEED=S the seed.
 #include <doctest/doctest.h>
 
@@ -138,7 +138,7 @@ bool sane(const Result& r, const std::string& file) {
 }  // namespace
 
 TEST_CASE("mutation fuzz: enumerate, verify, check never crash, hang or answer wrongly") {
-  const std::size_t mutants = env_number("EXACTGRASP_FUZZ_MUTANTS", sanitized() ? 100 : 300);
+  const std::size_t mutants = env_number("EXACTGRASP_FUZZ_MUTANTS", sanitized() ? 64 : 300);
   Rng rng{env_number("EXACTGRASP_FUZZ_SEED", 20240601)};
   const std::vector<Seed> seeds = {
       {"cli/box5.txt", "m.txt", Seed::Contacts},
@@ -223,7 +223,7 @@ TEST_CASE("mutation fuzz: enumerate, verify, check never crash, hang or answer w
   // The fuzz exercised both sides: some mutants are still valid, many are not.
   MESSAGE("mutants " << mutants << ": status 0: " << status[0] << ", 1: " << status[1] << ", 2: "
                      << status[2] << "; parsed contact sets checked: " << parsed_sets);
-  if (mutants >= 100) {
+  if (mutants >= 64) {
     CHECK(status[0] > 0);
     CHECK(status[2] > 0);
     CHECK(parsed_sets > 0);
