@@ -324,6 +324,11 @@ GraspExplanation explain_grasp(const ContactSet& set, const Grasp& grasp) {
 
   // Double copies to skip exact tests that cannot be zero: a double triple product or cross
   // product larger than 1e-10 times the product of the norms is far beyond its rounding error.
+  // Bound (docs/filter.md's argument with nearest-rounded inputs): |fl(det) − det| ≤ 12u·P, where
+  // P = Σ|terms| = |a|·(|b| ×₊ |c|) ≤ √2·‖a‖‖b‖‖c‖ (Cauchy–Schwarz), so the error is below
+  // 3e-15·‖a‖‖b‖‖c‖; the computed norms are within 1e-15 relative. A value above 1e-10 of the
+  // norm product is therefore nonzero exactly; anything else goes to the exact test. (The same
+  // for the cross product, and for the point differences with the norm sums in place of norms.)
   struct D3 {
     double x, y, t;
   };
