@@ -2,6 +2,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io.hpp"
+#include "exactgrasp/exact/conditions_stats.hpp"
 #include "exactgrasp/exact/explain.hpp"
 #include "exactgrasp/exact/reader.hpp"
 
@@ -9,6 +10,7 @@ namespace exactgrasp::cli {
 
 int cmd_explain(Args& args) {
   args.flag("--json");
+  args.flag("--stats");
   args.parse();
   args.expect_positionals(4, 4, "CONTACTS i j k");
   const ContactSet set = read_contact_file(args.positionals()[0]);
@@ -26,7 +28,9 @@ int cmd_explain(Args& args) {
   }
   if (idx[0] == idx[1] || idx[0] == idx[2] || idx[1] == idx[2])
     throw InputError(Where{"<command line>", 0, 0, "contact indices"}, "the three contacts must be distinct");
+  predicate_stats().reset();
   const Explanation e = explain_triple(set, idx[0], idx[1], idx[2]);
+  if (args.has("--stats")) std::cerr << predicate_stats().to_text();
   if (args.has("--json")) std::cout << to_json(e).dump(2) << "\n";
   else std::cout << to_text(e);
   return 0;

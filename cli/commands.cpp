@@ -101,11 +101,13 @@ const std::vector<Command>& commands() {
        "(each such case is printed on stderr); 2 bad input or usage.\n",
        cmd_fuzz},
       {"explain", "which case condition of the thesis algorithm makes a triple FC, per anchor",
-       "usage: exactgrasp explain [--json] CONTACTS i j k\n\n"
+       "usage: exactgrasp explain [--json] [--stats] CONTACTS i j k\n\n"
        "For each anchor of the triple {i, j, k} (0-based) and each case of the thesis algorithm\n"
        "((a) fan crossing, (b1-i), (b1-ii), (b2-ii), (b2-iii) with A.1-A.4, (c)), whether its condition\n"
        "holds, with the witnessing wrenches, the conditions that sit exactly on their boundary\n"
-       "(the exact ties), and the oracle's verdict with its certificate (docs/theory.md).\n\n"
+       "(the exact ties), and the oracle's verdict with its certificate (docs/theory.md).\n"
+       "--stats: per predicate, how often it was asked and how often the interval filter could\n"
+       "not decide and exact GMP arithmetic ran (stderr).\n\n"
        "Exit status: 0 success, 2 bad input or usage.\n",
        cmd_explain},
       {"certify", "write a certificate (proof of FC or not FC) for each grasp",
