@@ -145,7 +145,8 @@ void ReportReader::fail(const char* line_begin, const char* at, std::string fiel
 
 bool ReportReader::next() {
   while (true) {
-    const void* nl = std::memchr(text_.data(), '\n', text_.size());
+    // memchr on an empty view would pass a null pointer (undefined even with size 0).
+    const void* nl = text_.empty() ? nullptr : std::memchr(text_.data(), '\n', text_.size());
     if (!nl) {
       if (!eof_) {
         fill();
