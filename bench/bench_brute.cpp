@@ -12,18 +12,13 @@
 #include "exactgrasp/exact/brute_force.hpp"
 #include "exactgrasp/exact/oracle.hpp"
 #include "exactgrasp/fast/double_brute.hpp"
+#include "bench_util.hpp"
 #include "exactgrasp/fuzz/generators.hpp"
 
 using namespace exactgrasp;
+using bench::seconds;
 
 namespace {
-
-template <class F>
-double seconds(F&& f) {
-  const auto t0 = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 void run(const char* family, const ContactSet& set) {
   std::size_t exact_count = 0, double_count = 0;

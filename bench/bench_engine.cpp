@@ -14,18 +14,13 @@
 
 #include "exactgrasp/exact/exact_engine.hpp"
 #include "exactgrasp/exact/oracle.hpp"
+#include "bench_util.hpp"
 #include "exactgrasp/fuzz/generators.hpp"
 
 using namespace exactgrasp;
+using bench::seconds;
 
 namespace {
-
-template <class F>
-double seconds(F&& f) {
-  const auto t0 = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 void run(const char* family, const ContactSet& set, std::size_t brute_max) {
   std::uint64_t k_engine = 0, k_brute = 0, hash_e = 0, hash_b = 0;

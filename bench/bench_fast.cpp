@@ -9,18 +9,11 @@
 #include "exactgrasp/exact/exact_engine.hpp"
 #include "exactgrasp/fast/fast_engine.hpp"
 #include "exactgrasp/fast/shadow.hpp"
+#include "bench_util.hpp"
 #include "exactgrasp/fuzz/generators.hpp"
 
 using namespace exactgrasp;
-
-namespace {
-template <class F>
-double seconds(F&& f) {
-  const auto t0 = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-}  // namespace
+using bench::seconds;
 
 int main(int argc, char** argv) {
   std::vector<std::size_t> ns;
