@@ -28,8 +28,11 @@ target_compile_options(exactgrasp_warnings INTERFACE
   # GCC 12 reports false -Wrestrict positives inside std::string at -O3 (GCC bug 105329).
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(EXACTGRASP_SANITIZE)
+  # GCC 12's -Wmaybe-uninitialized reports false positives inside <regex> and <functional> once the
+  # sanitizers instrument them (the warning is documented to be unreliable); keep it off there only.
   target_compile_options(exactgrasp_warnings INTERFACE
-    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(exactgrasp_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
