@@ -1,5 +1,6 @@
 // Benchmark: the output-sensitive exact engine against the filtered exact brute force.
-//   build/bench/bench_engine [--brute-max N] [n ...]     (default n: 250 500 1000 2000 4000)
+//   build/bench/bench_engine [--brute-max N] [--family polygon|grid] [n ...]
+//   (default n: 250 500 1000 2000 4000; default: both families)
 // Families: contacts sampled on a convex polygon with rational vertices, mu = 1/10 (few grasps),
 // and a grid-sampled 3 x 2 rectangle, mu = 1/2 (many grasps, degenerate everywhere). For each:
 // engine time, brute time (n <= --brute-max, default 2000), their ratio, K, and
@@ -25,12 +26,14 @@ namespace {
 void run(const char* family, const ContactSet& set, std::size_t brute_max) {
   std::uint64_t k_engine = 0, k_brute = 0, hash_e = 0, hash_b = 0;
   EngineStats st;
+  FilterStats fe, fb;
   const double te = seconds([&] {
     const WrenchTable t(set);
     exact_fc_triples(t, [&](std::uint32_t i, std::uint32_t j, std::uint32_t k) {
       ++k_engine;
       hash_e = hash_e * 1000003 + ((std::uint64_t{i} << 42) ^ (std::uint64_t{j} << 21) ^ k);
     }, &st);
+    fe = t.stats;
   });
   double tb = -1;
   if (set.size() <= brute_max)
@@ -40,6 +43,7 @@ void run(const char* family, const ContactSet& set, std::size_t brute_max) {
         ++k_brute;
         hash_b = hash_b * 1000003 + ((std::uint64_t{i} << 42) ^ (std::uint64_t{j} << 21) ^ k);
       });
+      fb = t.stats;
     });
   const double n = static_cast<double>(set.size());
   const double lg = std::log2(n);
@@ -57,6 +61,13 @@ void run(const char* family, const ContactSet& set, std::size_t brute_max) {
   for (unsigned src = 0; src < EngineStats::kSources; ++src)
     std::printf(" [%s] %llu", EngineStats::kSourceNames[src], static_cast<unsigned long long>(st.proposed[src]));
   std::printf("\n         time: pairs %.3f s, triples %.3f s\n", st.seconds_pairs, st.seconds_triples);
+  auto filter = [](const char* who, const FilterStats& f) {
+    std::printf("         %s signs past the static filter: per-determinant %llu, parallel forces %llu, exact GMP %llu\n",
+                who, static_cast<unsigned long long>(f.semi_static), static_cast<unsigned long long>(f.parallel_forces),
+                static_cast<unsigned long long>(f.exact));
+  };
+  filter("engine", fe);
+  if (tb >= 0) filter("brute ", fb);
   std::fflush(stdout);
 }
 
@@ -64,10 +75,19 @@ void run(const char* family, const ContactSet& set, std::size_t brute_max) {
 
 int main(int argc, char** argv) {
   std::size_t brute_max = 2000;
+  std::string family;  // empty: both
   std::vector<std::size_t> ns;
   for (int k = 1; k < argc; ++k) {
     if (!std::strcmp(argv[k], "--brute-max") && k + 1 < argc) {
       brute_max = std::strtoul(argv[++k], nullptr, 10);
+      continue;
+    }
+    if (!std::strcmp(argv[k], "--family") && k + 1 < argc) {
+      family = argv[++k];
+      if (family != "polygon" && family != "grid") {
+        std::fprintf(stderr, "bench_engine: --family: expected polygon or grid, got '%s'\n", family.c_str());
+        return 2;
+      }
       continue;
     }
     ns.push_back(std::strtoul(argv[k], nullptr, 10));
@@ -75,8 +95,8 @@ int main(int argc, char** argv) {
   if (ns.empty()) ns = {250, 500, 1000, 2000, 4000};
   for (auto n : ns) {
     fuzz::Rng rng(n);
-    run("polygon", fuzz::random_polygon(rng, n, 16, Q(1, 10)), brute_max);
+    if (family != "grid") run("polygon", fuzz::random_polygon(rng, n, 16, Q(1, 10)), brute_max);
     const int per_unit = static_cast<int>((n + 4) / 10);
-    run("grid", fuzz::grid_rectangle(3, 2, per_unit < 1 ? 1 : per_unit, Q(1, 2)), brute_max);
+    if (family != "polygon") run("grid", fuzz::grid_rectangle(3, 2, per_unit < 1 ? 1 : per_unit, Q(1, 2)), brute_max);
   }
 }

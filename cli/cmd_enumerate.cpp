@@ -31,8 +31,10 @@ void print_stats(const std::string& engine, const EngineStats* es, const FilterS
                  es->seconds_pairs, es->seconds_triples, static_cast<unsigned long long>(es->wedge_scanned));
   }
   if (fs)
-    std::fprintf(stderr, "stats: orientation signs past the static filter: per-determinant filter %llu, exact GMP %llu\n",
-                 static_cast<unsigned long long>(fs->semi_static), static_cast<unsigned long long>(fs->exact));
+    std::fprintf(stderr, "stats: orientation signs past the static filter: per-determinant filter %llu, "
+                         "zero by parallel forces %llu, exact GMP %llu\n",
+                 static_cast<unsigned long long>(fs->semi_static), static_cast<unsigned long long>(fs->parallel_forces),
+                 static_cast<unsigned long long>(fs->exact));
 }
 
 }  // namespace

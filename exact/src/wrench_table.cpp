@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
 
 namespace exactgrasp {
 namespace {
@@ -28,6 +30,17 @@ std::array<mpz_class, 3> primitive(const Wrench& w) {
   return v;
 }
 
+// The line of the force (x, y) of an integer wrench as a canonical primitive pair: divided by
+// gcd(x, y), first nonzero component positive. (0, 0) for a zero force.
+std::pair<mpz_class, mpz_class> force_line(const std::array<mpz_class, 3>& v) {
+  mpz_class g;
+  mpz_gcd(g.get_mpz_t(), v[0].get_mpz_t(), v[1].get_mpz_t());
+  if (g == 0) return {mpz_class(0), mpz_class(0)};
+  mpz_class x = v[0] / g, y = v[1] / g;
+  if (x < 0 || (x == 0 && y < 0)) x = -x, y = -y;
+  return {x, y};
+}
+
 }  // namespace
 
 WrenchTable::WrenchTable(const ContactSet& set) : exact_(boundary_wrenches(set)) { prepare(); }
@@ -36,8 +49,16 @@ WrenchTable::WrenchTable(std::vector<Wrench> wrenches) : exact_(std::move(wrench
 void WrenchTable::prepare() {
   scaled_.reserve(exact_.size());
   approx_.reserve(exact_.size());
+  force_line_.reserve(exact_.size());
+  std::map<std::pair<mpz_class, mpz_class>, std::uint32_t> lines;
   for (const auto& w : exact_) {
     scaled_.push_back(primitive(w));
+    auto line = force_line(scaled_.back());
+    // Line ids are < size(); a zero force (parallel to every force) gets a class of its own above.
+    if (line.first == 0 && line.second == 0)
+      force_line_.push_back(static_cast<std::uint32_t>(exact_.size() + force_line_.size()));
+    else
+      force_line_.push_back(lines.emplace(std::move(line), static_cast<std::uint32_t>(lines.size())).first->second);
     Approx a{};
     a.ok = true;
     for (int k = 0; k < 3; ++k) {
@@ -59,6 +80,11 @@ void WrenchTable::prepare() {
 }
 
 int WrenchTable::orient_slow(const PairApprox& ab, std::size_t a, std::size_t b, std::size_t c) const {
+  // Three parallel forces: the 3 × 2 force block has rank ≤ 1, the determinant is exactly zero.
+  if (force_line_[a] == force_line_[b] && force_line_[b] == force_line_[c]) {
+    ++stats.parallel_forces;
+    return 0;
+  }
   const Approx& u = approx_[a];
   const Approx& v = approx_[b];
   const Approx& w = approx_[c];

@@ -29,6 +29,7 @@
 #pragma once
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <chrono>
 #include <utility>
 #include <cstdint>
@@ -71,7 +72,7 @@ struct EngineStats {
   static constexpr const char* kSourceNames[kSources] = {
       "(a) fan crossing", "(b) wrench on the anchor plane inside -F_i",
       "(b) anchor edge in the plane of a fan", "(c) -w_il inside F_j + F_k", "FC pair + any third"};
-  std::uint64_t proposed[kSources] = {};  // candidate pairs proposed by each source
+  std::uint64_t proposed[kSources] = {};  // proposals by each source (repeats and FC-pair triples included)
   std::uint64_t found[kSources] = {};     // FC triples each source proposed
   std::uint64_t only[kSources] = {};      // FC triples only that source proposed
   std::uint64_t candidates = 0;           // distinct candidate triples
@@ -87,7 +88,8 @@ struct EngineStats {
 template <class K>
 class Engine {
  public:
-  explicit Engine(const K& k) : k_(k), n_(static_cast<std::uint32_t>(k.contacts())) {
+  explicit Engine(const K& k)
+      : k_(k), n_(static_cast<std::uint32_t>(k.contacts())), stride_((std::size_t{n_} + 63) / 64) {
     ray_.resize(n_);
     for (std::uint32_t c = 0; c < n_; ++c) ray_[c] = k_.parallel(2 * std::size_t{c}, 2 * std::size_t{c} + 1);
   }
@@ -103,6 +105,7 @@ class Engine {
   void fc_triples(Out&& out) {
     fc_pairs();
     const auto t0 = std::chrono::steady_clock::now();
+    cand_bits_.assign(std::size_t{n_} * stride_ * kSlots, 0);
     for (std::uint32_t i = 0; i + 2 < n_; ++i) anchor_triples(i, out);
     stats.seconds_triples += seconds_since(t0);
   }
@@ -113,10 +116,6 @@ class Engine {
   using Clock = std::chrono::steady_clock;
   static double seconds_since(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
-  }
-  static std::uint64_t key_of(std::uint32_t j, std::uint32_t k) {
-    if (j > k) std::swap(j, k);
-    return (static_cast<std::uint64_t>(j) << 32) | k;
   }
   static std::uint32_t contact(std::size_t w) { return static_cast<std::uint32_t>(w / 2); }
   // F_c is a ray: w_cl ∥ w_cr (a frictionless contact, or equal edges).
@@ -174,27 +173,22 @@ class Engine {
         if (pair_spans(k_, i, k)) pairs_.push_back({i, k});
     }
     stats.pairs = pairs_.size();
-    partners_.assign(n_, {});
-    pair_bits_.assign((static_cast<std::size_t>(n_) * n_ + 63) / 64, 0);
+    pair_bits_.assign(static_cast<std::size_t>(n_) * stride_, 0);
     for (const auto& [j, k] : pairs_) {
-      partners_[j].push_back(k);
-      partners_[k].push_back(j);
       set_pair_bit(j, k);
       set_pair_bit(k, j);
     }
-    for (auto& p : partners_) std::sort(p.begin(), p.end());
     pairs_done_ = true;
     stats.seconds_pairs += seconds_since(t0);
   }
 
-  // FC pairs as an n × n bitmap (n²/8 bytes: 2 MB at n = 4000) for O(1) tests on hot paths.
+  // FC pairs as an n × n bitmap, row j = the FC partners of j, rows of `stride_` words (n²/8
+  // bytes: 2 MB at n = 4000), read a word at a time when rows are emitted.
   void set_pair_bit(std::uint32_t j, std::uint32_t k) {
-    const std::size_t b = static_cast<std::size_t>(j) * n_ + k;
-    pair_bits_[b / 64] |= std::uint64_t{1} << (b % 64);
+    pair_bits_[j * stride_ + k / 64] |= std::uint64_t{1} << (k % 64);
   }
   bool is_pair(std::uint32_t j, std::uint32_t k) const {
-    const std::size_t b = static_cast<std::size_t>(j) * n_ + k;
-    return (pair_bits_[b / 64] >> (b % 64)) & 1;
+    return (pair_bits_[j * stride_ + k / 64] >> (k % 64)) & 1;
   }
 
   // ---- The angular order around a (projection along a), shared by (a) and (c) ----
@@ -215,24 +209,21 @@ class Engine {
   void anchor_triples(std::uint32_t i, Out& out) {
     const Anchor A{i, !fan_is_ray(i), 2 * std::size_t{i}, 2 * std::size_t{i} + 1};
     if (!A.frame) ++stats.anchors_without_frame;
-    // Candidates as (key << 4 | certain << 3 | source). A certain proposal is a sufficient
-    // condition met strictly (a proper crossing, a wrench strictly inside E_l): FC without a test.
-    // Triples containing an FC pair are emitted from the pair lists, never proposed.
-    cand_.clear();
-    auto propose = [&](std::uint32_t j, std::uint32_t k, unsigned src, bool certain) {
-      if (is_pair(i, j) || is_pair(i, k) || is_pair(j, k)) return;
-      ++stats.proposed[src];
-      if (j > k) std::swap(j, k);
-      cand_.push_back(((std::uint64_t{j} * n_ + k) << 4) | (certain ? 8u : 0u) | src);
-    };
-    // Contacts in span: (b), with every third contact.
+    // Candidate pairs {j, k} go into per-anchor bitmaps (row min(j, k), bit max(j, k)), which
+    // deduplicate them and hand them back in canonical order (emit_rows). A certain proposal is
+    // a sufficient condition met strictly (a proper crossing, a wrench strictly inside E_l): FC
+    // without a test. Triples containing an FC pair are masked out there and emitted as such.
+    // (b) proposes whole rows: contacts in span and contacts with a wrench on Π_i inside S.
     note_decision(k_, Decision::kSpan);
-    std::vector<char> in_span(n_, 0);
+    in_span_.assign(n_, 0);
+    on_plane_.assign(n_, 0);
+    span_bits_.assign(stride_, 0);
+    plane_bits_.assign(stride_, 0);
     for (std::uint32_t l = i + 1; l < n_; ++l)
       if (a_in_span(i, l)) {
-        in_span[l] = 1;
-        for (std::uint32_t m = i + 1; m < n_; ++m)
-          if (m != l) propose(l, m, EngineStats::kSpan, false);
+        in_span_[l] = 1;
+        span_bits_[l / 64] |= std::uint64_t{1} << (l % 64);
+        stats.proposed[EngineStats::kSpan] += n_ - i - 2;
       }
     // The wrenches of the later contacts, off the line of a, in angular order around a.
     ang_.clear();
@@ -250,10 +241,14 @@ class Engine {
     if (A.frame) {
       // (b): a wrench on Π_i inside the open sector S.
       note_decision(k_, Decision::kOnPlane);
-      for (const auto& e : ang_)
-        if (e.x == 0 && in_open_sector(A, e.w))
-          for (std::uint32_t m = i + 1; m < n_; ++m)
-            if (m != contact(e.w)) propose(contact(e.w), m, EngineStats::kOnPlane, false);
+      for (const auto& e : ang_) {
+        const std::uint32_t c = contact(e.w);
+        if (e.x == 0 && !on_plane_[c] && in_open_sector(A, e.w)) {
+          on_plane_[c] = 1;
+          plane_bits_[c / 64] |= std::uint64_t{1} << (c % 64);
+          stats.proposed[EngineStats::kOnPlane] += n_ - i - 2;
+        }
+      }
     }
     // turn(p, q) = det[p, q, a] = −det[il, p, q]: q counter-clockwise from p.
     note_decision(k_, Decision::kAlphaOrder);
@@ -261,117 +256,107 @@ class Engine {
       if (p.half != q.half) return p.half < q.half;
       return k_.orient(p.pa, A.il, p.w, q.w) < 0;
     });
-    if (A.frame) crossings(A, propose);
-    cones(A, in_span, propose);
-
-    // Distinct candidates, their sources, and the exact test where no proposal was certain.
+    if (A.frame) crossings(A);
+    cones(A);
     note_decision(k_, Decision::kVerify);
-    radix_sort(cand_, 4 + bit_width(std::uint64_t{n_} * n_));
-    verified_.clear();
-    for (std::size_t p = 0; p < cand_.size();) {
-      const std::uint64_t code = cand_[p] >> 4;
-      unsigned mask = 0;
-      bool certain = false;
-      for (; p < cand_.size() && (cand_[p] >> 4) == code; ++p) {
-        mask |= 1u << (cand_[p] & 7);
-        certain |= (cand_[p] & 8) != 0;
-      }
-      const auto j = static_cast<std::uint32_t>(code / n_), k = static_cast<std::uint32_t>(code % n_);
-      const std::uint64_t key = key_of(j, k);
-      ++stats.candidates;
-      if (!certain) {
-        ++stats.tested;
-        const std::uint32_t idx[6] = {2 * i, 2 * i + 1, 2 * j, 2 * j + 1, 2 * k, 2 * k + 1};
-        if (!spans(k_, idx, 6)) {
-          ++stats.rejected;
-          continue;
-        }
-      }
-      record(mask);
-      verified_.push_back(key);
-    }
     emit_rows(i, out);
   }
 
-  // Streams the FC triples {i, j, k} row by row in canonical order: row j is everything (FC pair
-  // {i, j}), or the merge of i's FC partners above j, j's FC partners above j, and the verified
-  // candidates of row j. O(n + output) per anchor, no sort of the output.
+  // ---- Per-anchor candidates: row j of `cand_bits_` holds the pairs {j, k}, j < k, three words
+  // per 64 columns side by side (one cache line per proposal): ----
+  enum Slot : std::size_t { kCrossSlot = 0, kConeSlot = 1, kStrictSlot = 2, kSlots = 3 };
+  //   kCrossSlot: (a) proper crossings (certain); kConeSlot: (c) a wrench in E_l;
+  //   kStrictSlot: (c) a wrench strictly inside E_l (certain).
+  std::uint64_t* cand_word(std::uint32_t j, std::uint32_t k) {
+    if (j > k) std::swap(j, k);
+    return &cand_bits_[(j * stride_ + k / 64) * kSlots];
+  }
+  static std::uint64_t bit(std::uint32_t k) { return std::uint64_t{1} << (k % 64); }
+  void propose_crossing(std::uint32_t j, std::uint32_t k) {
+    ++stats.proposed[EngineStats::kCrossing];
+    cand_word(j, k)[kCrossSlot] |= bit(std::max(j, k));
+  }
+  void propose_cone(std::uint32_t j, std::uint32_t k, bool strict) {
+    ++stats.proposed[EngineStats::kCone];
+    std::uint64_t* w = cand_word(j, k);
+    const std::uint64_t b = bit(std::max(j, k));
+    w[kConeSlot] |= b;
+    if (strict) w[kStrictSlot] |= b;
+  }
+
+  // Streams the FC triples {i, j, k} row by row in canonical order, 64 values of k a step: row j
+  // is everything (FC pair {i, j}), or the FC partners of i or of j above j, and the candidates of
+  // row j, the uncertain ones settled by the exact test. Clears the candidate rows as it goes.
+  // O(n²/64 + output) per anchor, no sort.
   template <class Out>
   void emit_rows(std::uint32_t i, Out& out) {
-    const auto& pi = partners_[i];
-    std::size_t c = 0;  // position in verified_
+    const std::uint64_t* pi = &pair_bits_[i * stride_];
+    const std::size_t last = (std::size_t{n_} - 1) / 64;
+    const std::uint64_t last_mask = ~std::uint64_t{0} >> (63 - (std::size_t{n_} - 1) % 64);
     std::uint64_t from_pairs = 0;
     for (std::uint32_t j = i + 1; j + 1 < n_; ++j) {
+      std::uint64_t* row = &cand_bits_[j * stride_ * kSlots];
+      const std::size_t first = (std::size_t{j} + 1) / 64;
       if (is_pair(i, j)) {
         for (std::uint32_t k = j + 1; k < n_; ++k) out(i, j, k);
         from_pairs += n_ - j - 1;
-        while (c < verified_.size() && (verified_[c] >> 32) == j) ++c;
+        std::fill(row + first * kSlots, row + (last + 1) * kSlots, 0);
         continue;
       }
-      const auto& pj = partners_[j];
-      auto a = std::upper_bound(pi.begin(), pi.end(), j);
-      auto b = std::upper_bound(pj.begin(), pj.end(), j);
-      std::uint32_t last = j;  // k values emitted are strictly increasing
-      auto put = [&](std::uint32_t k, bool pair) {
-        if (k <= last) return;
-        out(i, j, k);
-        last = k;
-        from_pairs += pair;
-      };
-      while (true) {
-        std::uint32_t ka = a != pi.end() ? *a : n_;
-        std::uint32_t kb = b != pj.end() ? *b : n_;
-        std::uint32_t kc = c < verified_.size() && (verified_[c] >> 32) == j ? static_cast<std::uint32_t>(verified_[c]) : n_;
-        const std::uint32_t k = std::min({ka, kb, kc});
-        if (k == n_) break;
-        put(k, k != kc);
-        if (k == ka) ++a;
-        if (k == kb) ++b;
-        if (k == kc) ++c;
+      const std::uint64_t* pj = &pair_bits_[j * stride_];
+      for (std::size_t w = first; w <= last; ++w) {
+        std::uint64_t valid = w == last ? last_mask : ~std::uint64_t{0};
+        if (w == first) valid &= ~std::uint64_t{0} << ((j + 1) % 64);
+        std::uint64_t* c = row + w * kSlots;
+        const std::uint64_t pairs = (pi[w] | pj[w]) & valid;
+        const std::uint64_t free = valid & ~pairs;
+        std::uint64_t cross = c[kCrossSlot] & free, cone = c[kConeSlot] & free, strict = c[kStrictSlot] & free;
+        c[kCrossSlot] = c[kConeSlot] = c[kStrictSlot] = 0;
+        std::uint64_t span = (in_span_[j] ? valid : span_bits_[w]) & free;
+        std::uint64_t plane = (on_plane_[j] ? valid : plane_bits_[w]) & free;
+        std::uint64_t cand = cross | cone | span | plane;
+        stats.candidates += static_cast<unsigned>(std::popcount(cand));
+        std::uint64_t uncertain = cand & ~(cross | strict);
+        stats.tested += static_cast<unsigned>(std::popcount(uncertain));
+        while (uncertain) {
+          const std::uint64_t b = uncertain & (~uncertain + 1);
+          uncertain ^= b;
+          const auto k = static_cast<std::uint32_t>(64 * w + static_cast<std::size_t>(std::countr_zero(b)));
+          const std::uint32_t idx[6] = {2 * i, 2 * i + 1, 2 * j, 2 * j + 1, 2 * k, 2 * k + 1};
+          if (!spans(k_, idx, 6)) cand ^= b, ++stats.rejected;
+        }
+        cross &= cand, cone &= cand, span &= cand, plane &= cand;
+        count_sources(cross, plane, span, cone);
+        from_pairs += static_cast<unsigned>(std::popcount(pairs));
+        for (std::uint64_t all = cand | pairs; all; all &= all - 1)
+          out(i, j, static_cast<std::uint32_t>(64 * w + static_cast<std::size_t>(std::countr_zero(all))));
+        stats.triples += static_cast<unsigned>(std::popcount(cand));
       }
     }
     stats.found[EngineStats::kPair] += from_pairs;
     stats.only[EngineStats::kPair] += from_pairs;
-    stats.triples += from_pairs + verified_.size();
+    stats.triples += from_pairs;
   }
 
-  static int bit_width(std::uint64_t x) {
-    int b = 0;
-    while (x) ++b, x >>= 1;
-    return b;
-  }
-  // LSD radix sort on the low `bits` bits, 11 bits a pass (small inputs: std::sort).
-  void radix_sort(std::vector<std::uint64_t>& v, int bits) {
-    if (v.size() < 512) {
-      std::sort(v.begin(), v.end());
-      return;
+  // found / only per source, for 64 verified candidates at once (one bit set per source).
+  void count_sources(std::uint64_t cross, std::uint64_t plane, std::uint64_t span, std::uint64_t cone) {
+    const std::uint64_t by[4] = {cross, plane, span, cone};
+    static_assert(EngineStats::kCrossing == 0 && EngineStats::kOnPlane == 1 && EngineStats::kSpan == 2 &&
+                  EngineStats::kCone == 3);
+    for (unsigned s = 0; s < 4; ++s) {
+      std::uint64_t others = 0;
+      for (unsigned t = 0; t < 4; ++t)
+        if (t != s) others |= by[t];
+      stats.found[s] += static_cast<unsigned>(std::popcount(by[s]));
+      stats.only[s] += static_cast<unsigned>(std::popcount(by[s] & ~others));
     }
-    radix_tmp_.resize(v.size());
-    std::vector<std::size_t> count(2049);
-    for (int shift = 0; shift < bits; shift += 11) {
-      std::fill(count.begin(), count.end(), 0);
-      for (auto x : v) ++count[((x >> shift) & 2047) + 1];
-      for (std::size_t d = 1; d < count.size(); ++d) count[d] += count[d - 1];
-      for (auto x : v) radix_tmp_[count[(x >> shift) & 2047]++] = x;
-      v.swap(radix_tmp_);
-    }
-  }
-
-  void record(unsigned mask) {
-    unsigned bits = 0;
-    for (unsigned s = 0; s < EngineStats::kSources; ++s)
-      if (mask & (1u << s)) ++stats.found[s], ++bits;
-    if (bits == 1)
-      for (unsigned s = 0; s < EngineStats::kSources; ++s)
-        if (mask & (1u << s)) ++stats.only[s];
   }
 
   // (a): for every u above Π_i, the v below it whose fan SPAN+{u, v} crosses S. Within the open
   // lower half the angular order is the α order; the qualifying v are a prefix of it (α_u + α_v
   // < π) and a prefix of the β order (β_u + β_v < π): a 2-D dominance query, answered by a range
   // minimum over β ranks in α order, reporting each hit in O(1) after O(log n) to find the prefix.
-  template <class Propose>
-  void crossings(const Anchor& A, Propose& propose) {
+  void crossings(const Anchor& A) {
     up_.clear();
     down_.clear();
     down_b_.clear();
@@ -421,7 +406,7 @@ class Engine {
       if (tb == 0) continue;
       report_below(0, pa, tb, [&](std::size_t p) {
         const std::uint32_t cu = contact(u), cv = contact(down_[p]);
-        if (cu != cv) propose(cu, cv, EngineStats::kCrossing, true);
+        if (cu != cv) propose_crossing(cu, cv);
       });
     }
   }
@@ -486,13 +471,12 @@ class Engine {
   // (c): for every later contact l not in span, the wrenches w of other later contacts inside
   // E_l = SPAN+{a, −w_ll, −w_lr}: their projections along a lie in the arc from −P(w_ll) to
   // −P(w_lr), and w lies on a's side of the plane of F_l.
-  template <class Propose>
-  void cones(const Anchor& A, const std::vector<char>& in_span, Propose& propose) {
+  void cones(const Anchor& A) {
     if (ang_.empty()) return;
     half_index_.assign(2 * std::size_t{n_}, -1);
     for (const auto& e : ang_) half_index_[e.w] = e.half;
     for (std::uint32_t l = A.i + 1; l < n_; ++l) {
-      if (in_span[l]) continue;
+      if (in_span_[l]) continue;
       const std::size_t ll = 2 * std::size_t{l}, lr = ll + 1;
       const bool ray = fan_is_ray(l);
       std::size_t s = ll, e = lr;
@@ -527,7 +511,7 @@ class Engine {
           // coefficient of w_il in the basis (w_l, w_il) is −α.
           inside = k_.coef_sign(w, ll, A.il) <= 0;
         }
-        if (inside) propose(l, m, EngineStats::kCone, strict);
+        if (inside) propose_cone(l, m, strict);
       };
       const bool wraps = hs > he;
       if (!wraps) {
@@ -543,12 +527,13 @@ class Engine {
   std::uint32_t n_;
   std::vector<char> ray_;
   bool pairs_done_ = false;
+  std::size_t stride_;  // 64-bit words per bitmap row
   std::vector<std::array<std::uint32_t, 2>> pairs_;
-  std::vector<std::vector<std::uint32_t>> partners_;  // FC partners of each contact, sorted
   std::vector<std::uint64_t> pair_bits_;
-  std::vector<std::uint64_t> verified_;
   // per-anchor scratch, reused
-  std::vector<std::uint64_t> cand_, radix_tmp_;
+  std::vector<std::uint64_t> cand_bits_;         // n rows × stride_ × kSlots, zero between anchors
+  std::vector<char> in_span_, on_plane_;         // (b) contacts proposed with every other
+  std::vector<std::uint64_t> span_bits_, plane_bits_;  // the same as one bitmap row
   std::vector<Ang> ang_;
   std::vector<int> half_index_;
   std::vector<std::size_t> up_, down_;

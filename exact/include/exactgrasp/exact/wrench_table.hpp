@@ -15,9 +15,11 @@
 namespace exactgrasp {
 
 // How often a sign needed more than the static filter: the per-determinant filter decided it
-// (`semi_static`) or exact integer arithmetic ran (`exact`). Counted off the fast path only.
+// (`semi_static`), the three forces were parallel so the determinant is zero (`parallel_forces`),
+// or exact integer arithmetic ran (`exact`). Counted off the fast path only.
 struct FilterStats {
   std::uint64_t semi_static = 0;
+  std::uint64_t parallel_forces = 0;
   std::uint64_t exact = 0;
 };
 
@@ -94,6 +96,10 @@ class WrenchTable {
   std::vector<std::array<mpz_class, 3>> scaled_;  // primitive integer multiple of each wrench
   mutable mpz_class t0_, t1_, t2_;  // scratch for the exact path (a table is not shared between threads)
   std::vector<Approx> approx_;
+  // Exact class of each wrench's force direction (the line of (x, y)): equal ids mean parallel
+  // forces. Three wrenches with parallel forces have a rank ≤ 1 force block, so det = 0 exactly:
+  // the common exact zero of contacts sharing a normal (a polygon edge, a grid side).
+  std::vector<std::uint32_t> force_line_;
   double static_bound_ = 0;  // 16u · fl(6 · max|x̃| · max|ỹ| · max|t̃|) over filterable wrenches
 };
 
