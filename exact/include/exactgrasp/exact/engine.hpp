@@ -61,6 +61,15 @@ inline constexpr const char* kDecisionNames[static_cast<unsigned>(Decision::kCou
     "alpha order", "beta order", "(a) crossing: alpha+alpha<pi, beta+beta<pi", "(c) arc of -F_l around a",
     "(c) inside SPAN+{a,-w_ll,-w_lr}", "exact test of a candidate"};
 
+// Bits set in x. std::popcount is a libgcc call unless the target has POPCNT; this is the
+// branch-free SWAR count (GCC turns it into the instruction where there is one).
+inline unsigned popcount64(std::uint64_t x) {
+  x = x - ((x >> 1) & 0x5555555555555555u);
+  x = (x & 0x3333333333333333u) + ((x >> 2) & 0x3333333333333333u);
+  x = (x + (x >> 4)) & 0x0f0f0f0f0f0f0f0fu;
+  return static_cast<unsigned>((x * 0x0101010101010101u) >> 56);
+}
+
 template <class K>
 void note_decision(const K& k, Decision d) {
   if constexpr (requires { k.decide(d); }) k.decide(d);
@@ -315,9 +324,10 @@ class Engine {
         std::uint64_t span = (in_span_[j] ? valid : span_bits_[w]) & free;
         std::uint64_t plane = (on_plane_[j] ? valid : plane_bits_[w]) & free;
         std::uint64_t cand = cross | cone | span | plane;
-        stats.candidates += static_cast<unsigned>(std::popcount(cand));
+        if (cand == 0 && pairs == 0) continue;
+        stats.candidates += popcount64(cand);
         std::uint64_t uncertain = cand & ~(cross | strict);
-        stats.tested += static_cast<unsigned>(std::popcount(uncertain));
+        if (uncertain) stats.tested += popcount64(uncertain);
         while (uncertain) {
           const std::uint64_t b = uncertain & (~uncertain + 1);
           uncertain ^= b;
@@ -327,10 +337,9 @@ class Engine {
         }
         cross &= cand, cone &= cand, span &= cand, plane &= cand;
         count_sources(cross, plane, span, cone);
-        from_pairs += static_cast<unsigned>(std::popcount(pairs));
+        if (pairs) from_pairs += popcount64(pairs);
         for (std::uint64_t all = cand | pairs; all; all &= all - 1)
           out(i, j, static_cast<std::uint32_t>(64 * w + static_cast<std::size_t>(std::countr_zero(all))));
-        stats.triples += static_cast<unsigned>(std::popcount(cand));
       }
     }
     stats.found[EngineStats::kPair] += from_pairs;
@@ -338,24 +347,29 @@ class Engine {
     stats.triples += from_pairs;
   }
 
-  // found / only per source, for 64 verified candidates at once (one bit set per source).
+  // Triples, and found / only per source, for 64 verified candidates at once (a bit set per source).
   void count_sources(std::uint64_t cross, std::uint64_t plane, std::uint64_t span, std::uint64_t cone) {
     const std::uint64_t by[4] = {cross, plane, span, cone};
     static_assert(EngineStats::kCrossing == 0 && EngineStats::kOnPlane == 1 && EngineStats::kSpan == 2 &&
                   EngineStats::kCone == 3);
-    for (unsigned s = 0; s < 4; ++s) {
-      std::uint64_t others = 0;
-      for (unsigned t = 0; t < 4; ++t)
-        if (t != s) others |= by[t];
-      stats.found[s] += static_cast<unsigned>(std::popcount(by[s]));
-      stats.only[s] += static_cast<unsigned>(std::popcount(by[s] & ~others));
-    }
+    const std::uint64_t all = cross | plane | span | cone;
+    if (all == 0) return;
+    stats.triples += popcount64(all);
+    // Proposed by two sources or more.
+    const std::uint64_t multi = (cross & (plane | span | cone)) | (plane & (span | cone)) | (span & cone);
+    for (unsigned s = 0; s < 4; ++s)
+      if (by[s]) {
+        stats.found[s] += popcount64(by[s]);
+        stats.only[s] += popcount64(by[s] & ~multi);
+      }
   }
 
   // (a): for every u above Π_i, the v below it whose fan SPAN+{u, v} crosses S. Within the open
   // lower half the angular order is the α order; the qualifying v are a prefix of it (α_u + α_v
-  // < π) and a prefix of the β order (β_u + β_v < π): a 2-D dominance query, answered by a range
-  // minimum over β ranks in α order, reporting each hit in O(1) after O(log n) to find the prefix.
+  // < π) and a prefix of the β order (β_u + β_v < π): a 2-D dominance query. Offline: the queries
+  // sorted by their α prefix, the lower wrenches inserted in α order into a bitmap over β
+  // positions (with a summary word per 64 words), each query reporting the set bits of its β
+  // prefix. O(m log m) for the orders and the prefixes, O(1 + m/4096 + k) per query.
   void crossings(const Anchor& A) {
     up_.clear();
     down_.clear();
@@ -377,17 +391,18 @@ class Engine {
     std::sort(border_.begin(), border_.end(), [&](std::uint32_t p, std::uint32_t q) {
       return k_.orient(down_b_[p], A.ir, down_[p], down_[q]) > 0;
     });
-    // rank[p]: index in β order of the first wrench with the same β as down_[p].
-    rank_.assign(m, 0);
+    beta_pos_.resize(m);
+    beta_contact_.resize(m);
     for (std::size_t q = 0; q < m; ++q) {
-      const bool tie =
-          q > 0 && k_.orient(down_b_[border_[q - 1]], A.ir, down_[border_[q - 1]], down_[border_[q]]) == 0;
-      rank_[border_[q]] = tie ? rank_[border_[q - 1]] : static_cast<std::uint32_t>(q);
+      beta_pos_[border_[q]] = static_cast<std::uint32_t>(q);
+      beta_contact_[q] = contact(down_[border_[q]]);
     }
-    build_rmq(m);
+    // The two prefixes of every upper wrench. Both predicates are monotone along their order
+    // (wrenches of equal β answer alike), so binary searches find them.
     note_decision(k_, Decision::kCrossing);
+    queries_.clear();
     for (std::size_t u : up_) {
-      // prefix in α order: orient(u, v, il) = det[il, u, v] < 0 holds exactly for a prefix.
+      // prefix in α order: orient(u, v, il) = det[il, u, v] < 0.
       const Pair ua = k_.pair(A.il, u), ub = k_.pair(A.ir, u);
       std::size_t lo = 0, hi = m;
       while (lo < hi) {
@@ -402,50 +417,35 @@ class Engine {
         const std::size_t mid = (lo + hi) / 2;
         if (k_.orient(ub, A.ir, u, down_[border_[mid]]) > 0) lo = mid + 1; else hi = mid;
       }
-      const auto tb = static_cast<std::uint32_t>(lo);
-      if (tb == 0) continue;
-      report_below(0, pa, tb, [&](std::size_t p) {
-        const std::uint32_t cu = contact(u), cv = contact(down_[p]);
-        if (cu != cv) propose_crossing(cu, cv);
-      });
+      if (lo == 0) continue;
+      queries_.push_back({static_cast<std::uint32_t>(pa), static_cast<std::uint32_t>(lo), contact(u)});
     }
-  }
-
-  // Sparse table of argmin of rank_ over ranges.
-  void build_rmq(std::size_t m) {
-    levels_ = 1;
-    while ((std::size_t{1} << levels_) <= m) ++levels_;
-    sparse_.assign(levels_ * m, 0);
-    for (std::size_t p = 0; p < m; ++p) sparse_[p] = static_cast<std::uint32_t>(p);
-    for (std::size_t l = 1; l < levels_; ++l)
-      for (std::size_t p = 0; p + (std::size_t{1} << l) <= m; ++p) {
-        const std::uint32_t x = sparse_[(l - 1) * m + p];
-        const std::uint32_t y = sparse_[(l - 1) * m + p + (std::size_t{1} << (l - 1))];
-        sparse_[l * m + p] = rank_[x] <= rank_[y] ? x : y;
+    std::sort(queries_.begin(), queries_.end(), [](const Query& x, const Query& y) { return x.alpha < y.alpha; });
+    const std::size_t words = (m + 63) / 64;
+    beta_bits_.assign(words, 0);
+    beta_summary_.assign((words + 63) / 64, 0);
+    std::size_t inserted = 0;
+    for (const Query& q : queries_) {
+      for (; inserted < q.alpha; ++inserted) {
+        const std::uint32_t b = beta_pos_[inserted];
+        beta_bits_[b / 64] |= bit(b);
+        beta_summary_[b / 4096] |= bit(b / 64);
       }
-  }
-  std::uint32_t argmin(std::size_t lo, std::size_t hi) const {  // [lo, hi), nonempty
-    const std::size_t m = down_.size();
-    std::size_t l = 0;
-    while ((std::size_t{2} << l) <= hi - lo) ++l;
-    const std::uint32_t x = sparse_[l * m + lo];
-    const std::uint32_t y = sparse_[l * m + hi - (std::size_t{1} << l)];
-    return rank_[x] <= rank_[y] ? x : y;
-  }
-  // Every position p in [lo, hi) with rank_[p] < t.
-  template <class F>
-  void report_below(std::size_t lo, std::size_t hi, std::uint32_t t, F&& f) {
-    stack_.clear();
-    stack_.push_back({lo, hi});
-    while (!stack_.empty()) {
-      const auto [a, b] = stack_.back();
-      stack_.pop_back();
-      if (a >= b) continue;
-      const std::uint32_t p = argmin(a, b);
-      if (rank_[p] >= t) continue;
-      f(p);
-      stack_.push_back({a, p});
-      stack_.push_back({p + std::size_t{1}, b});
+      // Set bits at β positions [0, q.beta).
+      const std::size_t end_word = (q.beta - 1) / 64;
+      for (std::size_t s = 0; s <= end_word / 64; ++s) {
+        std::uint64_t summary = beta_summary_[s];
+        if (s == end_word / 64) summary &= ~std::uint64_t{0} >> (63 - end_word % 64);
+        for (; summary; summary &= summary - 1) {
+          const std::size_t w = 64 * s + static_cast<std::size_t>(std::countr_zero(summary));
+          std::uint64_t x = beta_bits_[w];
+          if (w == end_word) x &= ~std::uint64_t{0} >> (63 - (q.beta - 1) % 64);
+          for (; x; x &= x - 1) {
+            const std::uint32_t cv = beta_contact_[64 * w + static_cast<std::size_t>(std::countr_zero(x))];
+            if (cv != q.contact) propose_crossing(q.contact, cv);
+          }
+        }
+      }
     }
   }
 
@@ -474,7 +474,11 @@ class Engine {
   void cones(const Anchor& A) {
     if (ang_.empty()) return;
     half_index_.assign(2 * std::size_t{n_}, -1);
-    for (const auto& e : ang_) half_index_[e.w] = e.half;
+    ang_w_.clear();
+    for (const auto& e : ang_) {
+      half_index_[e.w] = e.half;
+      ang_w_.push_back(static_cast<std::uint32_t>(e.w));
+    }
     for (std::uint32_t l = A.i + 1; l < n_; ++l) {
       if (in_span_[l]) continue;
       const std::size_t ll = 2 * std::size_t{l}, lr = ll + 1;
@@ -493,9 +497,26 @@ class Engine {
       note_decision(k_, Decision::kConeArc);
       const std::size_t lo = bound(s, true, hs, false, A.il);
       const std::size_t hi = bound(e, true, he, true, A.il);
+      // The arc is shorter than π, so the wrenches on the faces SPAN+{a, −w_s}, SPAN+{a, −w_e}
+      // of E_l are the runs at its two ends projecting onto −P(w_s), −P(w_e): the open arc
+      // is what lies between the runs.
+      std::size_t lo_open = lo, hi_open = hi;
+      if (!ray) {
+        const Pair p_s = s == ll ? p_lli : p_lri, p_e = e == ll ? p_lli : p_lri;
+        while (lo_open < ang_.size() && ang_[lo_open].half == hs && k_.orient(p_s, s, A.il, ang_w_[lo_open]) == 0)
+          ++lo_open;
+        while (hi_open > 0 && ang_[hi_open - 1].half == he && k_.orient(p_e, e, A.il, ang_w_[hi_open - 1]) == 0)
+          --hi_open;
+      }
+      const bool wraps = hs > he;
+      // p in the open arc: between the end runs, in circular order from lo.
+      auto open = [&](std::size_t p) {
+        if (!wraps) return p >= lo_open && p < hi_open;
+        return p >= lo ? p >= lo_open : p < hi_open;
+      };
       note_decision(k_, Decision::kConeInside);
       auto visit = [&](std::size_t p) {
-        const std::size_t w = ang_[p].w;
+        const std::size_t w = ang_w_[p];
         const std::uint32_t m = contact(w);
         if (m == l) return;
         ++stats.wedge_scanned;
@@ -503,9 +524,9 @@ class Engine {
         if (!ray) {
           const int alpha = k_.orient(p_llr, ll, lr, w) * sign_d;  // det[w, ll, lr] = det[ll, lr, w]
           inside = alpha >= 0;
-          // Strictly inside E_l: a is then a strictly positive combination of w, w_ll, w_lr,
-          // so a ∈ int(F_l + F_m) (Case (c)) and the triple is FC.
-          strict = alpha > 0 && k_.orient(p_lli, ll, A.il, w) != 0 && k_.orient(p_lri, lr, A.il, w) != 0;
+          // Strictly inside E_l (off all three faces): a is then a strictly positive
+          // combination of w, w_ll, w_lr, so a ∈ int(F_l + F_m) (Case (c)) and the triple is FC.
+          strict = alpha > 0 && open(p);
         } else {
           // w = α a − β w_l with β > 0 (same direction as −P(w_l)); need α ≥ 0, where the
           // coefficient of w_il in the basis (w_l, w_il) is −α.
@@ -513,7 +534,6 @@ class Engine {
         }
         if (inside) propose_cone(l, m, strict);
       };
-      const bool wraps = hs > he;
       if (!wraps) {
         for (std::size_t p = lo; p < hi; ++p) visit(p);
       } else {
@@ -535,12 +555,17 @@ class Engine {
   std::vector<char> in_span_, on_plane_;         // (b) contacts proposed with every other
   std::vector<std::uint64_t> span_bits_, plane_bits_;  // the same as one bitmap row
   std::vector<Ang> ang_;
+  std::vector<std::uint32_t> ang_w_;  // ang_[p].w, compact for the (c) sweeps
   std::vector<int> half_index_;
   std::vector<std::size_t> up_, down_;
   std::vector<Pair> down_b_;
-  std::vector<std::uint32_t> border_, rank_, sparse_;
-  std::size_t levels_ = 0;
-  std::vector<std::pair<std::size_t, std::size_t>> stack_;
+  std::vector<std::uint32_t> border_, beta_pos_, beta_contact_;
+  struct Query {
+    std::uint32_t alpha, beta;  // lengths of the α and β prefixes
+    std::uint32_t contact;      // of the upper wrench
+  };
+  std::vector<Query> queries_;
+  std::vector<std::uint64_t> beta_bits_, beta_summary_;
 };
 
 }  // namespace exactgrasp
