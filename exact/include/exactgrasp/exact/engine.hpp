@@ -81,7 +81,7 @@ struct EngineStats {
   static constexpr const char* kSourceNames[kSources] = {
       "(a) fan crossing", "(b) wrench on the anchor plane inside -F_i",
       "(b) anchor edge in the plane of a fan", "(c) -w_il inside F_j + F_k", "FC pair + any third"};
-  std::uint64_t proposed[kSources] = {};  // proposals by each source (repeats and FC-pair triples included)
+  std::uint64_t proposed[kSources] = {};  // proposals by each source, repeats included (none with an FC pair)
   std::uint64_t found[kSources] = {};     // FC triples each source proposed
   std::uint64_t only[kSources] = {};      // FC triples only that source proposed
   std::uint64_t candidates = 0;           // distinct candidate triples
@@ -232,7 +232,7 @@ class Engine {
       if (a_in_span(i, l)) {
         in_span_[l] = 1;
         span_bits_[l / 64] |= std::uint64_t{1} << (l % 64);
-        stats.proposed[EngineStats::kSpan] += n_ - i - 2;
+        stats.proposed[EngineStats::kSpan] += pair_free_partners(i, l);
       }
     // The wrenches of the later contacts, off the line of a, in angular order around a.
     ang_.clear();
@@ -255,7 +255,7 @@ class Engine {
         if (e.x == 0 && !on_plane_[c] && in_open_sector(A, e.w)) {
           on_plane_[c] = 1;
           plane_bits_[c / 64] |= std::uint64_t{1} << (c % 64);
-          stats.proposed[EngineStats::kOnPlane] += n_ - i - 2;
+          stats.proposed[EngineStats::kOnPlane] += pair_free_partners(i, c);
         }
       }
     }
@@ -269,6 +269,14 @@ class Engine {
     cones(A);
     note_decision(k_, Decision::kVerify);
     emit_rows(i, out);
+  }
+
+  // The number of third contacts m > i, m ≠ l, for which {i, l, m} contains no FC pair.
+  std::uint64_t pair_free_partners(std::uint32_t i, std::uint32_t l) const {
+    if (is_pair(i, l)) return 0;
+    std::uint64_t c = 0;
+    for (std::uint32_t m = i + 1; m < n_; ++m) c += m != l && !is_pair(i, m) && !is_pair(l, m);
+    return c;
   }
 
   // ---- Per-anchor candidates: row j of `cand_bits_` holds the pairs {j, k}, j < k, three words
@@ -418,7 +426,9 @@ class Engine {
         if (k_.orient(ub, A.ir, u, down_[border_[mid]]) > 0) lo = mid + 1; else hi = mid;
       }
       if (lo == 0) continue;
-      queries_.push_back({static_cast<std::uint32_t>(pa), static_cast<std::uint32_t>(lo), contact(u)});
+      // {i, contact(u), ·} with an FC pair {i, contact(u)}: emitted from the pairs, not proposed.
+      if (!is_pair(A.i, contact(u)))
+        queries_.push_back({static_cast<std::uint32_t>(pa), static_cast<std::uint32_t>(lo), contact(u)});
     }
     std::sort(queries_.begin(), queries_.end(), [](const Query& x, const Query& y) { return x.alpha < y.alpha; });
     const std::size_t words = (m + 63) / 64;
@@ -442,7 +452,7 @@ class Engine {
           if (w == end_word) x &= ~std::uint64_t{0} >> (63 - (q.beta - 1) % 64);
           for (; x; x &= x - 1) {
             const std::uint32_t cv = beta_contact_[64 * w + static_cast<std::size_t>(std::countr_zero(x))];
-            if (cv != q.contact) propose_crossing(q.contact, cv);
+            if (cv != q.contact && !is_pair(A.i, cv) && !is_pair(q.contact, cv)) propose_crossing(q.contact, cv);
           }
         }
       }
@@ -480,7 +490,7 @@ class Engine {
       ang_w_.push_back(static_cast<std::uint32_t>(e.w));
     }
     for (std::uint32_t l = A.i + 1; l < n_; ++l) {
-      if (in_span_[l]) continue;
+      if (in_span_[l] || is_pair(A.i, l)) continue;  // (b) or an FC pair: every {i, l, m} is a candidate
       const std::size_t ll = 2 * std::size_t{l}, lr = ll + 1;
       const bool ray = fan_is_ray(l);
       std::size_t s = ll, e = lr;
@@ -518,7 +528,7 @@ class Engine {
       auto visit = [&](std::size_t p) {
         const std::size_t w = ang_w_[p];
         const std::uint32_t m = contact(w);
-        if (m == l) return;
+        if (m == l || is_pair(A.i, m) || is_pair(l, m)) return;
         ++stats.wedge_scanned;
         bool inside, strict = false;
         if (!ray) {
