@@ -231,6 +231,48 @@ TEST_CASE("the filter: signs equal the exact determinant, exact path taken only 
   CHECK(nz.orient(0, 1, 2) != 0);
 }
 
+TEST_CASE("the filter's parallel-force shortcut: zero exactly when the three forces are parallel") {
+  // Forces along one line, either orientation and any scale, torques arbitrary: det = 0 without GMP.
+  const Wrench p1{Q(2), Q(4), Q(7, 3)}, p2{Q(-1), Q(-2), Q(5)}, p3{Q(3, 5), Q(6, 5), Q(-11)};
+  // The third force turned by 2^-60 (far below double precision at these magnitudes), both ways.
+  const Q eps(1, mpz_class(1) << 60);
+  const Wrench up{Q(3, 5), Q(6, 5) + eps, Q(-11)}, down{Q(3, 5), Q(6, 5) - eps, Q(-11)};
+  const WrenchTable t(std::vector<Wrench>{p1, p2, p3, up, down});
+  CHECK(t.orient(0, 1, 2) == 0);
+  CHECK(t.orient(2, 0, 1) == 0);
+  CHECK(t.stats.parallel_forces == 2);
+  CHECK(t.stats.exact == 0);
+  for (std::size_t c : {std::size_t{3}, std::size_t{4}}) {
+    const Wrench& w = c == 3 ? up : down;
+    CHECK(det_sign(p1, p2, w) != 0);
+    CHECK(t.orient(0, 1, c) == det_sign(p1, p2, w));
+  }
+  CHECK(t.orient(0, 1, 3) == -t.orient(0, 1, 4));
+  CHECK(t.stats.parallel_forces == 2);  // the perturbed ones are not in the class
+
+  // Contacts sharing a normal (a polygon's edges, a grid's sides): every sign equals the exact
+  // determinant, and the zeros of parallel forces never reach GMP.
+  fuzz::Rng rng(5);
+  for (const ContactSet& s : {fuzz::grid_rectangle(2, 1, 2, Q(1, 2)), fuzz::random_polygon(rng, 14, 4, Q(1, 10))}) {
+    const WrenchTable g(s);
+    const auto w = boundary_wrenches(s);
+    std::uint64_t parallel_zeros = 0;
+    for (std::size_t a = 0; a < w.size(); ++a)
+      for (std::size_t b = a + 1; b < w.size(); ++b)
+        for (std::size_t c = b + 1; c < w.size(); ++c) {
+          const int sign = g.orient(a, b, c);
+          CHECK(sign == det_sign(w[a], w[b], w[c]));
+          const auto forces_parallel = [](const Wrench& x, const Wrench& y) { return sgn(x.x * y.y - x.y * y.x) == 0; };
+          if (forces_parallel(w[a], w[b]) && forces_parallel(w[b], w[c]) && forces_parallel(w[a], w[c]) && sign == 0)
+            ++parallel_zeros;
+        }
+    CHECK(parallel_zeros > 0);
+    // The shortcut fired, and only on parallel-force zeros (each sign was asked once).
+    CHECK(g.stats.parallel_forces > 0);
+    CHECK(g.stats.parallel_forces <= parallel_zeros);
+  }
+}
+
 TEST_CASE("certificates: every triple of several sets, FC and not, and the identities hold") {
   fuzz::Rng rng(3);
   for (const ContactSet& s : {fuzz::grid_rectangle(2, 1, 2, Q(1, 2)), fuzz::random_polygon(rng, 6, 4, Q(1, 2))}) {
