@@ -60,7 +60,9 @@ void run(const char* family, const ContactSet& set, std::size_t brute_max) {
   std::printf("         proposed:");
   for (unsigned src = 0; src < EngineStats::kSources; ++src)
     std::printf(" [%s] %llu", EngineStats::kSourceNames[src], static_cast<unsigned long long>(st.proposed[src]));
-  std::printf("\n         time: pairs %.3f s, triples %.3f s\n", st.seconds_pairs, st.seconds_triples);
+  std::printf("\n         time: pairs %.3f s, triples %.3f s = order %.3f + (a) %.3f + (c) %.3f + rows %.3f\n",
+              st.seconds_pairs, st.seconds_triples, st.seconds_order, st.seconds_crossings, st.seconds_cones,
+              st.seconds_rows);
   auto filter = [](const char* who, const FilterStats& f) {
     std::printf("         %s signs past the static filter: per-determinant %llu, parallel forces %llu, exact GMP %llu\n",
                 who, static_cast<unsigned long long>(f.semi_static), static_cast<unsigned long long>(f.parallel_forces),

@@ -29,6 +29,9 @@ void print_stats(const std::string& engine, const EngineStats* es, const FilterS
                    static_cast<unsigned long long>(es->only[s]));
     std::fprintf(stderr, "stats: time: pairs %.3f s, triples %.3f s; (c) sweep looked at %llu wrenches\n",
                  es->seconds_pairs, es->seconds_triples, static_cast<unsigned long long>(es->wedge_scanned));
+    std::fprintf(stderr, "stats: triples by phase: (b) and angular order %.3f s, (a) crossings %.3f s, "
+                         "(c) sweeps %.3f s, rows (exact tests, output) %.3f s\n",
+                 es->seconds_order, es->seconds_crossings, es->seconds_cones, es->seconds_rows);
   }
   if (fs)
     std::fprintf(stderr, "stats: orientation signs past the static filter: per-determinant filter %llu, "

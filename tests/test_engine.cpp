@@ -2,6 +2,7 @@
 // configurations, and on random small-integer configurations (which are degenerate everywhere).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cstdlib>
 
 #include "exactgrasp/exact/exact_engine.hpp"
@@ -115,4 +116,65 @@ TEST_CASE("triangle corners: cones exactly the interior angles, FC through the d
   // Every anchor edge passes through another contact: found by the (b) span source only.
   CHECK(st.found[EngineStats::kSpan] == 1);
   CHECK(st.found[EngineStats::kCrossing] == 0);
+}
+
+TEST_CASE("--stats: per-source counts agree with an independent count of the (a) condition and the pairs") {
+  fuzz::Rng rng(31);
+  std::vector<ContactSet> sets = {fuzz::grid_rectangle(2, 1, 2, Q(1, 2)), fuzz::grid_rectangle(3, 2, 2, Q(1, 2)),
+                                  fuzz::random_polygon(rng, 14, 5, Q(1, 5)), fuzz::random_polygon(rng, 12, 4, Q(1))};
+  for (int r = 0; r < 200; ++r) sets.push_back(small_integer_set(rng, 3 + rng.below(6)));
+  std::uint64_t crossings_seen = 0, pair_triples_seen = 0;
+  for (const auto& s : sets) {
+    EngineStats st;
+    const Triples got = engine(s, &st);
+    const auto w = boundary_wrenches(s);
+    const auto pairs = fc_pairs(WrenchTable(s));
+    auto is_pair = [&](std::uint32_t a, std::uint32_t b) {
+      if (a > b) std::swap(a, b);
+      return std::find(pairs.begin(), pairs.end(), std::array<std::uint32_t, 2>{a, b}) != pairs.end();
+    };
+    // (a), straight from its definition on exact wrenches: u of one contact strictly above the
+    // plane of F_i, v of the other strictly below, det[u, v, w_il] < 0 < det[u, v, w_ir].
+    auto crossing = [&](std::uint32_t i, std::uint32_t j, std::uint32_t k) {
+      const Wrench &il = w[2 * i], &ir = w[2 * i + 1];
+      if (is_zero(cross(il, ir))) return false;  // no plane: (a) does not run
+      for (int flip = 0; flip < 2; ++flip) {
+        const std::uint32_t a = flip ? k : j, b = flip ? j : k;
+        for (std::uint32_t x = 0; x < 2; ++x)
+          for (std::uint32_t y = 0; y < 2; ++y) {
+            const Wrench &u = w[2 * a + x], &v = w[2 * b + y];
+            if (sgn(det(ir, il, u)) > 0 && sgn(det(ir, il, v)) < 0 && sgn(det(u, v, il)) < 0 && sgn(det(u, v, ir)) > 0)
+              return true;
+          }
+      }
+      return false;
+    };
+    std::uint64_t with_pair = 0, by_crossing = 0;
+    for (const auto& [i, j, k] : got) {
+      if (is_pair(i, j) || is_pair(i, k) || is_pair(j, k)) ++with_pair;
+      else by_crossing += crossing(i, j, k);
+    }
+    const std::uint64_t K = got.size();
+    CHECK(st.triples == K);
+    CHECK(st.found[EngineStats::kPair] == with_pair);
+    CHECK(st.only[EngineStats::kPair] == with_pair);
+    CHECK(st.found[EngineStats::kCrossing] == by_crossing);
+    // Every other FC triple was a candidate that survived; each was found by at least one source.
+    CHECK(st.candidates - st.rejected == K - with_pair);
+    CHECK(st.rejected <= st.tested);
+    CHECK(st.tested <= st.candidates);
+    std::uint64_t found = 0, only = 0;
+    for (unsigned src = 0; src < EngineStats::kPair; ++src) {
+      CHECK(st.only[src] <= st.found[src]);
+      CHECK(st.found[src] <= st.proposed[src]);
+      found += st.found[src];
+      only += st.only[src];
+    }
+    CHECK(found >= K - with_pair);
+    CHECK(only <= K - with_pair);
+    crossings_seen += by_crossing;
+    pair_triples_seen += with_pair;
+  }
+  CHECK(crossings_seen > 0);
+  CHECK(pair_triples_seen > 0);
 }

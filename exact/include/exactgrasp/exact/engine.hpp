@@ -92,6 +92,9 @@ struct EngineStats {
   std::uint64_t anchors_without_frame = 0;  // dependent w_il, w_ir (frictionless anchor)
   std::uint64_t wedge_scanned = 0;          // wrenches looked at by the (c) sweeps
   double seconds_pairs = 0, seconds_triples = 0;
+  // The triples' time by phase: (b) and the angular order, (a) crossings (the β order
+  // included), (c) sweeps, and the rows (exact tests of uncertain candidates, and the output).
+  double seconds_order = 0, seconds_crossings = 0, seconds_cones = 0, seconds_rows = 0;
 };
 
 template <class K>
@@ -216,6 +219,7 @@ class Engine {
 
   template <class Out>
   void anchor_triples(std::uint32_t i, Out& out) {
+    const auto t0 = Clock::now();
     const Anchor A{i, !fan_is_ray(i), 2 * std::size_t{i}, 2 * std::size_t{i} + 1};
     if (!A.frame) ++stats.anchors_without_frame;
     // Candidate pairs {j, k} go into per-anchor bitmaps (row min(j, k), bit max(j, k)), which
@@ -265,10 +269,18 @@ class Engine {
       if (p.half != q.half) return p.half < q.half;
       return k_.orient(p.pa, A.il, p.w, q.w) < 0;
     });
+    const auto t1 = Clock::now();
     if (A.frame) crossings(A);
+    const auto t2 = Clock::now();
     cones(A);
+    const auto t3 = Clock::now();
     note_decision(k_, Decision::kVerify);
     emit_rows(i, out);
+    const auto t4 = Clock::now();
+    stats.seconds_order += std::chrono::duration<double>(t1 - t0).count();
+    stats.seconds_crossings += std::chrono::duration<double>(t2 - t1).count();
+    stats.seconds_cones += std::chrono::duration<double>(t3 - t2).count();
+    stats.seconds_rows += std::chrono::duration<double>(t4 - t3).count();
   }
 
   // The number of third contacts m > i, m ≠ l, for which {i, l, m} contains no FC pair.
