@@ -1,6 +1,6 @@
 // Benchmark: the output-sensitive exact engine against the filtered exact brute force.
-//   build/bench/bench_engine [--brute-max N] [--family polygon|grid] [n ...]
-//   (default n: 250 500 1000 2000 4000; default: both families)
+//   build/bench/bench_engine [--brute-max N] [--family polygon|grid] [--vertices V] [--mu P/Q] [n ...]
+//   (default n: 250 500 1000 2000 4000; default: both families; the polygon's V = 16, mu = 1/10)
 // Families: contacts sampled on a convex polygon with rational vertices, mu = 1/10 (few grasps),
 // and a grid-sampled 3 x 2 rectangle, mu = 1/2 (many grasps, degenerate everywhere). For each:
 // engine time, brute time (n <= --brute-max, default 2000), their ratio, K, and
@@ -78,6 +78,8 @@ void run(const char* family, const ContactSet& set, std::size_t brute_max) {
 int main(int argc, char** argv) {
   std::size_t brute_max = 2000;
   std::string family;  // empty: both
+  std::size_t vertices = 16;
+  Q mu(1, 10);
   std::vector<std::size_t> ns;
   for (int k = 1; k < argc; ++k) {
     if (!std::strcmp(argv[k], "--brute-max") && k + 1 < argc) {
@@ -92,12 +94,23 @@ int main(int argc, char** argv) {
       }
       continue;
     }
+    if (!std::strcmp(argv[k], "--vertices") && k + 1 < argc) {
+      vertices = std::strtoul(argv[++k], nullptr, 10);
+      continue;
+    }
+    if (!std::strcmp(argv[k], "--mu") && k + 1 < argc) {
+      if (mu.set_str(argv[++k], 10) != 0 || (mu.canonicalize(), sgn(mu) < 0)) {
+        std::fprintf(stderr, "bench_engine: --mu: expected a nonnegative fraction P/Q, got '%s'\n", argv[k]);
+        return 2;
+      }
+      continue;
+    }
     ns.push_back(std::strtoul(argv[k], nullptr, 10));
   }
   if (ns.empty()) ns = {250, 500, 1000, 2000, 4000};
   for (auto n : ns) {
     fuzz::Rng rng(n);
-    if (family != "grid") run("polygon", fuzz::random_polygon(rng, n, 16, Q(1, 10)), brute_max);
+    if (family != "grid") run("polygon", fuzz::random_polygon(rng, n, vertices, mu), brute_max);
     const int per_unit = static_cast<int>((n + 4) / 10);
     if (family != "polygon") run("grid", fuzz::grid_rectangle(3, 2, per_unit < 1 ? 1 : per_unit, Q(1, 2)), brute_max);
   }

@@ -304,6 +304,25 @@ TEST_CASE("draw: an SVG with every contact, the grasp and its witness") {
   CHECK(svg.find("w_2l (on the separating plane)") != std::string::npos);
   CHECK(svg.find("extra 1 2 3 &lt;&amp;&gt;") != std::string::npos);  // escaped
   CHECK(svg.find("<&>") == std::string::npos);
+  // Long caption lines are wrapped at spaces, none longer than the picture's width, no word lost,
+  // no UTF-8 character split.
+  std::string words;
+  for (int k = 0; k < 60; ++k) words += (k ? " " : "") + std::string("w") + std::to_string(k) + "−";
+  opt.title = words;
+  const std::string wide = draw_svg(set, opt);
+  std::string joined;
+  std::size_t caption_lines = 0;
+  for (std::size_t p = wide.find("<text class=\"caption\""); p != std::string::npos;
+       p = wide.find("<text class=\"caption\"", p + 1)) {
+    const std::size_t b = wide.find('>', p) + 1, end = wide.find("</text>", b);
+    std::string line = wide.substr(b, end - b);
+    std::size_t chars = 0;
+    for (unsigned char c : line) chars += (c & 0xC0) != 0x80;
+    CHECK(chars <= 118);
+    if (caption_lines++ < 3) joined += (joined.empty() ? "" : " ") + line;
+  }
+  CHECK(caption_lines > 3);
+  CHECK(joined == words);  // the title took the first three lines
   // Without a grasp: just the contacts and cones.
   const std::string plain = draw_svg(set, DrawOptions{});
   CHECK(plain.find("<polygon") != std::string::npos);

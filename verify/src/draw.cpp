@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <set>
+#include <string>
+#include <vector>
 
 namespace exactgrasp {
 namespace {
@@ -24,11 +26,49 @@ std::string esc(const std::string& s) {
   return o;
 }
 
+// A caption line cut at spaces into lines of at most `width` characters (continuations indented),
+// so that nothing runs off the picture. Counts UTF-8 characters, never splits one.
+std::vector<std::string> wrap(const std::string& line, std::size_t width) {
+  std::vector<std::string> out;
+  std::string rest = line;
+  const auto chars = [](const std::string& t, std::size_t end) {
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < end && k < t.size(); ++k) n += (static_cast<unsigned char>(t[k]) & 0xC0) != 0x80;
+    return n;
+  };
+  bool first = true;
+  while (true) {
+    const std::string prefix = first ? "" : "    ";
+    const std::size_t room = width - prefix.size();
+    if (chars(rest, rest.size()) <= room) {
+      out.push_back(prefix + rest);
+      return out;
+    }
+    // The last space within `room` characters; else the first space; else keep the line whole.
+    std::size_t cut = std::string::npos;
+    for (std::size_t k = 0; k < rest.size(); ++k)
+      if (rest[k] == ' ') {
+        if (chars(rest, k) <= room || cut == std::string::npos) cut = k;
+        if (chars(rest, k) > room) break;
+      }
+    if (cut == std::string::npos || cut == 0) {
+      out.push_back(prefix + rest);
+      return out;
+    }
+    out.push_back(prefix + rest.substr(0, cut));
+    rest = rest.substr(cut + 1);
+    first = false;
+  }
+}
+
 std::string num(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.2f", v);
   return b;
 }
+
+// Characters per caption line at font-size 12 across the 800-pixel picture.
+constexpr std::size_t kCaptionWidth = 118;
 
 struct View {
   double minx, miny, scale, pad, height;
@@ -91,6 +131,12 @@ std::string draw_svg(const ContactSet& set, const DrawOptions& opt) {
     for (const auto& d : ex->details) caption.push_back(d);
     for (const auto& c : ex->conditions) caption.push_back("condition " + c);
   }
+  {
+    std::vector<std::string> wrapped;
+    for (const auto& line : caption)
+      for (auto& part : wrap(line, kCaptionWidth)) wrapped.push_back(std::move(part));
+    caption = std::move(wrapped);
+  }
   const double W = size + 2 * pad;
   const double H = size + 2 * pad + 18.0 * static_cast<double>(caption.size()) + 10;
   std::string s;
@@ -109,8 +155,10 @@ std::string draw_svg(const ContactSet& set, const DrawOptions& opt) {
     s += "<line clip-path=\"url(#view)\" x1=\"" + num(v.X(x - far * d.x)) + "\" y1=\"" + num(v.Y(y - far * d.y)) +
          "\" x2=\"" + num(v.X(x + far * d.x)) + "\" y2=\"" + num(v.Y(y + far * d.y)) + "\" stroke=\"" + color +
          "\" stroke-width=\"1.5\" stroke-dasharray=\"" + dash + "\"><title>" + esc(label) + "</title></line>\n";
-    s += "<text x=\"" + num(v.X(x + 1.3 * L * d.x) + 4) + "\" y=\"" + num(v.Y(y + 1.3 * L * d.y) - 4) +
-         "\" fill=\"" + color + "\">" + esc(label) + "</text>\n";
+    // The label beside the edge, running away from the line's other labels at the same contact.
+    const bool left = d.x < 0;
+    s += "<text x=\"" + num(v.X(x + 1.3 * L * d.x) + (left ? -4 : 4)) + "\" y=\"" + num(v.Y(y + 1.3 * L * d.y) - 4) +
+         "\" fill=\"" + color + "\"" + (left ? " text-anchor=\"end\"" : "") + ">" + esc(label) + "</text>\n";
   };
   if (ex && opt.grasp) {
     const Grasp& g = *opt.grasp;
@@ -163,7 +211,10 @@ std::string draw_svg(const ContactSet& set, const DrawOptions& opt) {
   }
   double ty = size + 2 * pad + 14;
   for (const auto& line : caption) {
-    s += "<text x=\"10\" y=\"" + num(ty) + "\">" + esc(line) + "</text>\n";
+    // SVG collapses leading spaces: a continuation is indented by its position instead.
+    const bool continued = line.rfind("    ", 0) == 0;
+    s += "<text class=\"caption\" x=\"" + std::string(continued ? "30" : "10") + "\" y=\"" + num(ty) + "\">" +
+         esc(continued ? line.substr(4) : line) + "</text>\n";
     ty += 18;
   }
   s += "</svg>\n";
