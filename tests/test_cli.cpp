@@ -31,6 +31,8 @@
 //    product -3/2 < 0, and w[0..3] products 2, 0, 2, 0 >= 0: so w[4] is the first it cuts.
 #include <doctest/doctest.h>
 
+#include <sstream>
+
 
 #include "cli_support.hpp"
 #include "exactgrasp/exact/reader.hpp"
@@ -296,7 +298,8 @@ TEST_CASE("enumerate: exact canonical stdout, every engine spelling, text and JS
     const std::string stem = name.substr(0, name.find('.'));
     CAPTURE(name);
     const std::string triples = golden(stem + ".triples"), pairs = golden(stem + ".pairs");
-    // The default engine is brute, however it is spelled (on box5 only: the runs are not free).
+    // The default (exact) engine and the brute force give the same bytes, however spelled (on
+    // box5 only: the runs are not free).
     std::vector<std::vector<std::string>> engines = {{}};
     if (stem == "box5" && name.back() == 't') engines = {{}, {"--engine", "brute"}, {"--engine=brute"}};
     for (const auto& engine : engines) {
@@ -323,6 +326,50 @@ TEST_CASE("enumerate: exact canonical stdout, every engine spelling, text and JS
     r = expect(dir, {"enumerate", "--pairs", "f.csv"}, 0);
     CHECK(r.out.empty());
   }
+}
+
+TEST_CASE("enumerate --stats: stdout unchanged, stderr only stats lines that add up") {
+  TempDir dir;
+  dir.copy("cli/box5.txt", "box5.txt");
+  const std::string triples = golden("box5.triples");
+  const auto lines = [](const std::string& t) {
+    std::vector<std::string> v;
+    for (std::size_t p = 0; p < t.size();) {
+      const std::size_t e = t.find('\n', p);
+      v.push_back(t.substr(p, e - p));
+      p = e == std::string::npos ? t.size() : e + 1;
+    }
+    return v;
+  };
+  const Result r = expect(dir, {"enumerate", "--stats", "box5.txt"}, 0);
+  CHECK(r.out == triples);
+  const auto err = lines(r.err);
+  REQUIRE(!err.empty());
+  for (const auto& l : err) CHECK(l.rfind("stats: ", 0) == 0);
+  const std::size_t k = lines(triples).size();
+  CHECK(contains(r.err, "stats: FC triples " + std::to_string(k) + ","));
+  CHECK(contains(r.err, "triples by phase: (b) and angular order"));
+  // Per source: "found" summed with "only it" of the pair row accounts for every triple.
+  std::uint64_t pair_found = 0, others_only = 0;
+  for (const auto& l : err)
+    if (l.find("FC pair + any third") != std::string::npos) {
+      std::istringstream in(l.substr(l.find("third") + 5));
+      std::uint64_t proposed = 0, only = 0;
+      in >> proposed >> pair_found >> only;
+      CHECK(only == pair_found);
+    } else if (l.find("(a) fan") != std::string::npos || l.find("(b) ") != std::string::npos ||
+               l.find("(c) -w") != std::string::npos) {
+      std::istringstream in(l.substr(l.find_first_of("0123456789", 10)));  // no digit in a source's name
+      std::uint64_t proposed = 0, found = 0, only = 0;
+      in >> proposed >> found >> only;
+      CHECK(only <= found);
+      others_only += only;
+    }
+  CHECK(pair_found > 0);
+  CHECK(pair_found + others_only <= k);
+  const Result b = expect(dir, {"enumerate", "--engine", "brute", "--stats", "box5.txt"}, 0);
+  CHECK(b.out == triples);
+  CHECK(contains(b.err, "stats: engine brute"));
 }
 
 TEST_CASE("enumerate: the same contacts spelled differently give the same bytes") {
