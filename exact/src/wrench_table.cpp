@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <utility>
 
@@ -49,6 +50,7 @@ WrenchTable::WrenchTable(std::vector<Wrench> wrenches) : exact_(std::move(wrench
 void WrenchTable::prepare() {
   scaled_.reserve(exact_.size());
   approx_.reserve(exact_.size());
+  magnitude_.reserve(exact_.size());
   force_line_.reserve(exact_.size());
   std::map<std::pair<mpz_class, mpz_class>, std::uint32_t> lines;
   for (const auto& w : exact_) {
@@ -60,20 +62,22 @@ void WrenchTable::prepare() {
     else
       force_line_.push_back(lines.emplace(std::move(line), static_cast<std::uint32_t>(lines.size())).first->second);
     Approx a{};
-    a.ok = true;
-    for (int k = 0; k < 3; ++k) {
-      const mpz_class& z = scaled_.back()[static_cast<std::size_t>(k)];
-      if (mpz_sizeinbase(z.get_mpz_t(), 2) > kMaxBits) a.ok = false;
+    Magnitude g{};
+    g.ok = true;
+    for (const mpz_class& z : scaled_.back())
+      if (mpz_sizeinbase(z.get_mpz_t(), 2) > kMaxBits) g.ok = false;
+    for (std::size_t k = 0; k < 3; ++k) {
       // mpz_get_d truncates: |fl(z) − z| < 2^-52 |z| (exact for |z| < 2^53).
-      a.v[k] = a.ok ? mpz_get_d(z.get_mpz_t()) : 0.0;
-      a.abs[k] = std::fabs(a.v[k]);
+      a.v[k] = g.ok ? mpz_get_d(scaled_.back()[k].get_mpz_t()) : std::numeric_limits<double>::quiet_NaN();
+      g.abs[k] = g.ok ? std::fabs(a.v[k]) : 0.0;
     }
     approx_.push_back(a);
+    magnitude_.push_back(g);
   }
   double m[3] = {0, 0, 0};
-  for (const auto& a : approx_)
-    if (a.ok)
-      for (int k = 0; k < 3; ++k) m[k] = std::max(m[k], a.abs[k]);
+  for (const auto& g : magnitude_)
+    if (g.ok)
+      for (int k = 0; k < 3; ++k) m[k] = std::max(m[k], g.abs[k]);
   // Every term of a determinant is at most max|x̃|·max|ỹ|·max|t̃| (one factor per component),
   // so the per-determinant bound 16u·P̃ is at most this (docs/filter.md, static stage).
   static_bound_ = kErr * (6 * m[0] * m[1] * m[2]) * (1 + 0x1p-50);
@@ -85,11 +89,12 @@ int WrenchTable::orient_slow(const PairApprox& ab, std::size_t a, std::size_t b,
     ++stats.parallel_forces;
     return 0;
   }
-  const Approx& u = approx_[a];
-  const Approx& v = approx_[b];
-  const Approx& w = approx_[c];
-  if (ab.ok && w.ok) {
-    const double d = ab.c[0] * w.v[0] + ab.c[1] * w.v[1] + ab.c[2] * w.v[2];
+  const Magnitude& u = magnitude_[a];
+  const Magnitude& v = magnitude_[b];
+  const Magnitude& w = magnitude_[c];
+  if (u.ok && v.ok && w.ok) {
+    const Approx& x = approx_[c];
+    const double d = ab.c[0] * x.v[0] + ab.c[1] * x.v[1] + ab.c[2] * x.v[2];
     const double perm = (u.abs[1] * v.abs[2] + u.abs[2] * v.abs[1]) * w.abs[0] +
                         (u.abs[2] * v.abs[0] + u.abs[0] * v.abs[2]) * w.abs[1] +
                         (u.abs[0] * v.abs[1] + u.abs[1] * v.abs[0]) * w.abs[2];

@@ -38,8 +38,8 @@ class WrenchTable {
   // Whether w_a × w_b = 0 (the two wrenches are parallel), exact. Filtered: a cross-product
   // component of the approximations that exceeds its error bound proves "not parallel".
   bool parallel(std::size_t a, std::size_t b) const {
-    const Approx& u = approx_[a];
-    const Approx& v = approx_[b];
+    const Magnitude& u = magnitude_[a];
+    const Magnitude& v = magnitude_[b];
     if (u.ok && v.ok) {
       const PairApprox p = pair(a, b);
       // |fl(u_y v_t − u_t v_y) − (u_y v_t − u_t v_y)| ≤ 8u (|u_y v_t| + |u_t v_y|) (docs/filter.md)
@@ -55,37 +55,41 @@ class WrenchTable {
   // sign((w_p × w_r)·(w_p × w_q)). Exact; meant for degenerate (coplanar) situations only.
   int coef_sign(std::size_t r, std::size_t p, std::size_t q) const;
 
-  // The filter's view of one pair: the approximate cross product fl(ũ × ṽ).
+  // The filter's view of one pair: the approximate cross product fl(ũ × ṽ) (NaN if either
+  // wrench is not filterable).
   struct PairApprox {
     double c[3];
-    bool ok;  // both wrenches filterable
   };
   PairApprox pair(std::size_t a, std::size_t b) const {
     const Approx& u = approx_[a];
     const Approx& v = approx_[b];
     return {{u.v[1] * v.v[2] - u.v[2] * v.v[1], u.v[2] * v.v[0] - u.v[0] * v.v[2],
-             u.v[0] * v.v[1] - u.v[1] * v.v[0]},
-            u.ok && v.ok};
+             u.v[0] * v.v[1] - u.v[1] * v.v[0]}};
   }
-  // sign det[w_a, w_b, w_c] given the precomputed pair (a, b). Three stages (docs/filter.md):
-  // a static bound for the whole table, a per-determinant bound, then exact integers.
+  // sign det[w_a, w_b, w_c] given the precomputed pair (a, b). Stages (docs/filter.md): a
+  // static bound for the whole table, parallel forces, a per-determinant bound, exact integers.
+  // A wrench that is not filterable has NaN approximations, so d is NaN, both comparisons are
+  // false and the static stage never decides for it.
   int orient(const PairApprox& ab, std::size_t a, std::size_t b, std::size_t c) const {
     const Approx& w = approx_[c];
-    if (ab.ok && w.ok) {
-      const double d = ab.c[0] * w.v[0] + ab.c[1] * w.v[1] + ab.c[2] * w.v[2];
-      if (d > static_bound_) return 1;
-      if (d < -static_bound_) return -1;
-    }
+    const double d = ab.c[0] * w.v[0] + ab.c[1] * w.v[1] + ab.c[2] * w.v[2];
+    if (d > static_bound_) return 1;
+    if (d < -static_bound_) return -1;
     return orient_slow(ab, a, b, c);
   }
 
   mutable FilterStats stats;
 
  private:
+  // The hot part, 24 bytes a wrench: the double image of the primitive integer wrench, or three
+  // NaNs when it is not filterable.
   struct Approx {
     double v[3];
+  };
+  // The cold part, for the per-determinant bound and the parallel test.
+  struct Magnitude {
     double abs[3];
-    bool ok;
+    bool ok;  // filterable: every integer component has at most 200 bits
   };
   int orient_slow(const PairApprox& ab, std::size_t a, std::size_t b, std::size_t c) const;
   int orient_exact(std::size_t a, std::size_t b, std::size_t c) const;
@@ -96,6 +100,7 @@ class WrenchTable {
   std::vector<std::array<mpz_class, 3>> scaled_;  // primitive integer multiple of each wrench
   mutable mpz_class t0_, t1_, t2_;  // scratch for the exact path (a table is not shared between threads)
   std::vector<Approx> approx_;
+  std::vector<Magnitude> magnitude_;
   // Exact class of each wrench's force direction (the line of (x, y)): equal ids mean parallel
   // forces. Three wrenches with parallel forces have a rank ≤ 1 force block, so det = 0 exactly:
   // the common exact zero of contacts sharing a normal (a polygon edge, a grid side).
