@@ -301,12 +301,10 @@ class Engine {
     return &cand_bits_[(j * stride_ + k / 64) * kSlots];
   }
   static std::uint64_t bit(std::uint32_t k) { return std::uint64_t{1} << (k % 64); }
-  void propose_crossing(std::uint32_t j, std::uint32_t k) {
-    ++stats.proposed[EngineStats::kCrossing];
-    cand_word(j, k)[kCrossSlot] |= bit(std::max(j, k));
-  }
+  // (The callers count the proposals in locals: a counter in *this would be reloaded after
+  // every store into the bitmaps.)
+  void propose_crossing(std::uint32_t j, std::uint32_t k) { cand_word(j, k)[kCrossSlot] |= bit(std::max(j, k)); }
   void propose_cone(std::uint32_t j, std::uint32_t k, bool strict) {
-    ++stats.proposed[EngineStats::kCone];
     std::uint64_t* w = cand_word(j, k);
     const std::uint64_t b = bit(std::max(j, k));
     w[kConeSlot] |= b;
@@ -447,6 +445,7 @@ class Engine {
     beta_bits_.assign(words, 0);
     beta_summary_.assign((words + 63) / 64, 0);
     std::size_t inserted = 0;
+    std::uint64_t proposed = 0;
     for (const Query& q : queries_) {
       for (; inserted < q.alpha; ++inserted) {
         const std::uint32_t b = beta_pos_[inserted];
@@ -464,11 +463,15 @@ class Engine {
           if (w == end_word) x &= ~std::uint64_t{0} >> (63 - (q.beta - 1) % 64);
           for (; x; x &= x - 1) {
             const std::uint32_t cv = beta_contact_[64 * w + static_cast<std::size_t>(std::countr_zero(x))];
-            if (cv != q.contact && !is_pair(A.i, cv) && !is_pair(q.contact, cv)) propose_crossing(q.contact, cv);
+            if (cv != q.contact && !is_pair(A.i, cv) && !is_pair(q.contact, cv)) {
+              propose_crossing(q.contact, cv);
+              ++proposed;
+            }
           }
         }
       }
     }
+    stats.proposed[EngineStats::kCrossing] += proposed;
   }
 
   // Position of the first angular entry not before direction ±w (lower) or after it (upper).
@@ -501,6 +504,7 @@ class Engine {
       half_index_[e.w] = e.half;
       ang_w_.push_back(static_cast<std::uint32_t>(e.w));
     }
+    std::uint64_t proposed = 0, scanned = 0;
     for (std::uint32_t l = A.i + 1; l < n_; ++l) {
       if (in_span_[l] || is_pair(A.i, l)) continue;  // (b) or an FC pair: every {i, l, m} is a candidate
       const std::size_t ll = 2 * std::size_t{l}, lr = ll + 1;
@@ -541,7 +545,7 @@ class Engine {
         const std::size_t w = ang_w_[p];
         const std::uint32_t m = contact(w);
         if (m == l || is_pair(A.i, m) || is_pair(l, m)) return;
-        ++stats.wedge_scanned;
+        ++scanned;
         bool inside, strict = false;
         if (!ray) {
           const int alpha = k_.orient(p_llr, ll, lr, w) * sign_d;  // det[w, ll, lr] = det[ll, lr, w]
@@ -554,7 +558,7 @@ class Engine {
           // coefficient of w_il in the basis (w_l, w_il) is −α.
           inside = k_.coef_sign(w, ll, A.il) <= 0;
         }
-        if (inside) propose_cone(l, m, strict);
+        if (inside) propose_cone(l, m, strict), ++proposed;
       };
       if (!wraps) {
         for (std::size_t p = lo; p < hi; ++p) visit(p);
@@ -563,6 +567,8 @@ class Engine {
         for (std::size_t p = 0; p < hi; ++p) visit(p);
       }
     }
+    stats.proposed[EngineStats::kCone] += proposed;
+    stats.wedge_scanned += scanned;
   }
 
   const K& k_;
