@@ -9,7 +9,8 @@
 //   (a)  FanCrossing: wrenches u, v of j, k strictly on opposite sides of Π_i whose fan
 //        SPAN+{u, v} crosses the open sector S. In the force dual this is the thesis's FINDINTS
 //        condition α_u + α_v < π ∧ β_u + β_v < π; it is a 2-D dominance query over the α and β
-//        orders, answered in O(n log n + k) per anchor.
+//        orders, answered by an offline sweep over a bitmap in
+//        O(n log n + k) per anchor (plus a summary word per 4096 wrenches of a query's range).
 //   (b)  degenerate incidences, proposed wholesale and settled by the exact test:
 //        a wrench of j lying on Π_i inside S, or a ∈ span(F_j) (a cone edge of i whose line of
 //        action passes through contact j: the seed's A.1–A.4 situations).
