@@ -22,7 +22,7 @@ namespace {
 
 void run(const char* family, const ContactSet& set) {
   std::size_t exact_count = 0, double_count = 0;
-  std::uint64_t semi = 0, exact_path = 0;
+  std::uint64_t semi = 0, parallel = 0, exact_path = 0;
   std::vector<std::array<std::uint32_t, 3>> a, b;
   const double te = seconds([&] {
     const WrenchTable t(set);
@@ -31,6 +31,7 @@ void run(const char* family, const ContactSet& set) {
       a.push_back({i, j, k});
     });
     semi = t.stats.semi_static;
+    parallel = t.stats.parallel_forces;
     exact_path = t.stats.exact;
   });
   const double td = seconds([&] {
@@ -41,9 +42,10 @@ void run(const char* family, const ContactSet& set) {
     });
   });
   std::printf("%-8s n=%-5zu FC triples=%-10zu exact %8.3f s  double %8.3f s  ratio %5.2f  "
-              "semi-static %-9llu exact-path %-9llu  double %s\n",
+              "semi-static %-9llu parallel-forces %-9llu exact-path %-9llu  double %s\n",
               family, set.size(), exact_count, te, td, te / td, static_cast<unsigned long long>(semi),
-              static_cast<unsigned long long>(exact_path), a == b ? "agrees" : "DIFFERS");
+              static_cast<unsigned long long>(parallel), static_cast<unsigned long long>(exact_path),
+              a == b ? "agrees" : "DIFFERS");
 }
 
 }  // namespace

@@ -357,8 +357,8 @@ TEST_CASE("enumerate --stats: stdout unchanged, stderr only stats lines that add
       std::uint64_t proposed = 0, only = 0;
       in >> proposed >> pair_found >> only;
       CHECK(only == pair_found);
-    } else if (l.find("(a) fan") != std::string::npos || l.find("(b) ") != std::string::npos ||
-               l.find("(c) -w") != std::string::npos) {
+    } else if (l.find("(a) fan crossing ") != std::string::npos || l.find("(b) wrench on") != std::string::npos ||
+               l.find("(b) anchor edge") != std::string::npos || l.find("(c) -w_il inside") != std::string::npos) {
       std::istringstream in(l.substr(l.find_first_of("0123456789", 10)));  // no digit in a source's name
       std::uint64_t proposed = 0, found = 0, only = 0;
       in >> proposed >> found >> only;

@@ -75,6 +75,25 @@ TEST_CASE("engine equals brute force on grid-sampled, polygonal, perturbed and c
   }
 }
 
+TEST_CASE("engine equals brute force across bitmap word boundaries (n = 63, 64, 65, 66, 129)") {
+  // The candidate and pair bitmaps hold 64 contacts a word and (a)'s sweep 64 wrenches a word:
+  // rows of one word, exactly one, one and a bit, and three.
+  fuzz::Rng rng(64);
+  std::vector<ContactSet> sets;
+  for (std::size_t n : {63, 64, 65, 129}) sets.push_back(fuzz::random_polygon(rng, n, 6, Q(1, 4)));
+  sets.push_back(fuzz::grid_rectangle(3, 2, 7, Q(1, 2)));  // 66 contacts, degenerate everywhere
+  sets.push_back(fuzz::random_polygon(rng, 64, 12, Q(1)));  // many FC pairs
+  for (const auto& s : sets) {
+    CAPTURE(s.size());
+    EngineStats st;
+    const Triples want = brute(s), got = engine(s, &st);
+    CHECK(got == want);
+    CHECK(st.triples == want.size());
+    CHECK(!want.empty());
+  }
+  CHECK(sets[4].size() == 66);
+}
+
 TEST_CASE("engine equals brute force on random small-integer configurations") {
   fuzz::Rng rng(7);
   const std::size_t runs = runs_from_env(1500);
@@ -126,7 +145,8 @@ TEST_CASE("--stats: per-source counts agree with an independent count of the (a)
   std::uint64_t crossings_seen = 0, pair_triples_seen = 0;
   for (const auto& s : sets) {
     EngineStats st;
-    const Triples got = engine(s, &st);
+    const Triples got = engine(s, &st), want = brute(s);
+    REQUIRE(got == want);  // the counts below come from the brute force's list
     const auto w = boundary_wrenches(s);
     const auto pairs = fc_pairs(WrenchTable(s));
     auto is_pair = [&](std::uint32_t a, std::uint32_t b) {
@@ -150,11 +170,11 @@ TEST_CASE("--stats: per-source counts agree with an independent count of the (a)
       return false;
     };
     std::uint64_t with_pair = 0, by_crossing = 0;
-    for (const auto& [i, j, k] : got) {
+    for (const auto& [i, j, k] : want) {
       if (is_pair(i, j) || is_pair(i, k) || is_pair(j, k)) ++with_pair;
       else by_crossing += crossing(i, j, k);
     }
-    const std::uint64_t K = got.size();
+    const std::uint64_t K = want.size();
     CHECK(st.triples == K);
     CHECK(st.found[EngineStats::kPair] == with_pair);
     CHECK(st.only[EngineStats::kPair] == with_pair);

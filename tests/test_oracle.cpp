@@ -250,6 +250,22 @@ TEST_CASE("the filter's parallel-force shortcut: zero exactly when the three for
   CHECK(t.orient(0, 1, 3) == -t.orient(0, 1, 4));
   CHECK(t.stats.parallel_forces == 2);  // the perturbed ones are not in the class
 
+  // Parallel forces beyond the filter's 200 bits: the stage is exact integer classes, it still
+  // holds; an unfilterable wrench among filterable ones is never decided by the static stage.
+  const Q huge(mpz_class(1) << 300);
+  const Wrench h1{huge, 2 * huge, Q(1)}, h2{Q(-3), Q(-6), huge};
+  const Wrench s1{Q(1), Q(2), Q(3)}, s2{Q(4), Q(-5), Q(7)}, off{huge + 1, Q(3), Q(7)};
+  const WrenchTable m(std::vector<Wrench>{h1, h2, s1, s2, off});
+  CHECK(m.orient(0, 1, 2) == 0);
+  CHECK(m.stats.parallel_forces == 1);
+  CHECK(m.stats.exact == 0);
+  const int with_unfilterable = m.orient(2, 3, 4);
+  CHECK(with_unfilterable == det_sign(s1, s2, off));
+  CHECK(with_unfilterable != 0);
+  CHECK(m.stats.exact == 1);  // the unfilterable wrench went to GMP
+  CHECK(m.orient(4, 2, 3) == det_sign(off, s1, s2));
+  CHECK(m.stats.exact == 2);
+
   // Contacts sharing a normal (a polygon's edges, a grid's sides): every sign equals the exact
   // determinant, and the zeros of parallel forces never reach GMP.
   fuzz::Rng rng(5);

@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <map>
 #include <utility>
+
+// The filter's proof (docs/filter.md) assumes IEEE binary64 arithmetic with round-to-nearest.
+#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)
+#error "exactgrasp's floating-point filter needs IEEE arithmetic: do not build it with -ffast-math"
+#endif
 
 namespace exactgrasp {
 namespace {
@@ -68,7 +72,7 @@ void WrenchTable::prepare() {
       if (mpz_sizeinbase(z.get_mpz_t(), 2) > kMaxBits) g.ok = false;
     for (std::size_t k = 0; k < 3; ++k) {
       // mpz_get_d truncates: |fl(z) − z| < 2^-52 |z| (exact for |z| < 2^53).
-      a.v[k] = g.ok ? mpz_get_d(scaled_.back()[k].get_mpz_t()) : std::numeric_limits<double>::quiet_NaN();
+      a.v[k] = g.ok ? mpz_get_d(scaled_.back()[k].get_mpz_t()) : 0.0;
       g.abs[k] = g.ok ? std::fabs(a.v[k]) : 0.0;
     }
     approx_.push_back(a);

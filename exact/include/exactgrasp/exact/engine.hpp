@@ -82,7 +82,9 @@ struct EngineStats {
   static constexpr const char* kSourceNames[kSources] = {
       "(a) fan crossing", "(b) wrench on the anchor plane inside -F_i",
       "(b) anchor edge in the plane of a fan", "(c) -w_il inside F_j + F_k", "FC pair + any third"};
-  std::uint64_t proposed[kSources] = {};  // proposals by each source, repeats included (none with an FC pair)
+  // Proposals by each source, none with an FC pair: (a) and (c) count repeats (a pair proposed by
+  // several wrench pairs); the (b) sources count, per anchor and contact they mark, its partners.
+  std::uint64_t proposed[kSources] = {};
   std::uint64_t found[kSources] = {};     // FC triples each source proposed
   std::uint64_t only[kSources] = {};      // FC triples only that source proposed
   std::uint64_t candidates = 0;           // distinct candidate triples
@@ -91,15 +93,26 @@ struct EngineStats {
   std::uint64_t triples = 0, pairs = 0;
   std::uint64_t pair_candidates = 0;
   std::uint64_t anchors_without_frame = 0;  // dependent w_il, w_ir (frictionless anchor)
-  std::uint64_t wedge_scanned = 0;          // wrenches looked at by the (c) sweeps
+  std::uint64_t wedge_scanned = 0;          // wrenches looked at by the (c) sweeps (FC-pair ones skipped)
   double seconds_pairs = 0, seconds_triples = 0;
   // The triples' time by phase: (b) and the angular order, (a) crossings (the β order
   // included), (c) sweeps, and the rows (exact tests of uncertain candidates, and the output).
   double seconds_order = 0, seconds_crossings = 0, seconds_cones = 0, seconds_rows = 0;
 };
 
+// A kernel whose signs are exact (so its orders are consistent) says so with
+// `static constexpr bool exact_signs = true;`; the engine then trusts positions in its sorted
+// orders where a tolerant kernel is asked again.
+template <class K>
+constexpr bool has_exact_signs() {
+  if constexpr (requires { K::exact_signs; }) return K::exact_signs;
+  return false;
+}
+
 template <class K>
 class Engine {
+  static constexpr bool kExactSigns = has_exact_signs<K>();
+
  public:
   explicit Engine(const K& k)
       : k_(k), n_(static_cast<std::uint32_t>(k.contacts())), stride_((std::size_t{n_} + 63) / 64) {
@@ -554,6 +567,10 @@ class Engine {
           // Strictly inside E_l (off all three faces): a is then a strictly positive
           // combination of w, w_ll, w_lr, so a ∈ int(F_l + F_m) (Case (c)) and the triple is FC.
           strict = alpha > 0 && open(p);
+          // A kernel with a tolerance may sort a wrench on a face away from the end runs: it
+          // asks the two face orientations of the wrench itself, as the exact test would.
+          if constexpr (!kExactSigns)
+            strict = strict && k_.orient(p_lli, ll, A.il, w) != 0 && k_.orient(p_lri, lr, A.il, w) != 0;
         } else {
           // w = α a − β w_l with β > 0 (same direction as −P(w_l)); need α ≥ 0, where the
           // coefficient of w_il in the basis (w_l, w_il) is −α.

@@ -25,6 +25,8 @@ struct FilterStats {
 
 class WrenchTable {
  public:
+  static constexpr bool exact_signs = true;  // every sign is exact (the engine may trust its orders)
+
   explicit WrenchTable(const ContactSet& set);
   explicit WrenchTable(std::vector<Wrench> wrenches);
 
@@ -55,7 +57,7 @@ class WrenchTable {
   // sign((w_p × w_r)·(w_p × w_q)). Exact; meant for degenerate (coplanar) situations only.
   int coef_sign(std::size_t r, std::size_t p, std::size_t q) const;
 
-  // The filter's view of one pair: the approximate cross product fl(ũ × ṽ) (NaN if either
+  // The filter's view of one pair: the approximate cross product fl(ũ × ṽ) (zero if either
   // wrench is not filterable).
   struct PairApprox {
     double c[3];
@@ -68,8 +70,8 @@ class WrenchTable {
   }
   // sign det[w_a, w_b, w_c] given the precomputed pair (a, b). Stages (docs/filter.md): a
   // static bound for the whole table, parallel forces, a per-determinant bound, exact integers.
-  // A wrench that is not filterable has NaN approximations, so d is NaN, both comparisons are
-  // false and the static stage never decides for it.
+  // A wrench that is not filterable has zero approximations, so d = 0 exactly, which is never
+  // beyond the bound (≥ 0): the static stage never decides for it.
   int orient(const PairApprox& ab, std::size_t a, std::size_t b, std::size_t c) const {
     const Approx& w = approx_[c];
     const double d = ab.c[0] * w.v[0] + ab.c[1] * w.v[1] + ab.c[2] * w.v[2];
@@ -82,7 +84,7 @@ class WrenchTable {
 
  private:
   // The hot part, 24 bytes a wrench: the double image of the primitive integer wrench, or three
-  // NaNs when it is not filterable.
+  // zeros when it is not filterable.
   struct Approx {
     double v[3];
   };
