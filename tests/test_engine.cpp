@@ -198,3 +198,66 @@ TEST_CASE("--stats: per-source counts agree with an independent count of the (a)
   CHECK(crossings_seen > 0);
   CHECK(pair_triples_seen > 0);
 }
+
+TEST_CASE("one anchor with more than 4096 wrenches below its plane: (a)'s summary words, against the brute force") {
+  // Anchor 0 has the wrenches (1, 0, 0), (0, 1, 0): its plane is t = 0 and a wrench is below it
+  // when t > 0. The other 2 × 2079 wrenches are below, except those of 20 contacts, chosen so that
+  // their fans cross −F_0 with almost every wrench below (α and β prefixes of nearly all 4118
+  // positions): the bitmap over β positions of (a)'s sweep is read through two summary words.
+  {
+    const int side = 1;
+    fuzz::Rng rng(4097);
+    std::vector<Wrench> w = {{Q(1), Q(0), Q(0)}, {Q(0), Q(1), Q(0)}};
+    const std::size_t contacts = 2080, few = 20;
+    while (w.size() < 2 * contacts) {
+      if (w.size() / 2 <= few)
+        w.push_back({Q(rng.between(-3, 3)), Q(side * rng.between(-120, -80)), Q(-side * rng.between(1, 3))});
+      else {
+        // Both wrenches of a contact close together: neighbours in the α and β orders, so that the
+        // contacts at β positions past 4096 have no wrench before it to be found through.
+        const Wrench v{Q(side * 100 * rng.between(-50, -1)), Q(100 * rng.between(-50, 50)), Q(side * 100 * rng.between(1, 50))};
+        w.push_back(v);
+        w.push_back(v + Wrench{Q(0), Q(1), Q(1)});
+      }
+    }
+    const WrenchTable t(w);
+    std::size_t majority = 0;
+    for (std::size_t r = 2; r < w.size(); ++r) majority += sgn(w[r].t) == side;
+    REQUIRE(majority > 4096);
+    Engine<WrenchTable> e(t);
+    Triples got;
+    e.anchor_fc_triples(0, [&](std::uint32_t i, std::uint32_t j, std::uint32_t k) { got.push_back({i, j, k}); });
+    // The brute force for the triples {0, j, k}.
+    const auto n = static_cast<std::uint32_t>(contacts);
+    std::vector<char> pair0(n, 0);
+    for (std::uint32_t j = 1; j < n; ++j) pair0[j] = pair_spans(t, 0, j);
+    // (a) straight from its definition: u of one contact strictly above the plane, v of the
+    // other strictly below, det[u, v, w_0l] < 0 < det[u, v, w_0r].
+    auto crossing = [&](std::uint32_t j, std::uint32_t k) {
+      for (int flip = 0; flip < 2; ++flip)
+        for (std::uint32_t x = 0; x < 2; ++x)
+          for (std::uint32_t y = 0; y < 2; ++y) {
+            const Wrench &u = w[2 * (flip ? k : j) + x], &v = w[2 * (flip ? j : k) + y];
+            if (sgn(det(w[1], w[0], u)) > 0 && sgn(det(w[1], w[0], v)) < 0 && sgn(det(u, v, w[0])) < 0 &&
+                sgn(det(u, v, w[1])) > 0)
+              return true;
+          }
+      return false;
+    };
+    Triples want;
+    std::uint64_t by_crossing = 0;
+    for (std::uint32_t j = 1; j < n; ++j)
+      for (std::uint32_t k = j + 1; k < n; ++k) {
+        const std::uint32_t idx[6] = {0, 1, 2 * j, 2 * j + 1, 2 * k, 2 * k + 1};
+        const bool with_pair = pair0[j] || pair0[k] || pair_spans(t, j, k);
+        if (with_pair || spans(t, idx, 6)) want.push_back({0, j, k});
+        // Only triples with a wrench of the few above the plane can cross it.
+        if (!with_pair && (j <= few || k <= few) && crossing(j, k)) ++by_crossing;
+      }
+    CHECK(got == want);
+    CHECK(want.size() > 1000);
+    // (c) finds most of these too: the count catches a crossing (a) alone missed.
+    CHECK(e.stats.found[EngineStats::kCrossing] == by_crossing);
+    CHECK(by_crossing > 0);
+  }
+}

@@ -136,6 +136,14 @@ class Engine {
     stats.seconds_triples += seconds_since(t0);
   }
 
+  // Calls out(i, j, k) for the FC triples owned by anchor i (i < j < k), in lexicographic order.
+  template <class Out>
+  void anchor_fc_triples(std::uint32_t i, Out&& out) {
+    fc_pairs();
+    if (cand_bits_.size() != std::size_t{n_} * stride_ * kSlots) cand_bits_.assign(std::size_t{n_} * stride_ * kSlots, 0);
+    if (i + 2 < n_) anchor_triples(i, out);
+  }
+
   EngineStats stats;
 
  private:
