@@ -87,7 +87,7 @@ void WrenchTable::prepare() {
   static_bound_ = kErr * (6 * m[0] * m[1] * m[2]) * (1 + 0x1p-50);
 }
 
-int WrenchTable::orient_slow(const PairApprox& ab, std::size_t a, std::size_t b, std::size_t c) const {
+int WrenchTable::orient_slow(double d, std::size_t a, std::size_t b, std::size_t c) const {
   // Three parallel forces: the 3 × 2 force block has rank ≤ 1, the determinant is exactly zero.
   if (force_line_[a] == force_line_[b] && force_line_[b] == force_line_[c]) {
     ++stats.parallel_forces;
@@ -97,8 +97,6 @@ int WrenchTable::orient_slow(const PairApprox& ab, std::size_t a, std::size_t b,
   const Magnitude& v = magnitude_[b];
   const Magnitude& w = magnitude_[c];
   if (u.ok && v.ok && w.ok) {
-    const Approx& x = approx_[c];
-    const double d = ab.c[0] * x.v[0] + ab.c[1] * x.v[1] + ab.c[2] * x.v[2];
     const double perm = (u.abs[1] * v.abs[2] + u.abs[2] * v.abs[1]) * w.abs[0] +
                         (u.abs[2] * v.abs[0] + u.abs[0] * v.abs[2]) * w.abs[1] +
                         (u.abs[0] * v.abs[1] + u.abs[1] * v.abs[0]) * w.abs[2];

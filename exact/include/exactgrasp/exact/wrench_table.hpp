@@ -77,7 +77,7 @@ class WrenchTable {
     const double d = ab.c[0] * w.v[0] + ab.c[1] * w.v[1] + ab.c[2] * w.v[2];
     if (d > static_bound_) return 1;
     if (d < -static_bound_) return -1;
-    return orient_slow(ab, a, b, c);
+    return orient_slow(d, a, b, c);
   }
 
   mutable FilterStats stats;
@@ -93,7 +93,8 @@ class WrenchTable {
     double abs[3];
     bool ok;  // filterable: every integer component has at most 200 bits
   };
-  int orient_slow(const PairApprox& ab, std::size_t a, std::size_t b, std::size_t c) const;
+  // The stages after the static one; d is the filter value fl(ab · w̃) the static stage computed.
+  int orient_slow(double d, std::size_t a, std::size_t b, std::size_t c) const;
   int orient_exact(std::size_t a, std::size_t b, std::size_t c) const;
   bool parallel_exact(std::size_t a, std::size_t b) const;
   void prepare();
