@@ -297,11 +297,13 @@ TEST_CASE("draw: an SVG with every contact, the grasp and its witness") {
   const std::string svg = draw_svg(set, opt);
   CHECK(svg.rfind("<?xml", 0) == 0);
   CHECK(svg.find("</svg>") != std::string::npos);
-  std::size_t circles = 0;
-  for (std::size_t p = svg.find("<circle"); p != std::string::npos; p = svg.find("<circle", p + 1)) ++circles;
-  CHECK(circles == set.size() + 1);  // the contacts and the pivot
-  CHECK(svg.find("pivot of the separating plane") != std::string::npos);
-  CHECK(svg.find("w_2l (on the separating plane)") != std::string::npos);
+  std::size_t grasp_dots = 0;
+  for (std::size_t p = svg.find("<circle class=\"contact grasp\""); p != std::string::npos;
+       p = svg.find("<circle class=\"contact grasp\"", p + 1))
+    ++grasp_dots;
+  CHECK(grasp_dots == 3);  // the grasp's contacts (the others only where they fall in the view)
+  CHECK(svg.find("pivot (") != std::string::npos);
+  CHECK(svg.find("w_2l: on the separating plane") != std::string::npos);
   CHECK(svg.find("extra 1 2 3 &lt;&amp;&gt;") != std::string::npos);  // escaped
   CHECK(svg.find("<&>") == std::string::npos);
   // Long caption lines are wrapped at spaces, none longer than the picture's width, no word lost,

@@ -153,7 +153,7 @@ TEST_CASE("draw: a contact set, a grasp with its witness; bad grasps exit 2") {
   expect(dir, {"draw", "box5.txt", "--grasp", "1,2,3", "-o", "g.svg"}, 0);
   const std::string svg = dir.read("g.svg");
   CHECK(contains(svg, "not force closure"));
-  CHECK(contains(svg, "pivot of the separating plane"));
+  CHECK(contains(svg, "pivot ("));
   const Result plain = expect(dir, {"draw", "box5.txt"}, 0);
   CHECK(starts_with(plain.out, "<?xml"));
   CHECK(contains(expect(dir, {"draw", "box5.txt", "--grasp", "1,2,9", "-o", "bad.svg"}, 2).err, "--grasp:1:5: index 3"));
