@@ -8,6 +8,7 @@
 #include "exactgrasp/exact/reader.hpp"
 #include "exactgrasp/verify/draw.hpp"
 #include "exactgrasp/verify/grasp_list.hpp"
+#include "exactgrasp/verify/html_report.hpp"
 #include "exactgrasp/verify/report_reader.hpp"
 #include "exactgrasp/verify/report_writer.hpp"
 #include "exactgrasp/verify/verify.hpp"
@@ -53,6 +54,7 @@ int cmd_verify(Args& args) {
   args.option("--max-explained");
   args.option("--certificates");
   args.option("--draw");
+  args.option("--html");
   declare_grasp_format(args);
   args.flag("--as-double");
   args.parse();
@@ -97,6 +99,11 @@ int cmd_verify(Args& args) {
   opt.max_explained = max_explained;
   opt.contacts_name = contacts_path;
   opt.grasps_name = grasps_path;
+  if (auto path = args.value("--html")) {
+    AtomicFile f(*path);
+    write_html_report(f.stream(), v, opt);
+    f.commit();
+  }
   ExplainedHook hook;
   if (draw_dir) {
     hook = [&](const GraspExplanation& e, bool missing) {

@@ -33,7 +33,8 @@ const std::vector<Command>& commands() {
        cmd_enumerate},
       {"verify", "diff a grasp list from any implementation against the exact truth, explained",
        "usage: exactgrasp verify [--pairs] [grasp-list options] [--max-explained N] [--json]\n"
-       "                         [--certificates FILE] [--draw DIR] [--as-double] CONTACTS GRASPS\n\n"
+       "                         [--certificates FILE] [--draw DIR] [--html FILE] [--as-double]\n"
+       "                         CONTACTS GRASPS\n\n"
        "Compares GRASPS (one grasp per line, 0-based contact indices; spec/formats.md) with\n"
        "the exact set of force-closure triples (--pairs: FC pairs) of CONTACTS.\n"
        "Output (grammar: docs/formats.md): 'missing M extra E agree A', then one line per\n"
@@ -55,6 +56,9 @@ const std::vector<Command>& commands() {
        "  --certificates FILE a certificate (spec/formats.md) for every reported and every\n"
        "                      missing grasp, written atomically; re-check with 'exactgrasp check'\n"
        "  --draw DIR          an SVG picture per explained difference, DIR/missing-i-j-k.svg\n"
+       "  --html FILE         one self-contained HTML page (written atomically): the summary by\n"
+       "                      reason and a sortable, filterable table of the differences, each\n"
+       "                      with its picture, margin, certificate and reason in words\n"
        "  --as-double         take the truth of CONTACTS with every number rounded to the nearest\n"
        "                      double (MPFR): if the differences vanish, the other tool's arithmetic\n"
        "                      was right and its input was not what you thought\n\n"

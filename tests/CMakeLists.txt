@@ -16,3 +16,6 @@ foreach(src IN LISTS test_sources)
   get_filename_component(stem ${src} NAME_WE)
   exactgrasp_test(${stem} ${src})
 endforeach()
+
+# The browser test exits 77 when no chromium is installed (scripts/setup.sh installs it).
+set_tests_properties(test_html_report PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)

@@ -16,25 +16,13 @@
 #include "exactgrasp/exact/reader.hpp"
 #include "exactgrasp/verify/draw.hpp"
 #include "exactgrasp/verify/verify.hpp"
+#include "picture_fixtures.hpp"
 
 using namespace exactgrasp;
 
 namespace {
 
-// A 1 x 0.6 box sampled on a 0.1 grid (the case), inward normals, mu = 1/2. Contact order:
-// bottom x = 0.1..0.9 and top alternating (0..17), then left and right y = 0.1..0.5 (18..27).
-ContactSet grid_box() {
-  std::string t;
-  for (int i = 1; i <= 9; ++i) {
-    t += "0." + std::to_string(i) + " 0 0 1 1/2\n";
-    t += "0." + std::to_string(i) + " 0.6 0 -1 1/2\n";
-  }
-  for (int j = 1; j <= 5; ++j) {
-    t += "0 0." + std::to_string(j) + " 1 0 1/2\n";
-    t += "1 0." + std::to_string(j) + " -1 0 1/2\n";
-  }
-  return read_contacts(t, "grid-box");
-}
+ContactSet grid_box() { return read_contacts(picture_fixtures::grid_box_text(), "grid-box"); }
 
 // A 7-gon with integer vertices, three contacts per edge (at 1/4, 1/2, 3/4), mu = 1/3.
 ContactSet polygon7() {

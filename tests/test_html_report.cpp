@@ -1,0 +1,264 @@
+// `verify --html` in a real browser: Debian's chromium, headless, loads the page from a file URL,
+// takes a screenshot (checked: a PNG of the window's size) and dumps the DOM after the page's
+// script ran; the DOM is queried for the counts (one table row per difference, the summary equal
+// to `verify --json`'s, a picture and the `verify --certificates` certificate per explained
+// difference) and for the filter and the sort driven by the URL fragment or query.
+//
+// Skips (exit 77, ctest SKIP_RETURN_CODE) only when no chromium is installed; scripts/setup.sh
+// installs it, so CI runs it. EXACTGRASP_CHROMIUM names another browser binary.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "cli_support.hpp"
+#include "exactgrasp/exact/reader.hpp"
+#include "picture_fixtures.hpp"
+
+using namespace cli_test;
+using exactgrasp::Q;
+
+namespace {
+
+constexpr int kSkip = 77;
+
+std::string find_chromium() {
+  if (const char* e = std::getenv("EXACTGRASP_CHROMIUM"); e && *e) return e;
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "/usr/bin:/bin";
+  std::size_t start = 0;
+  while (start <= dirs.size()) {
+    std::size_t end = dirs.find(':', start);
+    if (end == std::string::npos) end = dirs.size();
+    const std::string dir = dirs.substr(start, end - start);
+    for (const char* name : {"chromium", "chromium-browser"}) {
+      const fs::path p = fs::path(dir.empty() ? "." : dir) / name;
+      if (::access(p.c_str(), X_OK) == 0) return p.string();
+    }
+    start = end + 1;
+  }
+  return "";
+}
+
+// Decided before doctest runs: no browser, nothing to test here.
+const std::string kChromium = [] {
+  std::string c = find_chromium();
+  if (c.empty()) {
+    std::printf("SKIP: no chromium on PATH (scripts/setup.sh installs it); set EXACTGRASP_CHROMIUM\n");
+    std::fflush(stdout);
+    std::exit(kSkip);
+  }
+  return c;
+}();
+
+std::string quoted(const std::string& s) {
+  std::string o = "'";
+  for (char c : s) o += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return o + "'";
+}
+
+// Runs headless chromium on `url` with extra flags; stdout to `out`. Its own profile and HOME in
+// the test's directory; a minute at most.
+void chromium(const TempDir& dir, const std::string& flags, const std::string& url, const std::string& out) {
+  const std::string cmd = "HOME=" + quoted(dir / "home") + " timeout 60 " + quoted(kChromium) +
+                          " --headless --no-sandbox --disable-gpu --no-first-run --hide-scrollbars"
+                          " --user-data-dir=" + quoted(dir / "profile") + " " + flags + " " + quoted(url) + " > " +
+                          quoted(dir / out) + " 2> " + quoted(dir / (out + ".err"));
+  const int rc = std::system(cmd.c_str());
+  REQUIRE_MESSAGE(rc == 0, "chromium failed (" << rc << "): " << cmd << "\n" << slurp(dir / (out + ".err")));
+}
+
+std::string dump_dom(const TempDir& dir, const std::string& fragment, const std::string& out) {
+  chromium(dir, "--dump-dom", "file://" + (dir / "report.html") + fragment, out);
+  const std::string dom = dir.read(out);
+  REQUIRE_MESSAGE(contains(dom, "data-ready=\"yes\""), "the page's script did not finish:\n" << dom.substr(0, 2000));
+  return dom;
+}
+
+struct Row {
+  std::string kind, reason, grasp, margin;
+  bool hidden = false;
+};
+
+// The difference rows in document order (the page sorts by reordering them).
+std::vector<Row> rows_of(const std::string& dom) {
+  std::vector<Row> out;
+  const std::regex tr("<tr class=\"diff\"([^>]*)>");
+  const auto get = [](const std::string& attrs, const std::string& name) {
+    std::smatch m;
+    return std::regex_search(attrs, m, std::regex(" " + name + "=\"([^\"]*)\"")) ? std::string(m[1]) : std::string();
+  };
+  for (auto it = std::sregex_iterator(dom.begin(), dom.end(), tr); it != std::sregex_iterator(); ++it) {
+    const std::string a = (*it)[1];
+    out.push_back({get(a, "data-kind"), get(a, "data-reason"), get(a, "data-grasp"), get(a, "data-margin"),
+                   std::regex_search(a, std::regex(" hidden(=|\\s|$)"))});
+  }
+  return out;
+}
+
+std::vector<Row> shown(const std::vector<Row>& rows) {
+  std::vector<Row> out;
+  for (const Row& r : rows)
+    if (!r.hidden) out.push_back(r);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("verify --html: a self-contained page, checked in headless chromium") {
+  TempDir dir;
+  const std::string text = picture_fixtures::grid_box_text();
+  dir.write("box.txt", text);
+  // Their list: the truth (written here from the definition) with five FC triples dropped, three
+  // triples that are not FC added, one FC triple listed twice.
+  const exactgrasp::ContactSet set = exactgrasp::read_contacts(text, "box.txt");
+  const std::vector<std::string> truth = lines_of(independent::canonical_list(set, false));
+  REQUIRE(truth.size() > 300);
+  std::string theirs;
+  for (std::size_t k = 0; k < truth.size(); ++k)
+    if (k < 200 || k >= 205) theirs += truth[k] + "\n";
+  theirs += "0 9 18\n14 16 19\n8 15 27\n" + truth[0] + "\n";
+  dir.write("theirs.txt", theirs);
+
+  const Result js = run_in(dir, {"verify", "--json", "--certificates", "certs.jsonl", "box.txt", "theirs.txt"}, 60);
+  CLI_CHECK_STATUS(js, 1);
+  const nlohmann::json report = nlohmann::json::parse(js.out);
+  REQUIRE(report["missing"] == 5);
+  REQUIRE(report["extra"] == 3);
+  const Result plain = run_in(dir, {"verify", "box.txt", "theirs.txt"}, 60);
+  const Result html = run_in(dir, {"verify", "--html", "report.html", "box.txt", "theirs.txt"}, 60);
+  CLI_CHECK_STATUS(html, 1);
+  CHECK(html.out == plain.out);  // --html adds a file, the report on stdout is unchanged
+
+  // Self-contained: no network, no external resource (the SVG namespace is a name, not a fetch).
+  const std::string page = dir.read("report.html");
+  CHECK(starts_with(page, "<!DOCTYPE html>"));
+  CHECK_FALSE(std::regex_search(page, std::regex("<link|<img|<iframe|\\ssrc=|@import|url\\((?!#)", std::regex::icase)));
+  std::string without_ns = std::regex_replace(page, std::regex("xmlns=\"http://www.w3.org/2000/svg\""), "");
+  CHECK_FALSE(contains(without_ns, "http:"));
+  CHECK_FALSE(contains(without_ns, "https:"));
+  CHECK_FALSE(fs::exists(dir.path() / "report.html.tmp"));
+
+  // A screenshot: a PNG of the window's size.
+  chromium(dir, "--window-size=1280,1600 --screenshot=" + quoted(dir / "shot.png"), "file://" + (dir / "report.html"),
+           "shot.out");
+  const std::string png = dir.read("shot.png");
+  REQUIRE(png.size() > 24);
+  CHECK(png.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0);
+  const auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned>(static_cast<unsigned char>(png[at])) << 24) |
+           (static_cast<unsigned>(static_cast<unsigned char>(png[at + 1])) << 16) |
+           (static_cast<unsigned>(static_cast<unsigned char>(png[at + 2])) << 8) |
+           static_cast<unsigned>(static_cast<unsigned char>(png[at + 3]));
+  };
+  CHECK(be32(16) == 1280);
+  CHECK(be32(20) == 1600);
+  CHECK(png.size() > 50000);  // a page with text, tables and pictures, not a blank window
+
+  // The whole table: one row per difference, in the JSON's order, with its picture and certificate.
+  const std::string dom = dump_dom(dir, "", "all.html");
+  const std::vector<Row> rows = rows_of(dom);
+  const auto& diffs = report["differences"];
+  REQUIRE(rows.size() == diffs.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    CHECK_FALSE(rows[k].hidden);
+    CHECK(rows[k].kind == diffs[k]["kind"].get<std::string>());
+    CHECK(rows[k].reason == diffs[k]["reason"].get<std::string>());
+    CHECK(rows[k].margin == diffs[k]["margin"].get<std::string>());
+    std::string g;
+    for (const auto& i : diffs[k]["grasp"]) g += (g.empty() ? "" : " ") + std::to_string(i.get<int>());
+    CHECK(rows[k].grasp == g);
+  }
+  std::size_t pictures = 0;
+  for (std::size_t p = dom.find("<td class=\"pic\"><div class=\"picture\""); p != std::string::npos;
+       p = dom.find("<td class=\"pic\"><div class=\"picture\"", p + 1))
+    ++pictures;
+  CHECK(pictures == diffs.size());
+  for (const std::string& line : lines_of(dir.read("certs.jsonl"))) {
+    const nlohmann::json c = nlohmann::json::parse(line);
+    const bool differs = std::any_of(diffs.begin(), diffs.end(), [&](const auto& d) { return d["grasp"] == c["grasp"]; });
+    CHECK_MESSAGE(contains(dom, "<code>" + line + "</code>") == differs, line);
+  }
+  // The summary: exactly the JSON report's (group, reason, count) triples.
+  std::multiset<std::string> dom_summary, json_summary;
+  const std::regex srow("<tr class=\"summary-row\" data-group=\"([^\"]*)\" data-reason=\"([^\"]*)\" data-count=\"([^\"]*)\"");
+  for (auto it = std::sregex_iterator(dom.begin(), dom.end(), srow); it != std::sregex_iterator(); ++it)
+    dom_summary.insert((*it)[1].str() + " " + (*it)[2].str() + " " + (*it)[3].str());
+  for (const char* group : {"missing", "extra"})
+    for (const auto& e : report["summary"][group])
+      json_summary.insert(std::string(group) + " " + e["reason"].get<std::string>() + " " +
+                          std::to_string(e["count"].get<int>()));
+  CHECK(dom_summary == json_summary);
+  CHECK(dom_summary.size() >= 3);
+  for (const char* key : {"missing", "extra", "agree", "reported"})
+    CHECK(contains(dom, "data-key=\"" + std::string(key) + "\" data-value=\"" + std::to_string(report[key].get<int>()) + "\""));
+
+  // Filter by reason through the fragment, sorted by exact margin descending.
+  {
+    const auto& missing = report["summary"]["missing"];
+    const auto it = std::find_if(missing.begin(), missing.end(), [](const auto& e) { return e["reason"] == "fc-zero"; });
+    REQUIRE(it != missing.end());
+    const std::vector<Row> all = rows_of(dump_dom(dir, "#reason=fc-zero&sort=margin&dir=desc", "reason.html"));
+    REQUIRE(all.size() == diffs.size());
+    const std::vector<Row> s = shown(all);
+    REQUIRE(s.size() == (*it)["count"].get<std::size_t>());
+    REQUIRE(s.size() >= 2);
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      CHECK(s[k].reason == "fc-zero");
+      if (k) CHECK(Q(s[k - 1].margin) >= Q(s[k].margin));
+    }
+    CHECK(Q(s.front().margin) > Q(s.back().margin));
+    for (const Row& r : all)
+      if (r.hidden) CHECK(r.reason != "fc-zero");
+  }
+  // Kind and search text through the query string, sorted by margin ascending: exactly the
+  // extras whose grasp, reason or explanation contains the text.
+  {
+    std::vector<std::string> expected;
+    for (const auto& d : diffs) {
+      std::string hay = d["kind"].get<std::string>() + " " + d["reason"].get<std::string>() + " " + d["text"].get<std::string>();
+      for (const auto& l : d["details"]) hay += " " + l.get<std::string>();
+      for (char& c : hay) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      if (d["kind"] == "extra" && contains(hay, "exact zero")) expected.push_back(d["margin"].get<std::string>());
+    }
+    REQUIRE(expected.size() >= 2);
+    REQUIRE(expected.size() < 3);  // the search takes some extras, not all
+    std::sort(expected.begin(), expected.end(), [](const std::string& x, const std::string& y) { return Q(x) < Q(y); });
+    // The same page with what a later version of the JSON report might carry: a new kind, a new
+    // summary group and reason, a new field. The page shows them without knowing them.
+    const std::string open_tag = "<script type=\"application/json\" id=\"eg-report\">";
+    const std::size_t at = page.find(open_tag) + open_tag.size(), end = page.find("</script>", at);
+    REQUIRE(at > open_tag.size());
+    nlohmann::json future = nlohmann::json::parse(page.substr(at, end - at));
+    future["tolerated"] = 1;
+    future["differences"].push_back({{"kind", "tolerated"}, {"grasp", {1, 2, 3}}, {"reason", "tolerated"},
+                                     {"text", "inside the tolerance band"}, {"margin", "1/1000000000000"},
+                                     {"band", "1e-9"}, {"explained", true}});
+    future["summary"]["tolerated"] = {{{"reason", "tolerated"}, {"count", 1}, {"text", "inside the band"}}};
+    std::string embedded = future.dump();
+    embedded = std::regex_replace(embedded, std::regex("<"), "\\u003c");
+    dir.write("report.html", page.substr(0, at) + embedded + page.substr(end));
+    const std::string fdom = dump_dom(dir, "?kind=extra&q=exact%20ZERO&sort=margin&dir=asc", "q.html");
+    const std::vector<Row> all = rows_of(fdom);
+    REQUIRE(all.size() == diffs.size() + 1);
+    const std::vector<Row> s = shown(all);
+    REQUIRE(s.size() == expected.size());
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      CHECK(s[k].kind == "extra");
+      CHECK(s[k].margin == expected[k]);
+    }
+    CHECK(std::any_of(all.begin(), all.end(), [](const Row& r) { return r.kind == "tolerated" && r.hidden; }));
+    CHECK(contains(fdom, "<tr class=\"summary-row\" data-group=\"tolerated\" data-reason=\"tolerated\" data-count=\"1\""));
+    CHECK(contains(fdom, "data-key=\"tolerated\" data-value=\"1\""));
+    CHECK(contains(fdom, "<li>band: 1e-9</li>"));
+    CHECK(contains(fdom, "<option value=\"tolerated\">tolerated</option>"));
+  }
+}
