@@ -18,6 +18,7 @@ int cmd_draw(Args& args) {
   args.expect_positionals(1, 1, "CONTACTS");
   const ContactSet set = read_contact_file(args.positionals()[0]);
   DrawOptions opt;
+  opt.index_base = args.has("--one-based") ? 1 : 0;
   opt.title = args.positionals()[0] + ": " + std::to_string(set.size()) + " contacts";
   std::optional<GraspExplanation> ex;
   if (auto g = args.value("--grasp")) {
@@ -41,7 +42,7 @@ int cmd_draw(Args& args) {
     opt.grasp = grasp;
     opt.explanation = &*ex;
     std::string t;
-    for (auto c : grasp) t += (t.empty() ? "" : " ") + std::to_string(c);
+    for (auto c : grasp) t += (t.empty() ? "" : " ") + std::to_string(c + opt.index_base);
     opt.title += "; grasp " + t + (ex->fc ? ": force closure" : ": not force closure");
   }
   with_output(args, [&](std::ostream& os) { os << draw_svg(set, opt); });

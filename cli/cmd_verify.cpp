@@ -101,7 +101,9 @@ int cmd_verify(Args& args) {
   opt.grasps_name = grasps_path;
   if (auto path = args.value("--html")) {
     AtomicFile f(*path);
-    write_html_report(f.stream(), v, opt);
+    HtmlOptions html;
+    html.index_base = format.one_based ? 1 : 0;
+    write_html_report(f.stream(), v, opt, html);
     f.commit();
   }
   ExplainedHook hook;

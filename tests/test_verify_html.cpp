@@ -4,6 +4,8 @@
 #include <doctest/doctest.h>
 
 #include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
 
 #include "cli_support.hpp"
 
@@ -63,4 +65,23 @@ TEST_CASE("verify --html: atomic, complete, one picture and certificate per expl
   CLI_CHECK_STATUS(nowhere, 2);
   CHECK(contains(nowhere.err, "no/such/dir/r.html"));
   for (const std::string& e : dir.entries()) CHECK_MESSAGE(e.find(".tmp") == std::string::npos, e);
+}
+
+TEST_CASE("draw --one-based: the picture counts contacts from 1, like the grasp given") {
+  TempDir dir;
+  dir.copy("cli/box5.txt", "box5.txt");
+  CLI_CHECK_STATUS(run_in(dir, {"draw", "box5.txt", "--grasp", "1,2,3", "-o", "zero.svg"}), 0);
+  CLI_CHECK_STATUS(run_in(dir, {"draw", "box5.txt", "--grasp", "2,3,4", "--one-based", "-o", "one.svg"}), 0);
+  const auto numbers = [](const std::string& svg, int shift) {
+    std::multiset<int> out;
+    const std::regex label("<text class=\"label\"[^>]*>([0-9]+)</text>");
+    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), label); it != std::sregex_iterator(); ++it)
+      out.insert(std::stoi((*it)[1]) + shift);
+    return out;
+  };
+  const std::string zero = dir.read("zero.svg"), one = dir.read("one.svg");
+  CHECK(numbers(zero, 0).size() >= 3);
+  CHECK(numbers(one, 0) == numbers(zero, 1));
+  CHECK(contains(one, "grasp 2 3 4"));
+  CHECK(contains(zero, "grasp 1 2 3"));
 }
