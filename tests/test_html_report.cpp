@@ -234,9 +234,9 @@ TEST_CASE("verify --html: a self-contained page, checked in headless chromium") 
     std::sort(expected.begin(), expected.end(), [](const std::string& x, const std::string& y) { return Q(x) < Q(y); });
     // The same page with what a later version of the JSON report might carry: a new kind, a new
     // summary group and reason, a new field. The page shows them without knowing them.
-    const std::string open_tag = "<script type=\"application/json\" id=\"eg-report\">";
-    const std::size_t at = page.find(open_tag) + open_tag.size(), end = page.find("</script>", at);
-    REQUIRE(at > open_tag.size());
+    const std::string open_tag = "<script type=\"application/json\" id=\"eg-report\"";
+    REQUIRE(page.find(open_tag) != std::string::npos);
+    const std::size_t at = page.find('>', page.find(open_tag)) + 1, end = page.find("</script>", at);
     nlohmann::json future = nlohmann::json::parse(page.substr(at, end - at));
     future["tolerated"] = 1;
     future["differences"].push_back({{"kind", "tolerated"}, {"grasp", {1, 2, 3}}, {"reason", "tolerated"},

@@ -7,7 +7,11 @@
 #include <regex>
 #include <set>
 
+#include <sstream>
+
 #include "cli_support.hpp"
+#include "exactgrasp/exact/reader.hpp"
+#include "exactgrasp/verify/html_report.hpp"
 
 using namespace cli_test;
 
@@ -43,8 +47,8 @@ TEST_CASE("verify --html: atomic, complete, one picture and certificate per expl
   CHECK(occurrences(page, "id=\"eg-pic-0-view\"") == 1);
   CHECK(occurrences(page, "id=\"eg-pic-2-view\"") == 1);
   // The embedded JSON report is verify --json's, with '<' written as \u003c.
-  const std::string open_tag = "<script type=\"application/json\" id=\"eg-report\">";
-  const std::size_t at = page.find(open_tag) + open_tag.size();
+  const std::string open_tag = "<script type=\"application/json\" id=\"eg-report\"";
+  const std::size_t at = page.find('>', page.find(open_tag)) + 1;
   CHECK(nlohmann::json::parse(page.substr(at, page.find("</script>", at) - at)) == j);
   // --max-explained bounds the pictures too.
   CLI_CHECK_STATUS(run_in(dir, {"verify", "--max-explained", "1", "--html", "one.html", "box5.txt", "theirs.txt"}), 1);
@@ -84,4 +88,22 @@ TEST_CASE("draw --one-based: the picture counts contacts from 1, like the grasp 
   CHECK(numbers(one, 0) == numbers(zero, 1));
   CHECK(contains(one, "grasp 2 3 4"));
   CHECK(contains(zero, "grasp 1 2 3"));
+}
+
+TEST_CASE("write_html_report: pictures for the first max_pictures explained differences, certificates for all") {
+  const exactgrasp::ContactSet set = exactgrasp::read_contact_file(data("cli/box5.txt"));
+  exactgrasp::Verification v(set, 3);
+  const std::uint32_t fc[3] = {0, 1, 2}, extra[3] = {1, 2, 3};
+  v.add(fc, 1);
+  v.add(extra, 2);
+  v.finish();
+  REQUIRE(v.counts().missing + v.counts().extra >= 3);
+  exactgrasp::HtmlOptions h;
+  h.max_pictures = 1;
+  std::ostringstream os;
+  exactgrasp::write_html_report(os, v, exactgrasp::ReportOptions{}, h);
+  const std::string page = os.str();
+  CHECK(occurrences(page, "<svg xmlns=") == 1);
+  CHECK(occurrences(page, "\"certificate\": {") == v.counts().missing + v.counts().extra);
+  CHECK(contains(page, "data-pictures=\"1\""));
 }

@@ -48,6 +48,7 @@ th { background: #f2f2f2; }
 .pic svg { width: 420px; height: auto; border: 1px solid #eee; cursor: zoom-in; }
 .pic.big svg { width: 800px; cursor: zoom-out; }
 .margin, .grasp { font-family: monospace; white-space: nowrap; }
+.pic .note { display: block; max-width: 18em; }
 .note { color: #666; }
 tr.diff[hidden] { display: none; }
 )CSS";
@@ -59,6 +60,7 @@ const char* const kScript = R"JS(
 (function () {
   'use strict';
   var data = JSON.parse(document.getElementById('eg-report').textContent);
+  var pageInfo = document.getElementById('eg-report').dataset;
   var extras = JSON.parse(document.getElementById('eg-extras').textContent);
   var MAX_ROWS = 10000;
   function $(id) { return document.getElementById(id); }
@@ -147,6 +149,9 @@ const char* const kScript = R"JS(
       node.hidden = false;
       pic.append(node);
       pic.addEventListener('click', function () { pic.classList.toggle('big'); });
+    } else if (x && Array.isArray(d.grasp)) {
+      pic.append(el('span', {'class': 'note'}, 'no picture here (the page draws the first ' + pageInfo.pictures +
+                    '): exactgrasp draw CONTACTS --grasp ' + d.grasp.join(',')));
     }
     tr.append(pic);
     var why = el('td', {'class': 'why'});
@@ -287,7 +292,7 @@ ReasonSummary write_html_report(std::ostream& os, const Verification& v, const R
     const Certificate cert = certify(v.set(), e.grasp);
     const std::string id = "eg-pic-" + std::to_string(k);
     extras += std::string(k ? ",\n" : "\n") + "{\"kind\": \"" + (missing ? "missing" : "extra") + "\"";
-    if (html.pictures) {
+    if (k < html.max_pictures) {
       DrawOptions d;
       d.grasp = e.grasp;
       d.explanation = &e;
@@ -334,7 +339,8 @@ ReasonSummary write_html_report(std::ostream& os, const Verification& v, const R
   page += "<div id=\"eg-pictures\">\n";
   os << page;
   os << pictures;
-  page = "</div>\n<script type=\"application/json\" id=\"eg-report\">" + script_safe(json.str()) +
+  page = "</div>\n<script type=\"application/json\" id=\"eg-report\" data-pictures=\"" +
+         std::to_string(html.max_pictures) + "\">" + script_safe(json.str()) +
          "</script>\n<script type=\"application/json\" id=\"eg-extras\">" + script_safe(extras) + "</script>\n";
   page += "<script>" + std::string(kScript) + "</script>\n</body>\n</html>\n";
   os << page;

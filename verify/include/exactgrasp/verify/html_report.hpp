@@ -20,7 +20,9 @@ namespace exactgrasp {
 
 struct HtmlOptions {
   unsigned index_base = 0;  // added to the contact indices of the pictures (1: one-based)
-  bool pictures = true;     // one inline SVG per explained difference
+  // One inline SVG for each of the first max_pictures explained differences (a picture of a set
+  // of a hundred contacts is about 40 KB: a thousand of them make a page too heavy to open).
+  std::size_t max_pictures = 200;
   bool certificates = true; // one certificate per explained difference
 };
 
