@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -232,12 +233,24 @@ TEST_CASE("verify --html: a self-contained page, checked in headless chromium") 
     REQUIRE(expected.size() >= 2);
     REQUIRE(expected.size() < 3);  // the search takes some extras, not all
     std::sort(expected.begin(), expected.end(), [](const std::string& x, const std::string& y) { return Q(x) < Q(y); });
-    // The same page with what a later version of the JSON report might carry: a new kind, a new
-    // summary group and reason, a new field. The page shows them without knowing them.
+    // The page of the same list given one-based, with what a later version of the JSON report
+    // might carry: a new kind, a new summary group and reason, a new field. The page shows them
+    // without knowing them, and finds every difference's picture whichever base its grasps use.
+    std::string theirs1;
+    for (const std::string& line : lines_of(theirs)) {
+      std::istringstream in(line);
+      int a, b, c;
+      in >> a >> b >> c;
+      theirs1 += std::to_string(a + 1) + " " + std::to_string(b + 1) + " " + std::to_string(c + 1) + "\n";
+    }
+    dir.write("theirs1.txt", theirs1);
+    CLI_CHECK_STATUS(run_in(dir, {"verify", "--one-based", "--html", "report1.html", "box.txt", "theirs1.txt"}, 60), 1);
+    const std::string page1 = dir.read("report1.html");
+    CHECK(contains(page1, "data-base=\"1\""));
     const std::string open_tag = "<script type=\"application/json\" id=\"eg-report\"";
-    REQUIRE(page.find(open_tag) != std::string::npos);
-    const std::size_t at = page.find('>', page.find(open_tag)) + 1, end = page.find("</script>", at);
-    nlohmann::json future = nlohmann::json::parse(page.substr(at, end - at));
+    REQUIRE(page1.find(open_tag) != std::string::npos);
+    const std::size_t at = page1.find('>', page1.find(open_tag)) + 1, end = page1.find("</script>", at);
+    nlohmann::json future = nlohmann::json::parse(page1.substr(at, end - at));
     future["tolerated"] = 1;
     future["differences"].push_back({{"kind", "tolerated"}, {"grasp", {1, 2, 3}}, {"reason", "tolerated"},
                                      {"text", "inside the tolerance band"}, {"margin", "1/1000000000000"},
@@ -245,7 +258,7 @@ TEST_CASE("verify --html: a self-contained page, checked in headless chromium") 
     future["summary"]["tolerated"] = {{{"reason", "tolerated"}, {"count", 1}, {"text", "inside the band"}}};
     std::string embedded = future.dump();
     embedded = std::regex_replace(embedded, std::regex("<"), "\\u003c");
-    dir.write("report.html", page.substr(0, at) + embedded + page.substr(end));
+    dir.write("report.html", page1.substr(0, at) + embedded + page1.substr(end));
     const std::string fdom = dump_dom(dir, "?kind=extra&q=exact%20ZERO&sort=margin&dir=asc", "q.html");
     const std::vector<Row> all = rows_of(fdom);
     REQUIRE(all.size() == diffs.size() + 1);
@@ -260,5 +273,10 @@ TEST_CASE("verify --html: a self-contained page, checked in headless chromium") 
     CHECK(contains(fdom, "data-key=\"tolerated\" data-value=\"1\""));
     CHECK(contains(fdom, "<li>band: 1e-9</li>"));
     CHECK(contains(fdom, "<option value=\"tolerated\">tolerated</option>"));
+    std::size_t pictures1 = 0;
+    for (std::size_t p = fdom.find("<td class=\"pic\"><div class=\"picture\""); p != std::string::npos;
+         p = fdom.find("<td class=\"pic\"><div class=\"picture\"", p + 1))
+      ++pictures1;
+    CHECK(pictures1 == diffs.size());
   }
 }

@@ -116,7 +116,20 @@ const char* const kScript = R"JS(
                details: 1, conditions: 1, direction: 1, normal: 1};
   var tbody = $('eg-diff-body');
   var rows = [];
-  var nextExtra = 0;
+  // Each difference's picture and certificate, found by its grasp as the JSON report prints it:
+  // counted from index_base (the page's data-base), or from 0 if the report's grasps match that
+  // way more often.
+  var base = Number(pageInfo.base || 0);
+  function keyed(shift) {
+    var m = {};
+    extras.forEach(function (x) { m[x.grasp.map(function (c) { return c + shift; }).join(' ')] = x; });
+    return m;
+  }
+  function hits(m) {
+    return diffs.filter(function (d) { return Array.isArray(d.grasp) && m[d.grasp.join(' ')]; }).length;
+  }
+  var extraOf = keyed(base);
+  if (base) { var zero = keyed(0); if (hits(zero) > hits(extraOf)) extraOf = zero; }
   function certificateCell(c) {
     if (!c) return null;
     var sentence;
@@ -128,7 +141,7 @@ const char* const kScript = R"JS(
     return el('div', {'class': 'cert'}, el('div', {}, sentence), el('code', {}, JSON.stringify(c)));
   }
   diffs.slice(0, MAX_ROWS).forEach(function (d, i) {
-    var x = d.explained !== false && nextExtra < extras.length ? extras[nextExtra++] : null;
+    var x = Array.isArray(d.grasp) ? extraOf[d.grasp.join(' ')] || null : null;
     var reason = d.reason !== undefined ? String(d.reason) : (d.explained === false ? '(not explained)' : '');
     var grasp = Array.isArray(d.grasp) ? d.grasp.join(' ') : show(d.grasp);
     var search = [d.kind, grasp, reason, d.text || ''].concat(d.details || []).join(' ').toLowerCase();
@@ -291,7 +304,9 @@ ReasonSummary write_html_report(std::ostream& os, const Verification& v, const R
   const ReasonSummary sum = write_json_report(json, v, opt, [&](const GraspExplanation& e, bool missing) {
     const Certificate cert = certify(v.set(), e.grasp);
     const std::string id = "eg-pic-" + std::to_string(k);
-    extras += std::string(k ? ",\n" : "\n") + "{\"kind\": \"" + (missing ? "missing" : "extra") + "\"";
+    std::string g;
+    for (auto c : e.grasp) g += (g.empty() ? "" : ",") + std::to_string(c);
+    extras += std::string(k ? ",\n" : "\n") + "{\"kind\": \"" + (missing ? "missing" : "extra") + "\", \"grasp\": [" + g + "]";
     if (k < html.max_pictures) {
       DrawOptions d;
       d.grasp = e.grasp;
@@ -340,7 +355,7 @@ ReasonSummary write_html_report(std::ostream& os, const Verification& v, const R
   os << page;
   os << pictures;
   page = "</div>\n<script type=\"application/json\" id=\"eg-report\" data-pictures=\"" +
-         std::to_string(html.max_pictures) + "\">" + script_safe(json.str()) +
+         std::to_string(html.max_pictures) + "\" data-base=\"" + std::to_string(html.index_base) + "\">" + script_safe(json.str()) +
          "</script>\n<script type=\"application/json\" id=\"eg-extras\">" + script_safe(extras) + "</script>\n";
   page += "<script>" + std::string(kScript) + "</script>\n</body>\n</html>\n";
   os << page;

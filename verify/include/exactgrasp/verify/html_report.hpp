@@ -19,7 +19,9 @@
 namespace exactgrasp {
 
 struct HtmlOptions {
-  unsigned index_base = 0;  // added to the contact indices of the pictures (1: one-based)
+  // Added to the contact indices of the pictures and of the grasps by which the page finds each
+  // difference's picture and certificate: the base the JSON report's `grasp` arrays use.
+  unsigned index_base = 0;
   // One inline SVG for each of the first max_pictures explained differences (a picture of a set
   // of a hundred contacts is about 40 KB: a thousand of them make a page too heavy to open).
   std::size_t max_pictures = 200;
