@@ -1,6 +1,14 @@
 // exactgrasp enumerate
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <span>
+#include <thread>
 
 #include "io.hpp"
 #include "exactgrasp/exact/exact_engine.hpp"
@@ -9,6 +17,7 @@
 #include "exactgrasp/fast/double_brute.hpp"
 #include "exactgrasp/fast/fast_engine.hpp"
 #include "exactgrasp/fast/shadow.hpp"
+#include "exactgrasp/verify/grasp_writer.hpp"
 
 namespace exactgrasp::cli {
 namespace {
@@ -40,6 +49,96 @@ void print_stats(const std::string& engine, const EngineStats* es, const FilterS
                  static_cast<unsigned long long>(fs->exact));
 }
 
+// A progress line on stderr (a terminal, or --progress): anchors done, triples so far, rate and
+// an ETA from the engine's cost model; shown only once a run has taken EXACTGRASP_PROGRESS_AFTER
+// seconds (default 2). On a terminal the line is redrawn in place, elsewhere a line every 5 s.
+class ProgressMeter {
+ public:
+  ProgressMeter(std::uint32_t anchors, bool tty) : anchors_(anchors), tty_(tty) {
+    if (const char* e = std::getenv("EXACTGRASP_PROGRESS_AFTER")) after_ = std::strtod(e, nullptr);
+  }
+  void update(std::uint32_t done, double cost_done, double cost_total, std::uint64_t triples) {
+    const double t = std::chrono::duration<double>(Clock::now() - start_).count();
+    if (t < after_ || t < last_ + (tty_ ? 0.5 : 5.0)) {
+      if (done != anchors_ || !shown_) return;
+    }
+    last_ = t;
+    const double rate = t > 0 ? static_cast<double>(triples) / t : 0;
+    const double eta = cost_done > 0 ? t * (cost_total - cost_done) / cost_done : 0;
+    std::fprintf(stderr, "%senumerate: anchors %u/%u (%.0f%% of the work), %llu triples, %.3g triples/s, ETA %.0f s%s",
+                 tty_ ? "\r" : "", done, anchors_, cost_total > 0 ? 100 * cost_done / cost_total : 100.0,
+                 static_cast<unsigned long long>(triples), rate, eta, tty_ ? "\x1b[K" : "\n");
+    std::fflush(stderr);
+    shown_ = true;
+  }
+  // Ends a redrawn line.
+  ~ProgressMeter() {
+    if (shown_ && tty_) std::fputc('\n', stderr);
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  std::uint32_t anchors_;
+  bool tty_, shown_ = false;
+  double after_ = 2, last_ = -1e9;
+  Clock::time_point start_ = Clock::now();
+};
+
+// enumerate's output options: format, indexing, threads, shard, progress.
+struct EnumerateOutput {
+  GraspFormat format = GraspFormat::kText;
+  std::uint32_t base = 0;
+  unsigned threads = 1;
+  AnchorRange anchors;
+  bool header = true;     // bin: only the first shard's output has the header (shards concatenate)
+  bool seekable = false;  // the output is a regular file (npy's count is patched in place)
+  std::shared_ptr<ProgressMeter> meter;
+  std::function<void(std::uint32_t, double, double, std::uint64_t)> progress;
+};
+
+unsigned parse_count(const std::string& text, const char* option, unsigned lo, unsigned hi) {
+  unsigned v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (r.ec != std::errc() || r.ptr != text.data() + text.size() || v < lo || v > hi)
+    throw UsageError(std::string(option) + ": expected an integer from " + std::to_string(lo) + " to " +
+                     std::to_string(hi) + ", got '" + text + "'");
+  return v;
+}
+
+EnumerateOutput output_options(const Args& args, std::size_t contacts) {
+  EnumerateOutput o;
+  const auto n = static_cast<std::uint32_t>(contacts);
+  if (auto f = args.value("--format"))
+    if (!parse_grasp_format(*f, o.format) || o.format == GraspFormat::kCount)
+      throw UsageError("--format: expected text, bin or npy, got '" + *f + "'");
+  if (args.has("--count")) {
+    if (args.value("--format")) throw UsageError("--count prints a number: it takes no --format");
+    o.format = GraspFormat::kCount;
+  }
+  if (args.has("--one-based")) o.base = 1;
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  o.threads = cores;
+  if (auto t = args.value("--threads")) o.threads = parse_count(*t, "--threads", 1, 1024);
+  o.anchors = AnchorRange{0, n};
+  if (auto sh = args.value("--shard")) {
+    const auto slash = sh->find('/');
+    if (slash == std::string::npos) throw UsageError("--shard: expected K/N (0 <= K < N), got '" + *sh + "'");
+    const unsigned N = parse_count(sh->substr(slash + 1), "--shard (N of K/N)", 1, 1u << 20);
+    const unsigned k = parse_count(sh->substr(0, slash), "--shard (K of K/N)", 0, N - 1);
+    o.anchors = shard_anchors(n, k, N);
+    o.header = k == 0 || o.format == GraspFormat::kNpy;
+  }
+  struct stat st {};
+  if (auto path = args.value("-o")) o.seekable = ::stat(path->c_str(), &st) != 0 || S_ISREG(st.st_mode);
+  else o.seekable = ::fstat(1, &st) == 0 && S_ISREG(st.st_mode);
+  const bool tty = ::isatty(2) != 0;
+  if ((tty || args.has("--progress")) && !args.has("--no-progress")) {
+    o.meter = std::make_shared<ProgressMeter>(o.anchors.end - o.anchors.begin, tty);
+    o.progress = [m = o.meter](std::uint32_t d, double c, double ct, std::uint64_t k) { m->update(d, c, ct, k); };
+  }
+  return o;
+}
+
 }  // namespace
 
 int cmd_enumerate(Args& args) {
@@ -51,6 +150,13 @@ int cmd_enumerate(Args& args) {
   args.option("--tolerance");
   args.option("-o");
   args.flag("--as-double");
+  args.flag("--count");
+  args.flag("--one-based");
+  args.flag("--progress");
+  args.flag("--no-progress");
+  args.option("--format");
+  args.option("--threads");
+  args.option("--shard");
   args.parse();
   args.expect_positionals(1, 1, "CONTACTS");
   const std::string engine = args.value("--engine").value_or("exact");
@@ -86,39 +192,79 @@ int cmd_enumerate(Args& args) {
     return r.disagreements ? 1 : 0;
   }
   const auto t0 = std::chrono::steady_clock::now();
+  const EnumerateOutput o = output_options(args, set.size());
   EngineStats es;
+  FilterStats fs;
   const EngineStats* esp = nullptr;
   std::optional<WrenchTable> table;
   if (engine == "exact" || engine == "brute") table.emplace(set);
+  const auto n = static_cast<std::uint32_t>(set.size());
   with_output(args, [&](std::ostream& os) {
-    GraspOut out(os);
-    auto triple = [&](std::uint32_t i, std::uint32_t j, std::uint32_t k) { out.put({i, j, k}); };
-    if (engine == "exact") {
-      esp = &es;
-      if (pairs)
-        for (const auto& [j, k] : exact_fc_pairs(*table, &es)) out.put({j, k});
-      else
-        exact_fc_triples(*table, triple, &es);
-    } else if (engine == "brute") {
-      if (pairs)
-        for (const auto& [j, k] : fc_pairs(*table)) out.put({j, k});
-      else
-        for_each_fc_triple(*table, triple);
-    } else if (engine == "fast") {
-      esp = &es;
-      if (pairs)
-        for (const auto& [j, k] : fast::fast_fc_pairs(set, tol, &es)) out.put({j, k});
-      else
-        fast::fast_fc_triples(set, tol, triple, &es);
-    } else {
-      if (pairs)
-        for (const auto& [j, k] : fast::double_fc_pairs(set, tol)) out.put({j, k});
-      else
-        for (const auto& [i, j, k] : fast::double_fc_triples(set, tol)) out.put({i, j, k});
+    auto write = [&](std::string_view b) { os.write(b.data(), static_cast<std::streamsize>(b.size())); };
+    if (pairs) {
+      std::vector<std::array<std::uint32_t, 2>> all;
+      if (engine == "exact") all = exact_fc_pairs(*table, &es), esp = &es;
+      else if (engine == "brute") all = fc_pairs(*table);
+      else if (engine == "fast") all = fast::fast_fc_pairs(set, tol, &es), esp = &es;
+      else all = fast::double_fc_pairs(set, tol);
+      // A shard's pairs: those whose first index is in the shard's anchors.
+      auto lo = std::lower_bound(all.begin(), all.end(), std::array<std::uint32_t, 2>{o.anchors.begin, 0});
+      auto hi = std::lower_bound(all.begin(), all.end(), std::array<std::uint32_t, 2>{o.anchors.end, 0});
+      const std::span<const std::array<std::uint32_t, 2>> mine(&*lo, static_cast<std::size_t>(hi - lo));
+      if (o.format == GraspFormat::kCount) {
+        os << mine.size() << "\n";
+        return;
+      }
+      if (o.header) write(grasp_header(o.format, 2, n, mine.size()));
+      write(encode_grasps(o.format, mine, o.base));
+      return;
     }
+    auto run = [&](BufferedSink& sink, const std::function<void(std::string_view)>& out, bool progress) {
+      EnumerationOptions eo;
+      eo.anchors = o.anchors;
+      if (progress) eo.progress = o.progress;
+      if (engine == "exact") return esp = &es, exact_enumerate(*table, o.threads, sink, out, eo, &es, &fs);
+      if (engine == "fast") return esp = &es, fast::fast_enumerate(set, tol, o.threads, sink, out, eo, &es);
+      // The brute engines: one thread, every triple, the shard's anchors kept.
+      auto keep = [&](std::uint32_t i, std::uint32_t j, std::uint32_t k) {
+        if (i < o.anchors.begin || i >= o.anchors.end) return;
+        sink.triple(i, j, k);
+        if (sink.bytes.size() >= (std::size_t{1} << 20)) out(sink.bytes), sink.bytes.clear();
+      };
+      if (engine == "brute") for_each_fc_triple(*table, keep);
+      else
+        for (const auto& [i, j, k] : fast::double_fc_triples(set, tol)) keep(i, j, k);
+      if (!sink.bytes.empty()) out(sink.bytes), sink.bytes.clear();
+      return sink.triples;
+    };
+    auto sink = make_triple_sink(o.format, n, o.base);
+    if (o.format == GraspFormat::kCount) {
+      os << run(*sink, write, true) << "\n";
+      return;
+    }
+    if (o.format == GraspFormat::kNpy) {
+      // The header names the count: patched in place where the output can seek, else counted
+      // by a first pass (docs/formats.md).
+      if (o.seekable) {
+        const std::streampos at = os.tellp();
+        write(grasp_header(o.format, 3, n, 0));
+        const std::uint64_t k = run(*sink, write, true);
+        os.seekp(at);
+        write(grasp_header(o.format, 3, n, k));
+        os.seekp(0, std::ios::end);
+      } else {
+        auto counter = make_triple_sink(GraspFormat::kCount, n, 0);
+        const std::uint64_t k = run(*counter, write, false);
+        write(grasp_header(o.format, 3, n, k));
+        run(*sink, write, true);
+      }
+      return;
+    }
+    if (o.header) write(grasp_header(o.format, 3, n, 0));
+    run(*sink, write, true);
   });
   if (args.has("--stats"))
-    print_stats(engine, esp, table ? &table->stats : nullptr,
+    print_stats(engine, esp, table ? (engine == "exact" ? &fs : &table->stats) : nullptr,
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   return 0;
 }

@@ -18,3 +18,28 @@ void exact_fc_triples(const WrenchTable& table,
 }
 
 }  // namespace exactgrasp
+
+namespace exactgrasp {
+
+std::uint64_t exact_enumerate(const WrenchTable& table, unsigned threads, BufferedSink& sink,
+                              const std::function<void(std::string_view)>& write, const EnumerationOptions& opt,
+                              EngineStats* stats, FilterStats* filter) {
+  std::vector<WrenchTable> copies(threads > 1 ? threads - 1 : 0, table);
+  std::vector<const WrenchTable*> kernels{&table};
+  for (auto& c : copies) {
+    c.stats = {};
+    kernels.push_back(&c);
+  }
+  const std::uint64_t k = enumerate_triples(kernels, sink, write, opt, stats);
+  if (filter) {
+    *filter = table.stats;
+    for (const auto& c : copies) {
+      filter->semi_static += c.stats.semi_static;
+      filter->parallel_forces += c.stats.parallel_forces;
+      filter->exact += c.stats.exact;
+    }
+  }
+  return k;
+}
+
+}  // namespace exactgrasp

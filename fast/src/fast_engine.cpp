@@ -21,4 +21,15 @@ void fast_fc_triples(const ContactSet& set, double tolerance,
   if (stats) *stats = e.stats;
 }
 
+std::uint64_t fast_enumerate(const ContactSet& set, double tolerance, unsigned threads, BufferedSink& sink,
+                             const std::function<void(std::string_view)>& write, const EnumerationOptions& opt,
+                             EngineStats* stats) {
+  std::vector<DoubleSigns> kernels_store;
+  kernels_store.reserve(threads ? threads : 1);
+  for (unsigned t = 0; t < (threads ? threads : 1); ++t) kernels_store.emplace_back(set, tolerance);
+  std::vector<const DoubleSigns*> kernels;
+  for (const auto& k : kernels_store) kernels.push_back(&k);
+  return enumerate_triples(kernels, sink, write, opt, stats);
+}
+
 }  // namespace exactgrasp::fast

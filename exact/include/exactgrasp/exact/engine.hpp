@@ -120,6 +120,12 @@ class Engine {
     for (std::uint32_t c = 0; c < n_; ++c) ray_[c] = k_.parallel(2 * std::size_t{c}, 2 * std::size_t{c} + 1);
   }
 
+  // An engine over `k` (a copy of `other`'s kernel, e.g. one per thread) that starts from
+  // `other`'s FC pairs instead of computing them again. `other` must have computed them.
+  Engine(const K& k, const Engine& other)
+      : k_(k), n_(other.n_), ray_(other.ray_), pairs_done_(other.pairs_done_), stride_(other.stride_),
+        pairs_(other.pairs_), pair_bits_(other.pair_bits_) {}
+
   // All FC pairs {j, k}, j < k, in lexicographic order.
   const std::vector<std::array<std::uint32_t, 2>>& fc_pairs() {
     if (!pairs_done_) compute_pairs();
@@ -137,6 +143,8 @@ class Engine {
   }
 
   // Calls out(i, j, k) for the FC triples owned by anchor i (i < j < k), in lexicographic order.
+  // An `out` that also has `range(i, j, k0, k1)` (every k in [k0, k1)) and `word(i, j, base,
+  // mask)` (k = base + b for each set bit b) is handed whole runs instead (triple_sink.hpp).
   template <class Out>
   void anchor_fc_triples(std::uint32_t i, Out&& out) {
     fc_pairs();
@@ -347,7 +355,7 @@ class Engine {
       std::uint64_t* row = &cand_bits_[j * stride_ * kSlots];
       const std::size_t first = (std::size_t{j} + 1) / 64;
       if (is_pair(i, j)) {
-        for (std::uint32_t k = j + 1; k < n_; ++k) out(i, j, k);
+        emit_range(out, i, j, j + 1, n_);
         from_pairs += n_ - j - 1;
         std::fill(row + first * kSlots, row + (last + 1) * kSlots, 0);
         continue;
@@ -378,13 +386,26 @@ class Engine {
         cross &= cand, cone &= cand, span &= cand, plane &= cand;
         count_sources(cross, plane, span, cone);
         if (pairs) from_pairs += popcount64(pairs);
-        for (std::uint64_t all = cand | pairs; all; all &= all - 1)
-          out(i, j, static_cast<std::uint32_t>(64 * w + static_cast<std::size_t>(std::countr_zero(all))));
+        if (const std::uint64_t all = cand | pairs) emit_word(out, i, j, static_cast<std::uint32_t>(64 * w), all);
       }
     }
     stats.found[EngineStats::kPair] += from_pairs;
     stats.only[EngineStats::kPair] += from_pairs;
     stats.triples += from_pairs;
+  }
+
+  // The output of a row: a run of k, or the set bits of one word (k = base + bit).
+  template <class Out>
+  static void emit_range(Out& out, std::uint32_t i, std::uint32_t j, std::uint32_t k0, std::uint32_t k1) {
+    if constexpr (requires { out.range(i, j, k0, k1); }) out.range(i, j, k0, k1);
+    else
+      for (std::uint32_t k = k0; k < k1; ++k) out(i, j, k);
+  }
+  template <class Out>
+  static void emit_word(Out& out, std::uint32_t i, std::uint32_t j, std::uint32_t base, std::uint64_t mask) {
+    if constexpr (requires { out.word(i, j, base, mask); }) out.word(i, j, base, mask);
+    else
+      for (; mask; mask &= mask - 1) out(i, j, base + static_cast<std::uint32_t>(std::countr_zero(mask)));
   }
 
   // Triples, and found / only per source, for 64 verified candidates at once (a bit set per source).

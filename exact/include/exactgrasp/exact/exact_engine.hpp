@@ -3,9 +3,11 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <string_view>
 #include <vector>
 
 #include "exactgrasp/exact/engine.hpp"
+#include "exactgrasp/exact/enumeration.hpp"
 #include "exactgrasp/exact/wrench_table.hpp"
 
 namespace exactgrasp {
@@ -17,5 +19,12 @@ std::vector<std::array<std::uint32_t, 2>> exact_fc_pairs(const WrenchTable& tabl
 void exact_fc_triples(const WrenchTable& table,
                       const std::function<void(std::uint32_t, std::uint32_t, std::uint32_t)>& out,
                       EngineStats* stats = nullptr);
+
+// The FC triples of opt.anchors on `threads` threads (copies of `table`, one per extra thread),
+// encoded by `sink` and written through `write` in canonical order (enumeration.hpp). Returns the
+// number of triples; `filter`, if given, receives the filter counters of every copy, summed.
+std::uint64_t exact_enumerate(const WrenchTable& table, unsigned threads, BufferedSink& sink,
+                              const std::function<void(std::string_view)>& write, const EnumerationOptions& opt,
+                              EngineStats* stats = nullptr, FilterStats* filter = nullptr);
 
 }  // namespace exactgrasp

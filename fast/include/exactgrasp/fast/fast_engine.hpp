@@ -9,6 +9,7 @@
 
 #include "exactgrasp/exact/contact.hpp"
 #include "exactgrasp/exact/engine.hpp"
+#include "exactgrasp/exact/enumeration.hpp"
 
 namespace exactgrasp::fast {
 
@@ -17,5 +18,9 @@ std::vector<std::array<std::uint32_t, 2>> fast_fc_pairs(const ContactSet& set, d
 void fast_fc_triples(const ContactSet& set, double tolerance,
                      const std::function<void(std::uint32_t, std::uint32_t, std::uint32_t)>& out,
                      EngineStats* stats = nullptr);
+// The FC triples of opt.anchors on `threads` threads, as exact_enumerate (exact_engine.hpp).
+std::uint64_t fast_enumerate(const ContactSet& set, double tolerance, unsigned threads, BufferedSink& sink,
+                             const std::function<void(std::string_view)>& write, const EnumerationOptions& opt,
+                             EngineStats* stats = nullptr);
 
 }  // namespace exactgrasp::fast

@@ -1,0 +1,32 @@
+#include "exactgrasp/exact/triple_sink.hpp"
+
+#include <cmath>
+
+namespace exactgrasp {
+
+double anchor_cost(std::uint32_t n, std::uint32_t i) {
+  if (i + 1 >= n) return 0;
+  const double m = static_cast<double>(n - 1 - i);
+  return m * m + 16 * m * std::log2(m + 1);
+}
+
+AnchorRange shard_anchors(std::uint32_t n, std::uint32_t k, std::uint32_t N) {
+  // Cut at the first anchor whose cumulative cost reaches s/N of the total, for s = k and k + 1:
+  // the same rule for every shard, so consecutive shards meet exactly.
+  double total = 0;
+  for (std::uint32_t a = 0; a < n; ++a) total += anchor_cost(n, a);
+  auto cut = [&](std::uint32_t s) -> std::uint32_t {
+    if (s == 0) return 0;
+    if (s >= N) return n;
+    const double goal = total * static_cast<double>(s) / static_cast<double>(N);
+    double acc = 0;
+    for (std::uint32_t a = 0; a < n; ++a) {
+      if (acc >= goal) return a;
+      acc += anchor_cost(n, a);
+    }
+    return n;
+  };
+  return AnchorRange{cut(k), cut(k + 1)};
+}
+
+}  // namespace exactgrasp
