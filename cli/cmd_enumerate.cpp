@@ -139,6 +139,46 @@ EnumerateOutput output_options(const Args& args, std::size_t contacts) {
   return o;
 }
 
+// "123", "64K", "512M", "24G" (powers of 1024) for --max-memory.
+std::uint64_t parse_bytes(const std::string& text) {
+  std::uint64_t v = 0, unit = 1;
+  std::string digits = text;
+  if (!digits.empty()) {
+    const char u = digits.back();
+    if (u == 'K' || u == 'k') unit = 1ull << 10;
+    if (u == 'M' || u == 'm') unit = 1ull << 20;
+    if (u == 'G' || u == 'g') unit = 1ull << 30;
+    if (u == 'T' || u == 't') unit = 1ull << 40;
+    if (unit != 1) digits.pop_back();
+  }
+  const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+  if (digits.empty() || r.ec != std::errc() || r.ptr != digits.data() + digits.size() || v == 0 ||
+      v > (~std::uint64_t{0}) / unit)
+    throw UsageError("--max-memory: expected a positive size such as 512M or 24G, got '" + text + "'");
+  return v * unit;
+}
+
+// The output-sensitive engines keep n × n bitmaps: the FC pairs (n²/8 bytes) and, per thread,
+// the candidates (3n²/8 bytes) and a copy of the pairs. Refuse at once what would not fit in
+// --max-memory (default: the machine's physical memory), naming the numbers, instead of failing
+// hours later.
+void check_memory(const Args& args, std::size_t n, unsigned threads, bool pairs) {
+  std::uint64_t limit = 0;
+  if (auto m = args.value("--max-memory")) limit = parse_bytes(*m);
+  else limit = static_cast<std::uint64_t>(::sysconf(_SC_PHYS_PAGES)) * static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
+  const long double nn = static_cast<long double>(n) * static_cast<long double>(n);
+  const long double need = pairs ? nn / 8 : threads == 1 ? nn / 2 : nn / 8 + static_cast<long double>(threads) * nn / 2;
+  if (limit == 0 || need <= static_cast<long double>(limit)) return;
+  char msg[400];
+  std::snprintf(msg, sizeof msg,
+                "%zu contacts need about %.0Lf bytes for the engine's bitmaps (n^2/8 for the FC pairs%s), more "
+                "than the %s of %llu bytes; use fewer --threads, --engine brute (no bitmaps, O(n^3) time), or "
+                "raise --max-memory",
+                n, need, pairs ? "" : ", n^2/2 per thread", args.value("--max-memory") ? "--max-memory" : "physical memory",
+                static_cast<unsigned long long>(limit));
+  throw UsageError(msg);
+}
+
 }  // namespace
 
 int cmd_enumerate(Args& args) {
@@ -157,6 +197,7 @@ int cmd_enumerate(Args& args) {
   args.option("--format");
   args.option("--threads");
   args.option("--shard");
+  args.option("--max-memory");
   args.parse();
   args.expect_positionals(1, 1, "CONTACTS");
   const std::string engine = args.value("--engine").value_or("exact");
@@ -193,6 +234,7 @@ int cmd_enumerate(Args& args) {
   }
   const auto t0 = std::chrono::steady_clock::now();
   const EnumerateOutput o = output_options(args, set.size());
+  if (engine == "exact" || engine == "fast") check_memory(args, set.size(), o.threads, pairs);
   EngineStats es;
   FilterStats fs;
   const EngineStats* esp = nullptr;

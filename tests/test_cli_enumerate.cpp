@@ -186,3 +186,22 @@ TEST_CASE("enumerate output options: bad usage is exit 2 with the option named")
     CHECK(contains(r.err, named));
   }
 }
+
+TEST_CASE("enumerate --max-memory: input whose bitmaps would not fit is refused at once, exit 2") {
+  TempDir dir;
+  std::string s;
+  for (int k = 0; k < 100; ++k) s += std::to_string(k) + " 0 0 1 1/2\n";  // 100 contacts: n^2/2 = 5000 bytes
+  dir.write("line.txt", s);
+  Result r = expect(dir, {"enumerate", "--threads", "1", "--max-memory", "4K", "line.txt"}, 2);
+  CHECK(r.out.empty());
+  CHECK(contains(r.err, "100 contacts need about 5000 bytes"));
+  CHECK(contains(r.err, "--max-memory"));
+  CHECK(expect(dir, {"enumerate", "--threads", "1", "--max-memory", "5K", "--count", "line.txt"}, 0).out == "0\n");
+  // Two threads need n^2/8 + 2 n^2/2 = 11250 bytes; pairs n^2/8 = 1250.
+  CHECK(contains(expect(dir, {"enumerate", "--threads", "2", "--max-memory", "10K", "line.txt"}, 2).err, "11250"));
+  expect(dir, {"enumerate", "--pairs", "--max-memory", "2K", "line.txt"}, 0);
+  // The brute force keeps no bitmaps.
+  expect(dir, {"enumerate", "--engine", "brute", "--max-memory", "1K", "--count", "line.txt"}, 0);
+  for (const std::string bad : {"0", "-5", "12X", "G", "99999999999999999999T"})
+    CHECK(contains(expect(dir, {"enumerate", "--max-memory", bad, "line.txt"}, 2).err, "--max-memory"));
+}

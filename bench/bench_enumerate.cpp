@@ -1,0 +1,121 @@
+// Enumeration output and threads, side by side in one run (docs/benchmarks.md, "Output and
+// threads"):
+//   build/bench/bench_enumerate [--family arc|polygon|grid|below] [--mu P/Q] [--threads T] [n ...]
+// For each n: the triples K, and seconds (and ns per triple) of
+//   before   the engine's per-triple callback through std::function into to_chars lines (what
+//            `enumerate` did before the sinks)
+//   text     the text sink, one thread          count  the counting sink, one thread
+//   bin      the binary sink, one thread        textT  the text sink on T threads (default 2)
+// The output bytes are handed to a writer that only adds up their size (no I/O), and every
+// variant's byte count (or K) is checked against the text one's.
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "bench_util.hpp"
+#include "exactgrasp/exact/exact_engine.hpp"
+#include "exactgrasp/fuzz/generators.hpp"
+#include "exactgrasp/verify/grasp_writer.hpp"
+
+using namespace exactgrasp;
+
+namespace {
+
+// n contacts on a circular arc of 0.9π (6-digit decimal positions), inward normals, friction mu.
+ContactSet arc(std::size_t n, const Q& mu) {
+  ContactSet s;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = 3.14159265358979 * 0.9 * static_cast<double>(i) / static_cast<double>(n - 1) + 0.05;
+    const Q x(static_cast<long>(std::lround(std::cos(t) * 1e6)), 1000000);
+    const Q y(static_cast<long>(std::lround(std::sin(t) * 1e6)), 1000000);
+    s.contacts.push_back(contact_from_normal(Vec2{x, y}, Vec2{Q(-x), Q(-y)}, mu));
+  }
+  return s;
+}
+
+// Contacts that all push from below: random rational positions, normals (−1…1, 5…9): no FC triple.
+ContactSet below(fuzz::Rng& rng, std::size_t n, const Q& mu) {
+  ContactSet s;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 p{Q(rng.between(-1000000, 1000000), 1000), Q(rng.between(-1000000, 1000000), 1000)};
+    const Vec2 nrm{Q(rng.between(-1, 1)), Q(rng.between(5, 9))};
+    s.contacts.push_back(contact_from_normal(p, nrm, mu));
+  }
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string family = "arc";
+  Q mu(5);
+  unsigned threads = 2;
+  std::vector<std::size_t> ns;
+  for (int k = 1; k < argc; ++k) {
+    if (!std::strcmp(argv[k], "--family") && k + 1 < argc) family = argv[++k];
+    else if (!std::strcmp(argv[k], "--mu") && k + 1 < argc) {
+      if (mu.set_str(argv[++k], 10) != 0) return std::fprintf(stderr, "bench_enumerate: bad --mu\n"), 2;
+      mu.canonicalize();
+    } else if (!std::strcmp(argv[k], "--threads") && k + 1 < argc)
+      threads = static_cast<unsigned>(std::strtoul(argv[++k], nullptr, 10));
+    else
+      ns.push_back(std::strtoul(argv[k], nullptr, 10));
+  }
+  if (ns.empty()) ns = {500, 1000};
+  std::printf("%-8s %6s %12s %9s %9s %9s %9s %9s   ns/triple: %6s %6s %6s %6s %6s  text/textT\n", "family", "n", "K",
+              "before", "text", "count", "bin", "textT", "before", "text", "count", "bin", "textT");
+  fuzz::Rng rng(5);
+  for (std::size_t n : ns) {
+    ContactSet set;
+    if (family == "arc") set = arc(n, mu);
+    else if (family == "polygon") set = fuzz::random_polygon(rng, n, 16, mu);
+    else if (family == "grid") set = fuzz::grid_rectangle(3, 2, std::max<int>(1, static_cast<int>(n / 10)), mu);
+    else if (family == "below") set = below(rng, n, mu);
+    else return std::fprintf(stderr, "bench_enumerate: unknown family '%s'\n", family.c_str()), 2;
+    const WrenchTable table(set);
+    const auto nc = static_cast<std::uint32_t>(set.size());
+
+    std::uint64_t bytes_before = 0, k = 0;
+    const double before = bench::seconds([&] {
+      std::string buf;
+      exact_fc_triples(table, [&](std::uint32_t i, std::uint32_t j, std::uint32_t l) {
+        for (std::uint32_t c : {i, j, l}) {
+          char tmp[16];
+          auto r = std::to_chars(tmp, tmp + sizeof tmp, c);
+          buf.append(tmp, r.ptr);
+          buf.push_back(c == l ? '\n' : ' ');
+        }
+        if (buf.size() > (1u << 16)) bytes_before += buf.size(), buf.clear();
+      });
+      bytes_before += buf.size();
+    });
+    auto timed = [&](GraspFormat f, unsigned t, std::uint64_t& bytes) {
+      auto sink = make_triple_sink(f, nc, 0);
+      return bench::seconds([&] {
+        k = exact_enumerate(table, t, *sink, [&](std::string_view b) { bytes += b.size(); }, EnumerationOptions{});
+      });
+    };
+    std::uint64_t bt = 0, bc = 0, bb = 0, btt = 0;
+    const double text = timed(GraspFormat::kText, 1, bt);
+    const double count = timed(GraspFormat::kCount, 1, bc);
+    const std::uint64_t kk = k;
+    const double bin = timed(GraspFormat::kBin, 1, bb);
+    const double textT = timed(GraspFormat::kText, threads, btt);
+    if (bt != bytes_before || btt != bt || bb != 12 * kk || bc != 0) {
+      std::fprintf(stderr, "bench_enumerate: outputs differ (bytes %llu %llu %llu %llu)\n",
+                   static_cast<unsigned long long>(bytes_before), static_cast<unsigned long long>(bt),
+                   static_cast<unsigned long long>(btt), static_cast<unsigned long long>(bb));
+      return 1;
+    }
+    const double per = kk ? 1e9 / static_cast<double>(kk) : 0;
+    std::printf("%-8s %6zu %12llu %9.3f %9.3f %9.3f %9.3f %9.3f   %17.2f %6.2f %6.2f %6.2f %6.2f  %9.2f\n", family.c_str(),
+                set.size(), static_cast<unsigned long long>(kk), before, text, count, bin, textT, before * per, text * per,
+                count * per, bin * per, textT * per, text / textT);
+    std::fflush(stdout);
+  }
+  return 0;
+}
