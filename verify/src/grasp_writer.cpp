@@ -103,9 +103,28 @@ class BinarySink final : public BufferedSink {
     bytes.append(rec, 12);
     ++triples;
   }
+  void range(std::uint32_t i, std::uint32_t j, std::uint32_t k0, std::uint32_t k1) override {
+    triples += k1 - k0;
+    while (k0 < k1) {
+      const std::uint32_t stop = k1 - k0 > 64 ? k0 + 64 : k1;
+      char* p = buf_;
+      for (std::uint32_t k = k0; k < stop; ++k, p += 12) put(p, i, j, k);
+      bytes.append(buf_, static_cast<std::size_t>(p - buf_));
+      k0 = stop;
+    }
+  }
+  void word(std::uint32_t i, std::uint32_t j, std::uint32_t base, std::uint64_t mask) override {
+    char* p = buf_;
+    for (; mask; mask &= mask - 1, p += 12, ++triples) put(p, i, j, base + static_cast<std::uint32_t>(std::countr_zero(mask)));
+    bytes.append(buf_, static_cast<std::size_t>(p - buf_));
+  }
 
  private:
+  void put(char* p, std::uint32_t i, std::uint32_t j, std::uint32_t k) const {
+    put_u32(p, i + base_), put_u32(p + 4, j + base_), put_u32(p + 8, k + base_);
+  }
   std::uint32_t base_;
+  char buf_[64 * 12];
 };
 
 class CountSink final : public BufferedSink {
