@@ -1,31 +1,82 @@
 // exactgrasp check
+#include <algorithm>
+#include <map>
+
 #include "io.hpp"
 #include "exactgrasp/exact/reader.hpp"
 #include "exactgrasp/verify/certificate_io.hpp"
 #include "exactgrasp/verify/checker.hpp"
+#include "exactgrasp/verify/grasp_list.hpp"
 
 namespace exactgrasp::cli {
 
+namespace {
+
+std::string grasp_text(const Grasp& g) {
+  std::string s;
+  for (auto c : g) s += " " + std::to_string(c);
+  return s;
+}
+
+}  // namespace
+
 int cmd_check(Args& args) {
+  args.flag("--pairs");
+  args.flag("--complete");
   args.parse();
-  args.expect_positionals(2, 2, "CONTACTS CERTIFICATES");
+  args.expect_positionals(2, 3, "CONTACTS CERTIFICATES [GRASPS]");
+  const bool complete = args.has("--complete");
+  if (args.positionals().size() == 3 && !complete)
+    throw UsageError("a grasp list (GRASPS) is compared with a complete proof only: add --complete");
   const ContactSet set = read_contact_file(args.positionals()[0]);
   const std::string& path = args.positionals()[1];
   const auto certs = read_certificates(read_file(path), path, set.size());
+  // The arity: --pairs 2, --complete 3, otherwise that of the first grasp (2 or 3); every grasp
+  // has it (a cover lists any number of contacts).
+  std::size_t arity = args.has("--pairs") ? 2 : complete ? 3 : 0;
+  std::map<Grasp, std::size_t> first_line;
+  std::string repeated;
+  for (const auto& c : certs) {
+    if (c.cover) continue;
+    if (arity == 0 && (c.grasp.size() == 2 || c.grasp.size() == 3)) arity = c.grasp.size();
+    if (c.grasp.size() != arity)
+      throw InputError(Where{path, c.line, 1, "grasp"},
+                       "a grasp of " + std::to_string(c.grasp.size()) + " contact(s); expected " +
+                           (arity == 2 ? "2 (pairs)" : arity == 3 ? "3 (triples; --pairs for pairs)" : "2 or 3"));
+    Grasp g = c.grasp;
+    std::sort(g.begin(), g.end());
+    auto [at, fresh] = first_line.emplace(g, c.line);
+    if (!fresh) repeated += "repeated" + grasp_text(g) + ": lines " + std::to_string(at->second) + ", " +
+                            std::to_string(c.line) + "\n";
+  }
+  if (complete) {
+    std::vector<std::pair<Grasp, std::size_t>> list;
+    if (args.positionals().size() == 3)
+      for (auto& g : read_grasp_file(args.positionals()[2], arity, set.size()).grasps)
+        list.emplace_back(Grasp(g.indices.begin(), g.indices.end()), g.line);
+    const CompleteCheck r = check_complete(set, certs, arity, args.positionals().size() == 3 ? &list : nullptr);
+    std::cout << "certificates " << r.certificates << " hold " << r.certificates - r.fails << " fail " << r.fails << "\n";
+    for (const auto& f : r.failures) std::cout << f << "\n";
+    if (r.fails > r.failures.size()) std::cout << "... and " << r.fails - r.failures.size() << " more failures\n";
+    std::cout << "grasps " << r.grasps << " proved fc " << r.fc << " not-fc " << r.not_fc << "\n";
+    if (!r.incomplete.empty())
+      std::cout << "incomplete: " << r.incomplete << "\n";
+    else
+      std::cout << "complete" << (list.empty() && args.positionals().size() < 3 ? "" : ": the grasp list is exactly the FC set") << "\n";
+    return r.fails || !r.incomplete.empty() ? 1 : 0;
+  }
   std::size_t fails = 0;
   std::string report;
   for (std::size_t k = 0; k < certs.size(); ++k) {
     const std::string why = check_certificate(set, certs[k]);
     if (why.empty()) continue;
     ++fails;
-    std::string g;
-    for (auto c : certs[k].grasp) g += " " + std::to_string(c);
-    report += "fails" + g + ": " + why + "\n";
+    report += (certs[k].cover ? "fails cover" : "fails") + grasp_text(certs[k].grasp) + ": " + why + "\n";
   }
-  std::cout << "certificates " << certs.size() << " hold " << certs.size() - fails << " fail " << fails
-            << "\n"
-            << report;
-  return fails ? 1 : 0;
+  std::cout << "certificates " << certs.size() << " hold " << certs.size() - fails << " fail " << fails << "\n"
+            << report << repeated;
+  if (certs.empty()) std::cout << "no certificates: nothing is proved\n";
+  return fails || certs.empty() ? 1 : 0;
 }
 
 }  // namespace exactgrasp::cli

@@ -111,19 +111,33 @@ const std::vector<Command>& commands() {
        "Exit status: 0 success, 2 bad input or usage.\n",
        cmd_explain},
       {"certify", "write a certificate (proof of FC or not FC) for each grasp",
-       "usage: exactgrasp certify [--pairs] [-o CERTS] CONTACTS [GRASPS]\n\n"
-       "Writes one JSON-lines certificate (spec/formats.md) per grasp of GRASPS, or for every\n"
+       "usage: exactgrasp certify [--pairs] [--complete] [--canonical] [--contacts-out FILE]\n"
+       "                         [-o CERTS] CONTACTS [GRASPS]\n\n"
+       "Writes one JSON-lines certificate (docs/formats.md) per grasp of GRASPS, or for every\n"
        "triple (--pairs: every pair) of CONTACTS if GRASPS is omitted: for an FC grasp strictly\n"
        "positive lambdas with sum lambda*w = 0 and three independent basis wrenches; for a\n"
-       "non-FC grasp a normal v with v.w >= 0 for all its wrenches. -o writes atomically.\n\n"
+       "non-FC grasp a normal v with v.w >= 0 for all its wrenches. -o writes atomically.\n"
+       "--complete: a complete proof instead: one line per FC grasp and a small cover of all\n"
+       "others by planes ({\"contacts\": [...], \"fc\": false, \"normal\": v}); re-check it with\n"
+       "'exactgrasp check --complete' or the standalone 'exactgrasp-check' (docs/verify.md).\n"
+       "--canonical: write the canonical text form that exactgrasp-check reads.\n"
+       "--contacts-out FILE: also write CONTACTS in canonical text form (x y lx ly rx ry).\n\n"
        "Exit status: 0 success, 2 bad input or usage.\n",
        cmd_certify},
       {"check", "re-check certificates with nothing but exact arithmetic",
-       "usage: exactgrasp check CONTACTS CERTIFICATES\n\n"
+       "usage: exactgrasp check [--pairs] CONTACTS CERTIFICATES\n"
+       "       exactgrasp check --complete [--pairs] CONTACTS PROOF [GRASPS]\n\n"
        "Re-derives each grasp's boundary wrenches from CONTACTS and checks each certificate\n"
        "exactly (the checker is independent of the oracle: verify/src/checker.cpp).\n"
-       "Output: 'certificates N hold H fail F', then 'fails i j k: reason' per failure.\n\n"
-       "Exit status: 0 iff every certificate holds; 1 otherwise; 2 bad input or usage.\n",
+       "Output: 'certificates N hold H fail F', then 'fails i j k: reason' per failure and\n"
+       "'repeated i j k: lines A, B' per grasp certified twice. Every grasp has 3 contacts\n"
+       "(--pairs: 2; without either option, the first grasp's arity, 2 or 3).\n"
+       "--complete: PROOF must prove every grasp of CONTACTS FC or not FC exactly one way\n"
+       "(checked by proofcheck/'s core, as exactgrasp-check does); with GRASPS, the list must be\n"
+       "exactly the proved-FC set. Then 'grasps G proved fc F not-fc N' and 'complete' or\n"
+       "'incomplete: grasp i j k ...' (the first problem).\n\n"
+       "Exit status: 0 iff every certificate holds (--complete: and the proof is complete);\n"
+       "1 otherwise, or no certificate at all; 2 bad input or usage.\n",
        cmd_check},
       {"demo", "run the main job on an embedded example and show what the tool is for",
        "usage: exactgrasp demo\n\n"

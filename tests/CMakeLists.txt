@@ -16,3 +16,11 @@ foreach(src IN LISTS test_sources)
   get_filename_component(stem ${src} NAME_WE)
   exactgrasp_test(${stem} ${src})
 endforeach()
+
+# The standalone proof checker: its test runs it, and it must link GMP and the C library only.
+target_compile_definitions(test_proof PRIVATE EXACTGRASP_CHECK_BINARY="$<TARGET_FILE:exactgrasp-check>")
+target_link_libraries(test_proof PRIVATE exactgrasp_proofcheck)
+add_dependencies(test_proof exactgrasp exactgrasp-check)
+add_test(NAME proofcheck_links_gmp_only
+         COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:exactgrasp-check> -DSANITIZE=${EXACTGRASP_SANITIZE}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/proofcheck_deps.cmake)

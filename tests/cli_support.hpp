@@ -194,13 +194,14 @@ inline std::vector<std::string> child_environment() {
 
 // Runs build/exactgrasp with `args` in directory `cwd`, stdin from /dev/null; stdout is captured,
 // or if `stdout_file` is given goes to that file (opened for writing, e.g. "/dev/full").
+// `program` (default build/exactgrasp) is another executable to run the same way.
 inline Result run_in(const fs::path& cwd, const std::vector<std::string>& args, double timeout,
-                     const std::string& stdout_file) {
+                     const std::string& stdout_file, const std::string& program = std::string()) {
   Result r;
-  r.command = "exactgrasp";
+  r.command = program.empty() ? "exactgrasp" : fs::path(program).filename().string();
   for (const auto& a : args) r.command += " " + (a.size() > 60 ? a.substr(0, 60) + "..." : a);
 
-  std::vector<std::string> argv_s{binary()};
+  std::vector<std::string> argv_s{program.empty() ? binary() : program};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& a : argv_s) argv.push_back(a.data());

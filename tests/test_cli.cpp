@@ -210,7 +210,7 @@ TEST_CASE("every command's --help: exit 0, stdout starts with its usage line") {
   }
   // The help texts name the exit statuses the spec fixes.
   CHECK(contains(expect(dir, {"verify", "--help"}, 0).out, "0 iff M = E = 0; 1 if there are differences; 2"));
-  CHECK(contains(expect(dir, {"check", "--help"}, 0).out, "0 iff every certificate holds; 1 otherwise; 2"));
+  CHECK(contains(expect(dir, {"check", "--help"}, 0).out, "1 otherwise, or no certificate at all; 2 bad input"));
 }
 
 TEST_CASE("bad usage of every command: exit 2, a message on stderr, nothing on stdout") {
@@ -238,8 +238,10 @@ TEST_CASE("bad usage of every command: exit 2, a message on stderr, nothing on s
       {{"certify"}, "expected CONTACTS [GRASPS], got 0 argument(s)"},
       {{"certify", "box5.txt", "box5.triples", "box5.triples"}, "expected CONTACTS [GRASPS]"},
       {{"certify", "--frobnicate", "box5.txt"}, "unknown option '--frobnicate'"},
-      {{"check", "box5.txt"}, "expected CONTACTS CERTIFICATES, got 1 argument(s)"},
-      {{"check", "--pairs", "box5.txt", "certs.jsonl"}, "unknown option '--pairs'"},
+      {{"check", "box5.txt"}, "expected CONTACTS CERTIFICATES [GRASPS], got 1 argument(s)"},
+      {{"check", "--frobnicate", "box5.txt", "certs.jsonl"}, "unknown option '--frobnicate'"},
+      {{"check", "box5.txt", "certs.jsonl", "box5.triples"}, "add --complete"},
+      {{"certify", "--complete", "box5.txt", "box5.triples"}, "give no GRASPS"},
       {{"demo", "box5.txt"}, "got 1 argument(s)"},
       {{"demo", "--frobnicate"}, "unknown option '--frobnicate'"},
   };
@@ -613,19 +615,20 @@ TEST_CASE("certify then check: a round trip, to stdout and with -o") {
     CHECK(contains(lines[2], "\"fc\":false,\"grasp\":[1,2,3]"));
     CHECK(lines[4] == lines[2]);
     dir.write("some.jsonl", r.out);
-    CHECK(expect(dir, {"check", "box5.txt", "some.jsonl"}, 0).out == "certificates 5 hold 5 fail 0\n");
+    CHECK(expect(dir, {"check", "box5.txt", "some.jsonl"}, 0).out ==
+          "certificates 5 hold 5 fail 0\nrepeated 1 2 3: lines 3, 5\n");
   }
   {  // certificates of one set do not prove anything about another
     // box5 with c2 moved up from (2,2) to (2,3). 012's certificate still holds (its lambdas are
     // equal on c2's two edges, a net force along c2's normal line, which the move keeps), but
-    // 234's lambdas on c2 are 47 (left edge, f = (1/2,-1)) and 15 (right, f = (-1/2,-1)); moving a
-    // force f by (0,1) adds -f_x to its torque, so the sum gains 47*(-1/2) + 15*(1/2) = -16 in
+    // 234's lambdas on c2 are 8 (left edge, f = (1/2,-1)) and 4 (right, f = (-1/2,-1)); moving a
+    // force f by (0,1) adds -f_x to its torque, so the sum gains 8*(-1/2) + 4*(1/2) = -2 in
     // torque. The separating planes through c2's old wrenches cut its new ones.
     dir.write("moved.txt", "1 0 0 1 1/2\n3 0 0 1 1/2\n2 3 0 -1 1/2\n0 1 1 0 1/2\n4 1 -1 0 1/2\n");
     r = expect(dir, {"check", "moved.txt", "certs.jsonl"}, 1);
     CHECK(first_line(r.out) == "certificates 10 hold 5 fail 5");
     CHECK_FALSE(contains(r.out, "\nfails 0 1 2: "));
-    CHECK(contains(r.out, "\nfails 2 3 4: sum of lambda*w is (0, 0, -16), not 0\n"));
+    CHECK(contains(r.out, "\nfails 2 3 4: sum of lambda*w is (0, 0, -2), not 0\n"));
   }
 }
 
@@ -649,9 +652,10 @@ TEST_CASE("check: tampered certificates fail, exit 1, golden report") {
   CHECK(lines[0] == "certificates 3 hold 1 fail 2");  // the third is 023's normal, doubled: it holds
   CHECK(starts_with(lines[1], "fails 0 1 2: "));
   CHECK(starts_with(lines[2], "fails 0 1 3: "));
-  // An empty certificate file holds vacuously.
+  // An empty certificate file proves nothing: exit 1, and it says so (it used to "hold", exit 0).
   dir.write("none.jsonl", "");
-  CHECK(expect(dir, {"check", "box5.txt", "none.jsonl"}, 0).out == "certificates 0 hold 0 fail 0\n");
+  CHECK(expect(dir, {"check", "box5.txt", "none.jsonl"}, 1).out ==
+        "certificates 0 hold 0 fail 0\nno certificates: nothing is proved\n");
 }
 
 // ---- demo ------------------------------------------------------------------------------------

@@ -5,4 +5,5 @@ add_library(exactgrasp_verify ${verify_sources})
 target_include_directories(exactgrasp_verify PUBLIC include)
 target_link_libraries(exactgrasp_verify
   PUBLIC exactgrasp_exact exactgrasp_warnings
+  PRIVATE exactgrasp_proofcheck
   PRIVATE nlohmann_json::nlohmann_json)

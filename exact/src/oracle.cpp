@@ -44,10 +44,8 @@ std::vector<Wrench> grasp_wrenches(const ContactSet& set, const Grasp& grasp) {
   return w;
 }
 
-namespace {
-
 // Scales λ by a positive rational so that the entries are coprime integers (same certificate).
-void normalise(std::vector<Q>& lambda) {
+void normalise_lambda(std::vector<Q>& lambda) {
   mpz_class l = 1, g = 0;
   for (const auto& q : lambda) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), q.get_den_mpz_t());
   for (auto& q : lambda) {
@@ -66,8 +64,6 @@ Wrench primitive_direction(const Wrench& v) {
   for (const Q* q : {&s.x, &s.y, &s.t}) mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), q->get_num_mpz_t());
   return g > 1 ? Q(1, 1) / Q(g) * s : s;
 }
-
-}  // namespace
 
 Certificate certify_wrenches(std::span<const Wrench> w) {
   Certificate cert;
@@ -135,7 +131,7 @@ Certificate certify_wrenches(std::span<const Wrench> w) {
     // Unreachable when the set positively spans (Carathéodory); fail loudly if it ever is.
     if (!done) throw std::logic_error("certify: spanning set without a simplicial cone for -w");
   }
-  normalise(cert.lambda);
+  normalise_lambda(cert.lambda);
   return cert;
 }
 

@@ -8,7 +8,7 @@ using json = nlohmann::json;
 
 std::string certificate_json_line(const Certificate& cert) {
   json j;
-  j["grasp"] = cert.grasp;
+  j[cert.cover ? "contacts" : "grasp"] = cert.grasp;
   j["fc"] = cert.fc;
   if (cert.fc) {
     j["basis"] = cert.basis;
@@ -63,18 +63,31 @@ std::vector<Certificate> read_certificates(std::string_view text, const std::str
       return Where{name, line_no, key_column(line, key), key};
     };
     for (const auto& [key, value] : j.items())
-      if (key != "grasp" && key != "fc" && key != "basis" && key != "lambda" && key != "normal")
+      if (key != "grasp" && key != "fc" && key != "basis" && key != "lambda" && key != "normal" &&
+          key != "contacts")
         throw InputError(field(key), "unknown key");
     Certificate c;
-    if (!j.contains("grasp") || !j["grasp"].is_array() || j["grasp"].empty())
-      throw InputError(field("grasp"), "expected a nonempty array of contact indices");
-    for (const auto& v : j["grasp"]) c.grasp.push_back(index_value(v, n_contacts, field("grasp"), "contact index"));
-    for (std::size_t a = 0; a < c.grasp.size(); ++a)
-      for (std::size_t b = a + 1; b < c.grasp.size(); ++b)
-        if (c.grasp[a] == c.grasp[b])
-          throw InputError(field("grasp"), "contact index " + std::to_string(c.grasp[a]) + " is repeated");
+    c.line = line_no;
+    c.cover = j.contains("contacts");
+    const std::string list = c.cover ? "contacts" : "grasp";
+    if (c.cover && j.contains("grasp"))
+      throw InputError(field("contacts"), "a certificate has either \"grasp\" or \"contacts\", not both");
+    if (!j.contains(list) || !j[list].is_array() || j[list].empty())
+      throw InputError(field(list), "expected a nonempty array of contact indices");
+    for (const auto& v : j[list]) c.grasp.push_back(index_value(v, n_contacts, field(list), "contact index"));
+    if (c.cover) {
+      for (std::size_t a = 1; a < c.grasp.size(); ++a)
+        if (c.grasp[a] <= c.grasp[a - 1])
+          throw InputError(field(list), "a cover's contacts must be strictly ascending");
+    } else {
+      for (std::size_t a = 0; a < c.grasp.size(); ++a)
+        for (std::size_t b = a + 1; b < c.grasp.size(); ++b)
+          if (c.grasp[a] == c.grasp[b])
+            throw InputError(field(list), "contact index " + std::to_string(c.grasp[a]) + " is repeated");
+    }
     if (!j.contains("fc") || !j["fc"].is_boolean()) throw InputError(field("fc"), "expected true or false");
     c.fc = j["fc"].get<bool>();
+    if (c.cover && c.fc) throw InputError(field("fc"), "a cover (\"contacts\") proves not FC: expected false");
     const std::size_t m = 2 * c.grasp.size();
     if (c.fc) {
       if (j.contains("normal")) throw InputError(field("normal"), "an fc: true certificate has no normal");

@@ -1,6 +1,7 @@
 #include "exactgrasp/verify/checker.hpp"
 
 #include <set>
+#include <stdexcept>
 
 namespace exactgrasp {
 
@@ -42,6 +43,100 @@ std::string check_certificate(const ContactSet& set, const Certificate& cert) {
     if (sgn(dot(cert.normal, w[k])) < 0)
       return "normal . w[" + std::to_string(k) + "] < 0: the plane cuts that wrench";
   return "";
+}
+
+}  // namespace exactgrasp
+
+#include "check_core.h"
+
+namespace exactgrasp {
+
+namespace {
+
+struct Core {
+  egc* c;
+  ~Core() { egc_free(c); }
+};
+
+// The primitive integers of a positive multiple of q[0..n) (lcm of denominators, then gcd).
+std::vector<mpz_class> integers(const std::vector<Q>& q) {
+  mpz_class l = 1, g = 0;
+  for (const auto& x : q) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), x.get_den_mpz_t());
+  std::vector<mpz_class> z;
+  for (const auto& x : q) {
+    z.push_back(x.get_num() * (l / x.get_den()));
+    mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), z.back().get_mpz_t());
+  }
+  if (g > 1)
+    for (auto& x : z) mpz_divexact(x.get_mpz_t(), x.get_mpz_t(), g.get_mpz_t());
+  return z;
+}
+
+}  // namespace
+
+CompleteCheck check_complete(const ContactSet& set, const std::vector<Certificate>& certs, std::size_t arity,
+                             const std::vector<std::pair<Grasp, std::size_t>>* list) {
+  CompleteCheck r;
+  Core core{egc_new(set.size(), static_cast<unsigned>(arity), 1)};
+  if (!core.c) throw std::runtime_error("check --complete: too many contacts or out of memory");
+  std::vector<Wrench> raw;  // the wrenches as read, to rescale lambda to the core's wrenches
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    const Contact& k = set.contacts[i];
+    mpq_class q[6] = {k.p.x, k.p.y, k.left.x, k.left.y, k.right.x, k.right.y};
+    __mpq_struct m[6];
+    for (int j = 0; j < 6; ++j) m[j] = *q[j].get_mpq_t();
+    if (const char* why = egc_contact(core.c, i, m)) throw std::runtime_error(std::string("check --complete: ") + why);
+    raw.push_back(wrench_of(k.left, k.p));
+    raw.push_back(wrench_of(k.right, k.p));
+  }
+  auto fail = [&](std::size_t line, const char* why) {
+    if (++r.fails <= 100) r.failures.push_back("fails line " + std::to_string(line) + ": " + why);
+  };
+  for (const auto& cert : certs) {
+    ++r.certificates;
+    std::vector<unsigned long> g(cert.grasp.begin(), cert.grasp.end());
+    const char* why = nullptr;
+    bool in_range = true;
+    for (auto c : cert.grasp) in_range &= c < set.size();
+    if (!cert.cover && g.size() != arity) {
+      why = "the grasp has the wrong number of contacts";
+    } else if (!in_range) {
+      why = "a contact index is out of range";
+    } else if (cert.fc) {
+      std::vector<Q> hat;  // λ_k w_k = (λ_k w_k / ŵ_k) ŵ_k, per component any nonzero one
+      for (std::size_t k = 0; k < cert.lambda.size(); ++k) {
+        const std::size_t wi = 2 * cert.grasp[k / 2] + k % 2;
+        const mpz_t* p = egc_wrench(core.c, wi);
+        const int j = mpz_sgn(p[0]) ? 0 : mpz_sgn(p[1]) ? 1 : 2;
+        const Q& w = j == 0 ? raw[wi].x : j == 1 ? raw[wi].y : raw[wi].t;
+        hat.push_back(cert.lambda[k] * w / Q(mpz_class(p[j])));
+      }
+      auto z = integers(hat);
+      const unsigned long basis[3] = {cert.basis[0], cert.basis[1], cert.basis[2]};
+      std::vector<__mpz_struct> zz(z.size());
+      for (std::size_t k = 0; k < z.size(); ++k) zz[k] = *z[k].get_mpz_t();
+      why = egc_fc(core.c, g.data(), basis, zz.data());
+    } else {
+      auto v = integers({cert.normal.x, cert.normal.y, cert.normal.t});
+      __mpz_struct vv[3];
+      for (int k = 0; k < 3; ++k) vv[k] = *v[k].get_mpz_t();
+      why = egc_not_fc(core.c, vv, g.data(), g.size(), cert.cover);
+    }
+    if (why) fail(cert.line, why);
+  }
+  if (list)
+    for (const auto& [grasp, line] : *list) {
+      std::vector<unsigned long> g(grasp.begin(), grasp.end());
+      if (const char* why = egc_listed(core.c, g.data())) {
+        r.incomplete = "grasp list line " + std::to_string(line) + ": " + why;
+        return r;
+      }
+    }
+  if (const char* why = egc_finish(core.c, list != nullptr)) r.incomplete = why;
+  unsigned long long all, fc, nf;
+  egc_counts(core.c, &all, &fc, &nf);
+  r.grasps = all, r.fc = fc, r.not_fc = nf;
+  return r;
 }
 
 }  // namespace exactgrasp

@@ -19,6 +19,10 @@ struct Certificate {
   std::array<std::uint32_t, 3> basis{};  // positions (0 .. 2|grasp|−1) of 3 independent wrenches
   std::vector<Q> lambda;                  // fc: one λ > 0 per boundary wrench, Σ λ w = 0
   Wrench normal;                          // not fc: v ≠ 0 with v·w ≥ 0 for every wrench
+  // not fc, a cover (docs/formats.md "Proofs"): `grasp` lists the contacts (ascending) of which
+  // every grasp is proved not FC by `normal`.
+  bool cover = false;
+  std::size_t line = 0;  // where it was read (1-based), 0 if not read from a file
 };
 
 }  // namespace exactgrasp

@@ -31,6 +31,11 @@ Certificate certify(const ContactSet& set, const Grasp& grasp);
 // The same on the grasp's wrenches (in the order w_{g0,l}, w_{g0,r}, w_{g1,l}, …).
 Certificate certify_wrenches(std::span<const Wrench> w);
 
+// Scales λ by a positive rational so that its entries are coprime integers (the same proof).
+void normalise_lambda(std::vector<Q>& lambda);
+// The primitive integer vector positively proportional to v ≠ 0 (the same separating plane).
+Wrench primitive_direction(const Wrench& v);
+
 // The wrenches of a grasp in certificate order.
 std::vector<Wrench> grasp_wrenches(const ContactSet& set, const Grasp& grasp);
 

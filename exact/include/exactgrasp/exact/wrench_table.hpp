@@ -34,6 +34,8 @@ class WrenchTable {
   std::size_t contacts() const { return exact_.size() / 2; }
   // The exact wrench, as read (not scaled).
   const Wrench& wrench(std::size_t a) const { return exact_[a]; }
+  // The primitive integer vector positively proportional to wrench a (coprime components).
+  const std::array<mpz_class, 3>& integer_wrench(std::size_t a) const { return scaled_[a]; }
 
   // sign det[w_a, w_b, w_c]: +1, 0 or −1, always exact.
   int orient(std::size_t a, std::size_t b, std::size_t c) const { return orient(pair(a, b), a, b, c); }

@@ -6,7 +6,10 @@
 //   fc: true  — one λ > 0 per wrench, Σ λ·w = 0, and det of the three basis wrenches ≠ 0;
 //   fc: false — v ≠ 0 and v·w ≥ 0 for every wrench.
 #pragma once
+#include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "exactgrasp/exact/certificate.hpp"
 #include "exactgrasp/exact/contact.hpp"
@@ -15,5 +18,24 @@ namespace exactgrasp {
 
 // "" if the certificate holds for this contact set; otherwise why it does not.
 std::string check_certificate(const ContactSet& set, const Certificate& cert);
+
+}  // namespace exactgrasp
+
+namespace exactgrasp {
+
+// What `check --complete` found (docs/formats.md "Proofs").
+struct CompleteCheck {
+  std::size_t certificates = 0, fails = 0;
+  std::vector<std::string> failures;  // "fails line L: why", at most the first 100
+  std::uint64_t grasps = 0, fc = 0, not_fc = 0;
+  std::string incomplete;  // "" iff every grasp is proved exactly one way (and the list matches)
+};
+
+// Checks a whole proof with the standalone checker's core (proofcheck/check_core.c, GMP only):
+// every certificate, and that each grasp of `arity` contacts is proved FC or not FC exactly one
+// way; given `list` (grasps with their 1-based lines), that it is exactly the proved-FC set.
+// The JSON numbers are rescaled to the core's primitive integer wrenches (positive factors).
+CompleteCheck check_complete(const ContactSet& set, const std::vector<Certificate>& certs, std::size_t arity,
+                             const std::vector<std::pair<Grasp, std::size_t>>* list);
 
 }  // namespace exactgrasp

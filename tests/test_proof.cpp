@@ -1,0 +1,388 @@
+// Fast certificates, complete proofs and the standalone checker (docs/formats.md "Proofs",
+// docs/verify.md "Verify without trusting exactgrasp").
+//
+// Independent references: cli_support.hpp's fc() (a separating plane through two wrenches, from
+// the definition) for every verdict, and the old per-certificate checker (verify/checker.cpp) for
+// every JSON certificate. Tampering: every number of every line of a complete proof, on every
+// fuzz family, changed by ±1, and every line dropped or duplicated, and two contacts swapped,
+// must make the complete check fail.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <sstream>
+
+#include "cli_support.hpp"
+#include "exactgrasp/exact/reader.hpp"
+#include "exactgrasp/fuzz/generators.hpp"
+#include "exactgrasp/verify/certificate_io.hpp"
+#include "exactgrasp/verify/checker.hpp"
+#include "exactgrasp/verify/prover.hpp"
+
+using namespace exactgrasp;
+using cli_test::contains;
+using namespace std::string_literals;
+
+namespace {
+
+std::vector<Certificate> complete_proof(const ContactSet& s, std::size_t arity) {
+  Prover p(s);
+  std::string text;
+  p.prove_complete(arity, [&](const ProofLine& l) { text += p.json_line(l) + "\n"; });
+  return read_certificates(text, "proof.jsonl", s.size());
+}
+
+bool holds(const ContactSet& s, const std::vector<Certificate>& certs, std::size_t arity) {
+  const CompleteCheck r = check_complete(s, certs, arity, nullptr);
+  return r.fails == 0 && r.incomplete.empty();
+}
+
+std::vector<fuzz::Generated> cases_of_every_family() {
+  std::vector<fuzz::Generated> out;
+  fuzz::Rng rng(15);
+  fuzz::GenOptions o;
+  o.min_n = 5, o.max_n = 7;
+  for (const auto& f : fuzz::families())
+    for (int k = 0; k < 2; ++k) out.push_back(fuzz::generate(f, rng, o));
+  return out;
+}
+
+// Every single-number change (±1) of one certificate, as new certificate values.
+std::vector<Certificate> tampered(const Certificate& c) {
+  std::vector<Certificate> out;
+  for (const int d : {1, -1}) {
+    for (std::size_t k = 0; k < c.grasp.size(); ++k) {
+      Certificate t = c;
+      if (d < 0 && t.grasp[k] == 0) continue;
+      t.grasp[k] = static_cast<std::uint32_t>(t.grasp[k] + d);
+      out.push_back(t);
+    }
+    if (c.fc) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        Certificate t = c;
+        if (d < 0 && t.basis[k] == 0) continue;
+        t.basis[k] = static_cast<std::uint32_t>(t.basis[k] + d);
+        out.push_back(t);
+      }
+      for (std::size_t k = 0; k < c.lambda.size(); ++k) {
+        Certificate t = c;
+        t.lambda[k] += d;
+        out.push_back(t);
+      }
+    } else {
+      for (Q Wrench::*m : {&Wrench::x, &Wrench::y, &Wrench::t}) {
+        Certificate t = c;
+        t.normal.*m += d;
+        out.push_back(t);
+      }
+    }
+  }
+  return out;
+}
+
+// Whether a cover is right, from the definition (independent of the core): v ≠ 0, v·w ≥ 0 on both
+// wrenches of exactly the listed contacts, and v on the planes of two independent wrenches.
+bool right_cover(const ContactSet& s, const Certificate& c) {
+  using cli_test::independent::W3;
+  const Wrench& v = c.normal;
+  if (sgn(v.x) == 0 && sgn(v.y) == 0 && sgn(v.t) == 0) return false;
+  std::vector<W3> zeros;
+  bool independent = false;
+  for (std::uint32_t k = 0; k < s.size(); ++k) {
+    bool all = true;
+    for (const Vec2* e : {&s.contacts[k].left, &s.contacts[k].right}) {
+      const W3 w = cli_test::independent::wrench(*e, s.contacts[k].p);
+      const Q d = v.x * w.x + v.y * w.y + v.t * w.t;
+      all &= sgn(d) >= 0;
+      if (sgn(d) != 0) continue;
+      for (const auto& z : zeros)
+        independent |= sgn(z.y * w.t - z.t * w.y) != 0 || sgn(z.t * w.x - z.x * w.t) != 0 || sgn(z.x * w.y - z.y * w.x) != 0;
+      zeros.push_back(w);
+    }
+    if (all != std::binary_search(c.grasp.begin(), c.grasp.end(), k)) return false;
+  }
+  return independent;
+}
+
+}  // namespace
+
+TEST_CASE("prover: every certificate holds and every verdict is the definition's, on every family") {
+  for (const auto& g : cases_of_every_family()) {
+    CAPTURE(g.family);
+    const ContactSet& s = g.set;
+    for (const std::size_t arity : {std::size_t{2}, std::size_t{3}}) {
+      Prover p(s);
+      std::size_t lines = 0;
+      p.prove_all(arity, [&](const ProofLine& l) {
+        ++lines;
+        const auto back = read_certificates(p.json_line(l), "c.jsonl", s.size());
+        REQUIRE(back.size() == 1);
+        CHECK(check_certificate(s, back[0]) == "");
+        CHECK((l.kind == ProofLine::fc) == cli_test::independent::fc(s, l.contacts));
+        if (l.kind == ProofLine::fc) {  // λ reduced: no common factor
+          mpz_class gcd = 0;
+          for (const auto& z : l.lambda) mpz_gcd(gcd.get_mpz_t(), gcd.get_mpz_t(), z.get_mpz_t());
+          CHECK(gcd == 1);
+        }
+      });
+      CHECK(lines == (arity == 2 ? s.size() * (s.size() - 1) / 2 : s.size() * (s.size() - 1) * (s.size() - 2) / 6));
+    }
+  }
+}
+
+TEST_CASE("complete proofs hold, and every single tampering, drop, duplicate or swap fails") {
+  std::size_t tamperings = 0, swaps = 0, still_valid = 0;
+  for (const auto& g : cases_of_every_family()) {
+    CAPTURE(g.family);
+    const ContactSet& s = g.set;
+    for (const std::size_t arity : {std::size_t{2}, std::size_t{3}}) {
+      CAPTURE(arity);
+      const auto proof = complete_proof(s, arity);
+      REQUIRE(holds(s, proof, arity));
+      for (std::size_t k = 0; k < proof.size(); ++k) {
+        CAPTURE(certificate_json_line(proof[k]));
+        for (const auto& t : tampered(proof[k])) {
+          auto p = proof;
+          p[k] = t;
+          bool fails = false;
+          try {  // an index pushed out of range is the reader's error (exit 2)
+            fails = !holds(s, p, arity);
+          } catch (const std::exception&) {
+            fails = true;
+          }
+          // A changed normal may be another vertex of the same cell: then the line is still a
+          // right proof of the same grasps, and accepting it is right (counted, and only there).
+          const bool still_right = t.cover && !fails && right_cover(s, t);
+          CHECK_MESSAGE((fails || still_right), certificate_json_line(t));
+          ++tamperings, still_valid += still_right;
+        }
+        auto dropped = proof;
+        dropped.erase(dropped.begin() + static_cast<std::ptrdiff_t>(k));
+        CHECK_FALSE(holds(s, dropped, arity));
+        auto twice = proof;
+        twice.insert(twice.begin() + static_cast<std::ptrdiff_t>(k), proof[k]);
+        CHECK_FALSE(holds(s, twice, arity));
+      }
+      // Two contacts swapped in the set: whenever that changes which grasps (by index) are FC, the
+      // proof must fail (a proof that also proves the swapped set is a right proof of it).
+      for (std::size_t i = 0; i + 1 < s.size(); ++i) {
+        ContactSet t = s;
+        std::swap(t.contacts[i], t.contacts[i + 1]);
+        if (cli_test::independent::canonical_list(t, arity == 2) == cli_test::independent::canonical_list(s, arity == 2))
+          continue;
+        CHECK_FALSE(holds(t, proof, arity));
+        ++swaps;
+      }
+    }
+  }
+  CHECK(tamperings > 1000);
+  CHECK(still_valid * 20 < tamperings);
+  MESSAGE("tamperings " << tamperings << ", still a right proof " << still_valid << ", swaps " << swaps);
+  CHECK(swaps > 50);
+}
+
+TEST_CASE("complete proofs: a grasp list must be exactly the proved-FC set") {
+  const auto s = read_contact_file(cli_test::data("cli/box5.txt"));
+  const auto proof = complete_proof(s, 3);
+  std::vector<std::pair<Grasp, std::size_t>> list = {{{0, 1, 2}, 1}, {{0, 3, 4}, 2}, {{1, 3, 4}, 3}, {{2, 3, 4}, 4}};
+  CHECK(check_complete(s, proof, 3, &list).incomplete == "");
+  auto less = list;
+  less.pop_back();
+  CHECK(check_complete(s, proof, 3, &less).incomplete == "grasp 2 3 4 is FC but not in the grasp list");
+  auto more = list;
+  more.push_back({{0, 1, 3}, 5});
+  CHECK(check_complete(s, proof, 3, &more).incomplete == "grasp 0 1 3 is in the grasp list but proved not FC");
+  auto twice = list;
+  twice.push_back({{2, 4, 3}, 5});
+  CHECK(check_complete(s, proof, 3, &twice).incomplete == "grasp list line 5: the grasp is listed twice");
+}
+
+TEST_CASE("covers are compact on generic sets") {
+  fuzz::Rng rng(7);
+  const ContactSet s = fuzz::random_polygon(rng, 40, 7, Q(1, 3));
+  Prover p(s);
+  std::size_t covers = 0;
+  p.prove_complete(3, [&](const ProofLine& l) { covers += l.kind != ProofLine::fc; });
+  CHECK(p.stats.grasps == 9880);
+  CHECK(p.stats.not_fc > 2000);
+  CHECK(covers * 20 < p.stats.not_fc);  // at least 20 times fewer lines than not-FC triples
+}
+
+// ---- the command line: exactgrasp check hardening, exactgrasp-check --------------------------
+
+namespace {
+
+cli_test::Result run_checker(const cli_test::TempDir& dir, const std::vector<std::string>& args) {
+  return cli_test::run_in(dir.path(), args, cli_test::default_timeout(), std::string(), EXACTGRASP_CHECK_BINARY);
+}
+
+}  // namespace
+
+TEST_CASE("exactgrasp check: wrong arity, repeats, out of range and empty files are never a proof") {
+  cli_test::TempDir dir;
+  dir.copy("cli/box5.txt", "box5.txt");
+  const std::string c012 = R"({"basis":[0,1,2],"fc":true,"grasp":[0,1,2],"lambda":["1","1","1","1","2","2"]})";
+  auto run = [&](const std::string& text, std::vector<std::string> extra = {}) {
+    dir.write("c.jsonl", text);
+    std::vector<std::string> a = {"check"};
+    a.insert(a.end(), extra.begin(), extra.end());
+    a.push_back("box5.txt");
+    a.push_back("c.jsonl");
+    return cli_test::run_in(dir, a);
+  };
+  auto r = run("");
+  CHECK(r.status == 1);
+  CHECK(r.out == "certificates 0 hold 0 fail 0\nno certificates: nothing is proved\n");
+  r = run("\n\n");
+  CHECK(r.status == 1);
+  r = run(R"({"fc":false,"grasp":[1],"normal":["0","1","0"]})" "\n");
+  CHECK(r.status == 2);
+  CHECK(contains(r.err, "c.jsonl:1"));
+  CHECK(contains(r.err, "a grasp of 1 contact(s); expected 2 or 3"));
+  r = run(c012 + "\n" + R"({"fc":false,"grasp":[0,1,2,3],"normal":["0","1","0"]})" "\n");
+  CHECK(r.status == 2);
+  CHECK(contains(r.err, "c.jsonl:2"));
+  CHECK(contains(r.err, "a grasp of 4 contact(s); expected 3"));
+  r = run(c012 + "\n", {"--pairs"});
+  CHECK(r.status == 2);
+  CHECK(contains(r.err, "expected 2 (pairs)"));
+  r = run(R"({"fc":false,"grasp":[0,1,7],"normal":["0","1","0"]})" "\n");
+  CHECK(r.status == 2);
+  CHECK(contains(r.err, "7 is out of range"));
+  r = run(c012 + "\n" + c012 + "\n");
+  CHECK(r.status == 0);
+  CHECK(r.out == "certificates 2 hold 2 fail 0\nrepeated 0 1 2: lines 1, 2\n");
+  // --complete: the same file is not a proof of box5's ten triples.
+  r = run(c012 + "\n", {"--complete"});
+  CHECK(r.status == 1);
+  CHECK(contains(r.out, "incomplete: grasp 0 1 3 is not proved (no line proves it FC or not FC)\n"));
+  r = run(c012 + "\n" + c012 + "\n", {"--complete"});
+  CHECK(r.status == 1);
+  CHECK(contains(r.out, "fails line 2: the grasp is proved FC twice\n"));
+  r = run("", {"--complete"});
+  CHECK(r.status == 1);
+  CHECK(contains(r.out, "incomplete: grasp 0 1 2 is not proved"));
+}
+
+TEST_CASE("certify --complete, check --complete and exactgrasp-check on the same proof") {
+  cli_test::TempDir dir;
+  dir.copy("cli/box5.txt", "box5.txt");
+  dir.copy("golden/box5.triples", "fc.txt");
+  auto r = cli_test::run_in(dir, {"certify", "--complete", "box5.txt", "-o", "p.jsonl"});
+  REQUIRE(r.status == 0);
+  r = cli_test::run_in(dir, {"check", "--complete", "box5.txt", "p.jsonl", "fc.txt"});
+  CHECK(r.status == 0);
+  CHECK(r.out == "certificates 10 hold 10 fail 0\ngrasps 10 proved fc 4 not-fc 6\n"
+                 "complete: the grasp list is exactly the FC set\n");
+  r = cli_test::run_in(dir, {"certify", "--complete", "--canonical", "--contacts-out", "box5.can", "box5.txt", "-o", "p.txt"});
+  REQUIRE(r.status == 0);
+  CHECK(dir.read("box5.can") == "1 0 -1/2 1 1/2 1\n3 0 -1/2 1 1/2 1\n2 2 1/2 -1 -1/2 -1\n0 1 1 1/2 1 -1/2\n4 1 -1 -1/2 -1 1/2\n");
+  const std::string proof = dir.read("p.txt");
+  CHECK(cli_test::first_line(proof) == "p 3 5");
+  CHECK(contains(proof, "\nf 0 1 2 0 1 2 1 1 1 1 2 2\n"));  // the hand-derived certificate of 012
+  r = run_checker(dir, {"--complete", "box5.can", "p.txt", "fc.txt"});
+  CHECK(r.status == 0);
+  CHECK(r.out == "certificates 10 hold 10 fail 0\ngrasps 10 proved fc 4 not-fc 6\n"
+                 "complete: the grasp list is exactly the FC set\n");
+  // --echo prints what was parsed: the contacts, their primitive wrenches, every line.
+  r = run_checker(dir, {"--echo", "box5.can", "p.txt"});
+  CHECK(r.status == 0);
+  CHECK(contains(r.out, "contact 2: p 2 2 left 1/2 -1 right -1/2 -1 w_2l 1 -2 -6 w_2r -1 -2 -2\n"));
+  for (const auto& line : cli_test::lines_of(proof)) CHECK(contains(r.out, line + "\n"));
+  // The exactgrasp-check text form is also an exactgrasp contact file.
+  CHECK(cli_test::run_in(dir, {"enumerate", "box5.can"}).out == dir.read("fc.txt"));
+
+  // Every number of every line changed, every line dropped or duplicated: exit 1 or 2.
+  const auto lines = cli_test::lines_of(proof);
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    std::vector<std::string> f;
+    std::istringstream in(lines[k]);
+    for (std::string w; in >> w;) f.push_back(w);
+    for (std::size_t j = 1; j < f.size(); ++j) {
+      auto g = f;
+      g[j] = std::to_string(std::stoll(g[j]) + 1);
+      std::string text;
+      for (std::size_t m = 0; m < lines.size(); ++m) {
+        if (m != k) {
+          text += lines[m] + "\n";
+          continue;
+        }
+        for (std::size_t q = 0; q < g.size(); ++q) text += (q ? " " : "") + g[q];
+        text += "\n";
+      }
+      dir.write("t.txt", text);
+      r = run_checker(dir, {"--complete", "box5.can", "t.txt"});
+      const std::string what = lines[k] + " field " + std::to_string(j);
+      CHECK_MESSAGE((r.status == 1 || r.status == 2), what);
+    }
+    std::string dropped, twice;
+    for (std::size_t m = 0; m < lines.size(); ++m) {
+      if (m != k) dropped += lines[m] + "\n";
+      twice += lines[m] + "\n" + (m == k && k > 0 ? lines[m] + "\n" : "");
+    }
+    dir.write("t.txt", dropped);
+    CHECK(run_checker(dir, {"--complete", "box5.can", "t.txt"}).status != 0);
+    dir.write("t.txt", twice);
+    if (k > 0) CHECK(run_checker(dir, {"--complete", "box5.can", "t.txt"}).status == 1);
+  }
+}
+
+TEST_CASE("exactgrasp-check: a strict reader, clear errors, never a vacuous success") {
+  cli_test::TempDir dir;
+  dir.write("c.txt", "1 0 -1/2 1 1/2 1\n3 0 -1/2 1 1/2 1\n2 2 1/2 -1 -1/2 -1\n");
+  struct Case {
+    std::string contacts, proof;
+    int status;
+    std::string message;  // in stderr (status 2) or stdout
+  };
+  const std::vector<Case> cases = {
+      {"", "p 3 3\n", 1, "no certificates: nothing is proved"},
+      {"", "", 2, "p.txt:1: expected 'p ARITY N'"},
+      {"", "p 4 3\n", 2, "expected arity 2 or 3"},
+      {"", "p 3 4\n", 2, "c.txt:4: fewer contacts than the proof's header says"},
+      {"", "p 3 2\n", 2, "c.txt:3: more contacts"},
+      {"", "p 3 3\nf 0 1 2 0 1 2 1 1 1 1 2 2\n", 0, "certificates 1 hold 1 fail 0"},
+      {"", "p 3 3\nf 0 1 2 0 1 2 1 1 1 1 2 3\n", 1, "fails line 2: sum of lambda*w is not 0"},
+      {"", "p 3 3\nf 0 1 2 0 1 2 1 1 1 1 2 2", 2, "p.txt:2: the last line has no newline"},
+      {"", "p 3 3\nf 0 1 2 0 1 2 1 1 1 1 2 2 \n", 2, "empty field"},
+      {"", "p 3 3\nf 0 1 2 0 1 2 1 1 1 1 2  2\n", 2, "empty field"},
+      {"", "p 3 3\nf 0 1 2 0 1 2 1 1 1 1 2 2 7\n", 2, "more fields"},
+      {"", "p 3 3\nf 0 1 2 0 1 2 1 1 1 1 2\n", 2, "expected a lambda per wrench"},
+      {"", "p 3 3\nf 0 1 3 0 1 2 1 1 1 1 2 2\n", 2, "p.txt:2: contact index out of range"},
+      {"", "p 3 3\nf 0 2 1 0 1 2 1 1 1 1 2 2\n", 2, "strictly ascending"},
+      {"", "p 3 3\nf 0 1 2 0 1 2 1 1 1 1 02 2\n", 2, "expected an integer"},
+      {"", "p 3 3\nf 0 1 2 0 1 2 1 1 1 1 -0 2\n", 2, "expected an integer"},
+      {"", "p 3 3\nf 0 1 2 0 1 2 0 1 1 1 2 2\n", 1, "lambda[0] is not > 0"},
+      {"", "p 3 3\nf 0 1 2 0 0 2 1 1 1 1 2 2\n", 1, "the basis is not three ascending positions"},
+      {"", "p 3 3\nn 0 0 0 0 1 2\n", 1, "the normal is the zero vector"},
+      {"", "p 3 3\nn 2 -2 1 0 1 2\n", 1, "the plane cuts that wrench"},
+      {"", "p 3 3\nx 1\n", 2, "expected a line of kind f, n or s"},
+      {"", "p 3 3\n\n", 2, "p.txt:2: empty line"},
+      {"1 0 -1/2 1 1/2 1\n3 0 -2/4 1 1/2 1\n2 2 1/2 -1 -1/2 -1\n", "p 3 3\n", 2, "c.txt:2: the fraction is not in lowest terms"},
+      {"1 0 -1/2 1 1/2 1\n3 0 -1/2 1 1/2 1\n2 2 1/2 -1 -1/2 1\n", "p 3 3\n", 2, "c.txt:3: contact 2: the edges are opposite"},
+      {"1 0 0 0 1/2 1\n", "p 3 1\n", 2, "contact 0: the left edge is zero"},
+      {"1 0 -1/2 1 1/2 1\n3 0 -1/2 1 1/2 1\n2 2 1/2 -1 -1/2 \0-1\n"s, "p 3 3\n", 2, "c.txt:3: NUL byte"},
+  };
+  for (const auto& c : cases) {
+    CAPTURE(c.proof);
+    CAPTURE(c.contacts);
+    if (!c.contacts.empty()) dir.write("c2.txt", c.contacts);
+    dir.write("p.txt", c.proof);
+    const auto r = run_checker(dir, {c.contacts.empty() ? "c.txt" : "c2.txt", "p.txt"});
+    CHECK(r.status == c.status);
+    if (c.status == 2) CHECK(contains(r.err, c.message.substr(0, 6) == "c.txt:" && !c.contacts.empty() ? "c2.txt:" + c.message.substr(6) : c.message));
+    else CHECK(contains(r.out, c.message));
+  }
+  // usage
+  CHECK(run_checker(dir, {"c.txt"}).status == 2);
+  CHECK(run_checker(dir, {"--frobnicate", "c.txt", "p.txt"}).status == 2);
+  CHECK(run_checker(dir, {"c.txt", "p.txt", "g.txt"}).status == 2);  // a grasp list needs --complete
+  // --complete names the first grasp no line proves.
+  dir.write("p.txt", "p 3 3\n");
+  auto r = run_checker(dir, {"--complete", "c.txt", "p.txt"});
+  CHECK(r.status == 1);
+  CHECK(contains(r.out, "incomplete: grasp 0 1 2 is not proved"));
+  dir.write("p.txt", "p 3 3\nf 0 1 2 0 1 2 1 1 1 1 2 2\n");
+  r = run_checker(dir, {"--complete", "c.txt", "p.txt"});
+  CHECK(r.status == 0);
+  CHECK(contains(r.out, "grasps 1 proved fc 1 not-fc 0\ncomplete\n"));
+}

@@ -1,0 +1,82 @@
+// Fast certificates and complete proofs (docs/formats.md "Proofs").
+//
+// The prover decides with the filtered exact signs of a WrenchTable and then does one exact
+// integer solve (FC) or one exact cross product (not FC) per grasp, on the primitive integer
+// wrenches ŵ (the coprime integer vector positively proportional to each boundary wrench).
+// Nothing it writes is trusted: every line is re-checked by the checker (proofcheck/).
+#pragma once
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <gmpxx.h>
+
+#include "exactgrasp/exact/certificate.hpp"
+#include "exactgrasp/exact/contact.hpp"
+#include "exactgrasp/exact/wrench_table.hpp"
+
+namespace exactgrasp {
+
+// One line of a proof, in numbers of the primitive integer wrenches.
+struct ProofLine {
+  enum Kind { fc, not_fc, cover };
+  Kind kind = fc;
+  // fc / not_fc: the grasp, as given; cover: the contacts of the cover, ascending (every grasp
+  // of them is proved not FC by the same plane).
+  std::vector<std::uint32_t> contacts;
+  std::array<std::uint32_t, 3> basis{};  // fc: the lexicographically first independent positions
+  std::vector<mpz_class> lambda;         // fc: λ̂ > 0, coprime, Σ λ̂_i ŵ_i = 0
+  std::array<mpz_class, 3> normal;       // not_fc, cover: primitive v with v·ŵ ≥ 0 on every wrench listed
+};
+
+struct ProofStats {
+  std::uint64_t grasps = 0;       // grasps of the arity (complete proofs) or certified
+  std::uint64_t fc = 0;           // FC lines
+  std::uint64_t not_fc = 0;       // not-FC grasps
+  std::uint64_t cover_lines = 0;  // cover and per-grasp not-FC lines written
+  std::uint64_t slow = 0;         // grasps that needed the oracle's general certify
+};
+
+class Prover {
+ public:
+  explicit Prover(const ContactSet& set);
+  std::size_t contacts() const { return table_.contacts(); }
+
+  // The certificate of one grasp (distinct indices, in the order given).
+  void prove(std::span<const std::uint32_t> grasp, ProofLine& out);
+  // Every grasp of `arity` contacts in lexicographic order, one line each, written as it goes.
+  void prove_all(std::size_t arity, const std::function<void(const ProofLine&)>& out);
+  // A complete proof of the grasps of `arity` contacts: one fc line per FC grasp (written as it
+  // goes), then a greedy cover of every other grasp by planes, pruned so that every cover proves
+  // some grasp no other line proves.
+  void prove_complete(std::size_t arity, const std::function<void(const ProofLine&)>& out);
+
+  // The JSON line (docs/formats.md), λ rescaled to the wrenches as read.
+  std::string json_line(const ProofLine& l) const;
+  // The canonical text line (docs/formats.md "Proofs: the canonical text form").
+  static std::string canonical_line(const ProofLine& l);
+  // The canonical header line "p ARITY N".
+  std::string canonical_header(std::size_t arity) const;
+  // The canonical contact set: one "x y lx ly rx ry" line per contact (left edge first).
+  static std::string canonical_contacts(const ContactSet& set);
+
+  ProofStats stats;
+
+ private:
+  bool solve_fc(const std::uint32_t* w, std::size_t m, ProofLine& out) const;
+  void set_plane(std::uint32_t a, std::uint32_t b, int sign, ProofLine& out) const;
+  void slow(std::span<const std::uint32_t> grasp, ProofLine& out);
+  // The contacts whose two wrenches satisfy s·det[ŵ_a, ŵ_b, ŵ] ≥ 0.
+  void support(std::uint32_t a, std::uint32_t b, int sign, std::vector<std::uint32_t>& out) const;
+
+  const ContactSet& set_;
+  WrenchTable table_;
+  std::vector<Q> to_raw_;               // w_i = ŵ_i · to_raw_[i]: λ_i = λ̂_i / to_raw_[i]
+  std::vector<std::array<double, 3>> unit_;  // ŵ_i / |ŵ_i| in doubles: chooses, never decides
+  std::vector<double> length_;               // |ŵ_i| in doubles
+};
+
+}  // namespace exactgrasp
