@@ -63,8 +63,8 @@ int main(int argc, char** argv) {
     fuzz::Rng rng(2026 + n);
     const int per_unit = static_cast<int>((n + 4) / 4);  // 2 p (1 + 1) - 4 = n contacts
     const ContactSet sets[] = {fuzz::random_polygon(rng, n, 7, mu), fuzz::grid_rectangle(1, 1, per_unit, mu),
-                               circle(n, 2 * M_PI, mu), circle(n, 2 * M_PI / 3, mu)};
-    const char* names[] = {"polygon", "grid", "circle", "arc120"};
+                               circle(n, 2 * M_PI, mu), circle(n, 10 * M_PI / 9, mu)};
+    const char* names[] = {"polygon", "grid", "circle", "arc200"};
     for (int f = 0; f < 4; ++f) {
       const double t = cpu();
       Prover p(sets[f]);

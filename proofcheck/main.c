@@ -129,18 +129,19 @@ int main(int argc, char **argv) {
   }
   if (pos < 2 || (pos == 3 && !complete)) return usage();
 
-  Input pr, ct, gl;
+  static Input pr, ct, gl; /* static: what main allocates lives until exit */
   open_input(&pr, path[1]);
   if (!next_line(&pr) || strcmp(need(&pr, "expected 'p ARITY N'"), "p")) die(&pr, "expected 'p ARITY N'");
   const unsigned arity = (unsigned)index_of(&pr, need(&pr, "expected the arity"), 4, "expected arity 2 or 3");
   const unsigned long n = index_of(&pr, need(&pr, "expected the number of contacts"), 1ul << 20, "expected N < 2^20");
   no_more(&pr);
   if (arity < 2) die(&pr, "expected arity 2 or 3");
-  egc *c = egc_new(n, arity, complete);
+  static egc *c;
+  c = egc_new(n, arity, complete);
   if (!c) die(&pr, "out of memory");
   if (echo) printf("p %u %lu\n", arity, n);
 
-  mpq_t q[6];
+  static mpq_t q[6];
   for (int k = 0; k < 6; ++k) mpq_init(q[k]);
   open_input(&ct, path[0]);
   for (unsigned long i = 0; next_line(&ct); ++i) {
@@ -163,9 +164,12 @@ int main(int argc, char **argv) {
   }
   if (ct.line <= n) die(&ct, "fewer contacts than the proof's header says");
 
-  mpz_t z[9];
+  static mpz_t z[9];
   for (int k = 0; k < 9; ++k) mpz_init(z[k]);
-  unsigned long g[3], basis[3], *cover = malloc((n + 1) * sizeof *cover);
+  static unsigned long *cover;
+  unsigned long g[3], basis[3];
+  cover = malloc((n + 1) * sizeof *cover);
+  if (!cover) die(&pr, "out of memory");
   unsigned long long lines = 0, fails = 0;
   while (next_line(&pr)) {
     if (!pr.buf[0]) die(&pr, "empty line");
