@@ -2,7 +2,7 @@
 # and the exact case conditions of the thesis algorithm.
 file(GLOB exact_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(exactgrasp_exact ${exact_sources})
-target_include_directories(exactgrasp_exact PUBLIC include)
+exactgrasp_library(exactgrasp_exact exact)
 target_link_libraries(exactgrasp_exact
-  PUBLIC PkgConfig::EG_GMP PkgConfig::EG_MPFR CGAL::CGAL exactgrasp_warnings
+  PUBLIC PkgConfig::EG_GMP PkgConfig::EG_MPFR CGAL::CGAL
   PRIVATE nlohmann_json::nlohmann_json)

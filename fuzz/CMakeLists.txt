@@ -1,8 +1,9 @@
 # fuzz/: generators of (degenerate) contact sets, differential runs and shrinking.
 file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(exactgrasp_fuzz ${fuzz_sources})
-target_include_directories(exactgrasp_fuzz PUBLIC include)
-target_link_libraries(exactgrasp_fuzz PUBLIC exactgrasp_exact exactgrasp_warnings)
+exactgrasp_library(exactgrasp_fuzz fuzz)
+# engines.hpp runs the fast engines and reads grasp lists.
+target_link_libraries(exactgrasp_fuzz PUBLIC exactgrasp_exact exactgrasp_fast exactgrasp_verify)
 if(EXACTGRASP_LIBFUZZER)  # libFuzzer harnesses (clang; docs/fuzzing.md)
   add_subdirectory(libfuzzer)
 endif()

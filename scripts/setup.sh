@@ -2,7 +2,8 @@
 # Installs the Debian packages exactgrasp needs, if any is missing. Safe to run again.
 set -euo pipefail
 packages=(cmake ninja-build g++ pkg-config libcgal-dev libgmp-dev libmpfr-dev libboost-dev
-          libeigen3-dev doctest-dev nlohmann-json3-dev)
+          libeigen3-dev doctest-dev nlohmann-json3-dev
+          python3 python3-dev python3-numpy python3-pytest pybind11-dev)  # the Python module
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

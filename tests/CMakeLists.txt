@@ -4,7 +4,7 @@ target_link_libraries(exactgrasp_doctest_main PUBLIC doctest::doctest exactgrasp
 
 function(exactgrasp_test name)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:exactgrasp_doctest_main>)
-  target_link_libraries(${name} PRIVATE doctest::doctest exactgrasp_verify exactgrasp_exact
+  target_link_libraries(${name} PRIVATE doctest::doctest exactgrasp_api exactgrasp_verify exactgrasp_exact
                         exactgrasp_fast exactgrasp_fuzz exactgrasp_warnings)
   target_compile_definitions(${name} PRIVATE EXACTGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              EXACTGRASP_BINARY="$<TARGET_FILE:exactgrasp>")
@@ -16,3 +16,24 @@ foreach(src IN LISTS test_sources)
   get_filename_component(stem ${src} NAME_WE)
   exactgrasp_test(${stem} ${src})
 endforeach()
+
+# The library as a consumer sees it (docs/library.md): installed and found with find_package, and
+# included with add_subdirectory by a sloppy C++17 project; both build and run docs/library.md's
+# example. Not in the sanitizer build (its libraries need -fsanitize at the consumer's link).
+if(NOT EXACTGRASP_SANITIZE)
+  foreach(mode find_package add_subdirectory)
+    add_test(NAME consumer_${mode}
+             COMMAND ${CMAKE_COMMAND} -DMODE=${mode} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-${mode} -DGENERATOR=${CMAKE_GENERATOR}
+                     -DCXX=${CMAKE_CXX_COMPILER} "-DPYTHON_DIR=${EXACTGRASP_PYTHON_INSTALL_DIR}"
+                     "-DPYTHON=${Python3_EXECUTABLE}" -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+  endforeach()
+endif()
+
+# The Python module's pytest suite (docs/python.md), against the CLI on the regression corpus.
+if(EXACTGRASP_BUILD_PYTHON)
+  add_test(NAME python_module
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+  set_tests_properties(python_module PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${EXACTGRASP_PYTHON_DIR};EXACTGRASP_BINARY=$<TARGET_FILE:exactgrasp>;EXACTGRASP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()

@@ -2,7 +2,7 @@
 # of a reported grasp set against the exact truth.
 file(GLOB verify_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(exactgrasp_verify ${verify_sources})
-target_include_directories(exactgrasp_verify PUBLIC include)
+exactgrasp_library(exactgrasp_verify verify)
 target_link_libraries(exactgrasp_verify
-  PUBLIC exactgrasp_exact exactgrasp_warnings
+  PUBLIC exactgrasp_exact
   PRIVATE nlohmann_json::nlohmann_json)

@@ -1,0 +1,166 @@
+// exactgrasp as a library: the few calls a user needs, in one header (docs/library.md).
+//
+//   #include <exactgrasp/exactgrasp.hpp>
+//   using namespace exactgrasp;
+//   ContactSet set = contact_set({contact(0, 0, 1, 0, "1/2"), contact(2, 0, -1, 0, "1/2"), ...});
+//   for (auto [i, j, k] : fc_triples(set)) ...          // every force-closure triple, exactly
+//   bool fc = is_force_closure(set, {0, 1, 2});
+//   VerifyResult r = verify(set, their_triples);       // another planner's list against the truth
+//
+// Every decision is exact (rationals, filtered signs with an exact fallback). Bad input — a zero
+// normal, a negative μ, an index out of range, text that is not a number — throws InputError
+// (exact/error.hpp) with the message the command line prints. The internals stay reachable
+// through the headers this one includes: WrenchTable, Engine<K>, the kernels, Verification,
+// the fuzz families.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "exactgrasp/exact/certificate.hpp"
+#include "exactgrasp/exact/contact.hpp"
+#include "exactgrasp/exact/engine.hpp"
+#include "exactgrasp/exact/error.hpp"
+#include "exactgrasp/exact/oracle.hpp"
+#include "exactgrasp/exact/rational.hpp"
+#include "exactgrasp/exact/reader.hpp"
+#include "exactgrasp/exact/wrench_table.hpp"
+#include "exactgrasp/fast/double_brute.hpp"
+#include "exactgrasp/fuzz/generators.hpp"
+#include "exactgrasp/verify/certificate_io.hpp"
+#include "exactgrasp/verify/checker.hpp"
+#include "exactgrasp/verify/grasp_list.hpp"
+#include "exactgrasp/verify/verify.hpp"
+
+namespace exactgrasp {
+
+// ---- Numbers and contact sets ---------------------------------------------------------------
+
+// An exact rational from whatever the caller has: an integer, a string of the file grammar
+// ("0.1" is 1/10, "7/3", "1.5e-3"; parse_rational), an mpq_class, or a double taken at its exact
+// binary value (Number(0.1) is 3602879701896397/36028797018963968, not 1/10: write "0.1" for the
+// decimal). A NaN or infinite double, or text that is not a number, throws InputError.
+class Number {
+ public:
+  Number(int v) : q_(v) {}
+  Number(long v) : q_(v) {}
+  Number(long long v);
+  Number(unsigned v) : q_(v) {}
+  Number(unsigned long v) : q_(v) {}
+  Number(unsigned long long v);
+  Number(double v);
+  Number(const char* text) : Number(std::string_view(text)) {}
+  Number(const std::string& text) : Number(std::string_view(text)) {}
+  Number(std::string_view text);
+  Number(Q q) : q_(std::move(q)) { q_.canonicalize(); }  // mpq_class(2, 6) is not canonical by itself
+  const Q& value() const { return q_; }
+  operator const Q&() const { return q_; }
+
+ private:
+  Q q_;
+};
+
+// A contact at (x, y) with inward normal (nx, ny) ≠ 0 and friction coefficient μ ≥ 0 (the cone
+// edges n ± μ n⊥), or with explicit cone edges left/right (relabelled if given the other way
+// round, as the readers do). The checks and messages are the readers'; `where` names the
+// contact in messages (a default one says "<code>").
+Contact contact(Number x, Number y, Number nx, Number ny, Number mu, std::string id = {});
+Contact contact_edges(Number x, Number y, Number lx, Number ly, Number rx, Number ry, std::string id = {});
+Contact contact(const Vec2& p, const Vec2& normal, const Q& mu, const Where& where, std::string id = {});
+Contact contact_edges(const Vec2& p, Vec2 left, Vec2 right, const Where& where, std::string id = {});
+
+ContactSet contact_set(std::vector<Contact> contacts, std::string source = "<code>");
+// A contact file of any format the command line reads: read_contact_file (exact/reader.hpp).
+
+// The contact set as plain text, one "x y lx ly rx ry" line per contact (exact; readable again).
+std::string to_text(const ContactSet& set);
+
+// ---- Enumeration ----------------------------------------------------------------------------
+
+using Triple = std::array<std::uint32_t, 3>;
+using Pair = std::array<std::uint32_t, 2>;
+
+// exact: the output-sensitive engine on exact filtered signs (the default; docs/engine.md).
+// brute: every triple through the oracle. fast: the same engine on doubles with a relative
+// tolerance (not exact; docs/fast.md). double_brute: the naive double peer.
+enum class EngineKind { exact, brute, fast, double_brute };
+// "exact", "brute", "fast", "double-brute" (InputError otherwise).
+EngineKind engine_from_name(std::string_view name);
+
+struct EnumerateOptions {
+  EngineKind engine = EngineKind::exact;
+  double tolerance = -1;          // fast / double_brute only; < 0: the engine's default
+  EngineStats* stats = nullptr;   // exact / fast: the engine's counters
+};
+
+// Every FC triple i < j < k once, in lexicographic order: to `out`, or as a vector.
+void fc_triples(const ContactSet& set, const std::function<void(std::uint32_t, std::uint32_t, std::uint32_t)>& out,
+                const EnumerateOptions& options = {});
+std::vector<Triple> fc_triples(const ContactSet& set, const EnumerateOptions& options = {});
+// Every FC pair j < k, lexicographic.
+void fc_pairs(const ContactSet& set, const std::function<void(std::uint32_t, std::uint32_t)>& out,
+              const EnumerateOptions& options = {});
+std::vector<Pair> fc_pairs(const ContactSet& set, const EnumerateOptions& options = {});
+
+// ---- One grasp ------------------------------------------------------------------------------
+
+// A grasp's indices checked (each < set.size(), no repeats, at least one) and sorted; InputError
+// naming `where` (field "index K") otherwise.
+Grasp checked_grasp(const ContactSet& set, Grasp grasp, const Where& where = {"<code>", 0, 0, ""});
+
+// Whether the contacts of `grasp` (any number) together are force closure.
+bool is_force_closure(const ContactSet& set, const Grasp& grasp);
+
+// The signed margin of a grasp (verify.hpp's GraspExplanation::margin): > 0 iff FC, 0 exactly on
+// the force-closure boundary, and `direction` a direction attaining it. Exact.
+struct Margin {
+  Q value;
+  Wrench direction;
+  double approx() const { return value.get_d(); }
+};
+Margin margin(const ContactSet& set, const Grasp& grasp);
+
+// A proof that the grasp is, or is not, FC (certify in oracle.hpp, after checked_grasp), and the
+// independent checker's verdict on one: "" if it holds, else why not.
+Certificate certificate(const ContactSet& set, const Grasp& grasp);
+std::string check(const ContactSet& set, const Certificate& cert);
+
+// ---- Verifying another tool's list ------------------------------------------------------------
+
+struct VerifyOptions {
+  std::size_t arity = 3;           // 3: triples, 2: pairs
+  std::size_t max_explained = 1000;  // differences explained (and certified) at most
+};
+
+struct VerifiedDifference {
+  Grasp grasp;
+  bool missing = false;           // FC but not reported (else: reported but not FC)
+  std::uint64_t line = 0;         // extra: the 1-based position in the list where first reported
+  bool explained = false;         // false past max_explained: explanation and certificate empty
+  GraspExplanation explanation;   // key, reason, exact margin, direction, boundary conditions
+  Certificate certificate;        // the proof of the truth for this grasp
+};
+
+struct VerifyResult {
+  VerifyCounts counts;
+  std::vector<VerifiedDifference> differences;        // in grasp order
+  std::vector<Verification::Duplicate> duplicates;    // grasps listed more than once
+  bool ok() const { return counts.missing == 0 && counts.extra == 0; }
+};
+
+// `reported` against the exact FC set: every grasp must have `arity` distinct indices < n, in any
+// order (InputError naming "<reported>", its 1-based position as the line, and the index).
+VerifyResult verify(const ContactSet& set, const std::vector<Grasp>& reported, const VerifyOptions& options = {});
+
+// ---- Fuzz generators ----------------------------------------------------------------------------
+
+// The families of degenerate contact sets (docs/fuzzing.md), by name.
+std::vector<std::string> family_names();
+// One deterministic case of a family: the same (family, seed, options) give the same set on
+// every platform. InputError for an unknown family.
+fuzz::Generated generate(std::string_view family, std::uint64_t seed, const fuzz::GenOptions& options = {});
+
+}  // namespace exactgrasp

@@ -1,0 +1,216 @@
+// The public API (exactgrasp/exactgrasp.hpp): thin calls over the exact, fast, verify and fuzz
+// libraries. Nothing is decided here; every check repeats the readers' wording.
+#include "exactgrasp/exactgrasp.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "exactgrasp/exact/exact_engine.hpp"
+#include "exactgrasp/fast/fast_engine.hpp"
+#include "exactgrasp/fuzz/corpus.hpp"
+
+namespace exactgrasp {
+
+namespace {
+const Where kCode{"<code>", 0, 0, ""};
+
+Where field(const Where& where, const std::string& name) {
+  Where w = where;
+  w.field = w.field.empty() ? name : w.field + "." + name;
+  return w;
+}
+
+double tolerance_of(const EnumerateOptions& o) {
+  if (o.tolerance >= 0) return o.tolerance;
+  return o.engine == EngineKind::fast ? fast::kDefaultTolerance : 0.0;
+}
+}  // namespace
+
+// ---- Numbers and contact sets ---------------------------------------------------------------
+
+Number::Number(long long v) : q_(mpz_class(std::to_string(v))) {}
+Number::Number(unsigned long long v) : q_(mpz_class(std::to_string(v))) {}
+
+Number::Number(double v) {
+  if (!std::isfinite(v)) throw InputError(kCode, "a double that is not finite (" + std::to_string(v) + ") is not a number");
+  q_ = v;  // mpq_set_d: the exact binary value
+}
+
+Number::Number(std::string_view text) : q_(parse_rational(text, kCode)) {}
+
+Contact contact(const Vec2& p, const Vec2& normal, const Q& mu, const Where& where, std::string id) {
+  if (is_zero(normal)) throw InputError(field(where, "n"), "the normal (nx, ny) is the zero vector");
+  if (sgn(mu) < 0) throw InputError(field(where, "mu"), "the friction coefficient mu must be >= 0, got " + to_text(mu));
+  Contact c = contact_from_normal(p, normal, mu);
+  c.id = std::move(id);
+  c.where = where;
+  return c;
+}
+
+Contact contact_edges(const Vec2& p, Vec2 left, Vec2 right, const Where& where, std::string id) {
+  if (is_zero(left)) throw InputError(field(where, "edges[0]"), "the left edge (lx, ly) is the zero vector");
+  if (is_zero(right)) throw InputError(field(where, "edges[1]"), "the right edge (rx, ry) is the zero vector");
+  // The cone is the same set whichever edge is called left (the readers' relabelling).
+  if (sgn(cross(right, left)) < 0) std::swap(left, right);
+  if (const auto problem = edge_problem(left, right)) throw InputError(field(where, "edges"), *problem);
+  Contact c;
+  c.p = p;
+  c.left = std::move(left);
+  c.right = std::move(right);
+  c.id = std::move(id);
+  c.where = where;
+  return c;
+}
+
+Contact contact(Number x, Number y, Number nx, Number ny, Number mu, std::string id) {
+  return contact(Vec2{x, y}, Vec2{nx, ny}, mu, kCode, std::move(id));
+}
+
+Contact contact_edges(Number x, Number y, Number lx, Number ly, Number rx, Number ry, std::string id) {
+  return contact_edges(Vec2{x, y}, Vec2{lx, ly}, Vec2{rx, ry}, kCode, std::move(id));
+}
+
+ContactSet contact_set(std::vector<Contact> contacts, std::string source) {
+  ContactSet set;
+  set.contacts = std::move(contacts);
+  set.source = std::move(source);
+  return set;
+}
+
+std::string to_text(const ContactSet& set) { return fuzz::canonical_text(set); }
+
+// ---- Enumeration ----------------------------------------------------------------------------
+
+EngineKind engine_from_name(std::string_view name) {
+  if (name == "exact") return EngineKind::exact;
+  if (name == "brute") return EngineKind::brute;
+  if (name == "fast") return EngineKind::fast;
+  if (name == "double-brute") return EngineKind::double_brute;
+  throw InputError(Where{"<code>", 0, 0, "engine"},
+                   "unknown engine '" + std::string(name) + "' (expected exact, fast, brute or double-brute)");
+}
+
+void fc_triples(const ContactSet& set, const std::function<void(std::uint32_t, std::uint32_t, std::uint32_t)>& out,
+                const EnumerateOptions& options) {
+  switch (options.engine) {
+    case EngineKind::exact: return exact_fc_triples(WrenchTable(set), out, options.stats);
+    case EngineKind::brute: return for_each_fc_triple(WrenchTable(set), out);
+    case EngineKind::fast: return fast::fast_fc_triples(set, tolerance_of(options), out, options.stats);
+    case EngineKind::double_brute:
+      for (const auto& [i, j, k] : fast::double_fc_triples(set, tolerance_of(options))) out(i, j, k);
+      return;
+  }
+}
+
+std::vector<Triple> fc_triples(const ContactSet& set, const EnumerateOptions& options) {
+  std::vector<Triple> v;
+  fc_triples(set, [&](std::uint32_t i, std::uint32_t j, std::uint32_t k) { v.push_back({i, j, k}); }, options);
+  return v;
+}
+
+std::vector<Pair> fc_pairs(const ContactSet& set, const EnumerateOptions& options) {
+  switch (options.engine) {
+    case EngineKind::exact: return exact_fc_pairs(WrenchTable(set), options.stats);
+    case EngineKind::brute: return fc_pairs(WrenchTable(set));
+    case EngineKind::fast: return fast::fast_fc_pairs(set, tolerance_of(options), options.stats);
+    case EngineKind::double_brute: return fast::double_fc_pairs(set, tolerance_of(options));
+  }
+  return {};
+}
+
+void fc_pairs(const ContactSet& set, const std::function<void(std::uint32_t, std::uint32_t)>& out,
+              const EnumerateOptions& options) {
+  for (const auto& [j, k] : fc_pairs(set, options)) out(j, k);
+}
+
+// ---- One grasp ------------------------------------------------------------------------------
+
+Grasp checked_grasp(const ContactSet& set, Grasp grasp, const Where& where) {
+  if (grasp.empty()) throw InputError(where, "a grasp needs at least one contact index");
+  for (std::size_t k = 0; k < grasp.size(); ++k) {
+    const Where at = field(where, "index " + std::to_string(k + 1));
+    if (grasp[k] >= set.size())
+      throw InputError(at, "contact index " + std::to_string(grasp[k]) + " is out of range (the set has " +
+                               std::to_string(set.size()) + " contacts, indices 0.." +
+                               std::to_string(set.size() == 0 ? 0 : set.size() - 1) + ")");
+    for (std::size_t l = 0; l < k; ++l)
+      if (grasp[l] == grasp[k]) throw InputError(at, "contact index " + std::to_string(grasp[k]) + " is repeated");
+  }
+  std::sort(grasp.begin(), grasp.end());
+  return grasp;
+}
+
+bool is_force_closure(const ContactSet& set, const Grasp& grasp) {
+  const Grasp g = checked_grasp(set, grasp);
+  return positively_spans(grasp_wrenches(set, g));
+}
+
+Margin margin(const ContactSet& set, const Grasp& grasp) {
+  Margin m;
+  m.value = grasp_margin(set, checked_grasp(set, grasp), &m.direction);
+  return m;
+}
+
+Certificate certificate(const ContactSet& set, const Grasp& grasp) { return certify(set, checked_grasp(set, grasp)); }
+
+std::string check(const ContactSet& set, const Certificate& cert) { return check_certificate(set, cert); }
+
+// ---- Verifying another tool's list ------------------------------------------------------------
+
+VerifyResult verify(const ContactSet& set, const std::vector<Grasp>& reported, const VerifyOptions& options) {
+  if (options.arity != 2 && options.arity != 3)
+    throw InputError(Where{"<code>", 0, 0, "arity"}, "a grasp list holds triples (3) or pairs (2), not " +
+                                                         std::to_string(options.arity));
+  std::vector<Grasp> grasps;
+  grasps.reserve(reported.size());
+  for (std::size_t r = 0; r < reported.size(); ++r) {
+    const Where at{"<reported>", r + 1, 0, ""};
+    if (reported[r].size() != options.arity)
+      throw InputError(at, "a grasp of " + std::to_string(reported[r].size()) + " indices where " +
+                               std::to_string(options.arity) + " were expected");
+    grasps.push_back(checked_grasp(set, reported[r], at));
+  }
+  Verification v(set, options.arity);
+  for (std::size_t r = 0; r < grasps.size(); ++r) v.add(grasps[r].data(), r + 1);
+  v.finish();
+  if (v.wants_second_pass())
+    for (std::size_t r = 0; r < grasps.size(); ++r) v.note_line(grasps[r].data(), r + 1);
+
+  VerifyResult result;
+  result.counts = v.counts();
+  result.duplicates = v.duplicates();
+  v.for_each_difference([&](const std::uint32_t* g, bool missing, std::uint64_t line) {
+    VerifiedDifference d;
+    d.grasp.assign(g, g + options.arity);
+    d.missing = missing;
+    d.line = line;
+    if (result.differences.size() < options.max_explained) {
+      d.explained = true;
+      d.explanation = explain_grasp(set, d.grasp);
+      d.certificate = certify(set, d.grasp);
+    }
+    result.differences.push_back(std::move(d));
+  });
+  return result;
+}
+
+// ---- Fuzz generators ----------------------------------------------------------------------------
+
+std::vector<std::string> family_names() {
+  std::vector<std::string> names;
+  for (const auto& f : fuzz::families()) names.push_back(f.name);
+  return names;
+}
+
+fuzz::Generated generate(std::string_view family, std::uint64_t seed, const fuzz::GenOptions& options) {
+  const fuzz::Family* f = fuzz::find_family(family);
+  if (!f) {
+    std::string known;
+    for (const auto& name : family_names()) known += (known.empty() ? "" : ", ") + name;
+    throw InputError(Where{"<code>", 0, 0, "family"}, "unknown family '" + std::string(family) + "' (known: " + known + ")");
+  }
+  fuzz::Rng rng(seed);
+  return fuzz::generate(*f, rng, options);
+}
+
+}  // namespace exactgrasp

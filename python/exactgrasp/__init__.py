@@ -1,0 +1,260 @@
+"""exactgrasp: exact enumeration and verification of planar force-closure grasps.
+
+Every decision is exact (rationals, filtered signs with an exact fallback); see docs/python.md.
+
+Numbers: ints, ``fractions.Fraction``, ``decimal.Decimal`` and strings of the file grammar
+("0.1" is 1/10, "7/3", "1.5e-3") are exact. A float (Python or numpy) is taken at its exact
+binary value: ``0.1`` is 3602879701896397/36028797018963968, not 1/10 — pass ``"0.1"`` (or
+``Fraction(1, 10)``) when the decimal is meant.
+
+Bad input raises ``InputError`` (a ``ValueError``) with the message the command line prints.
+"""
+import math as _math
+import numbers as _numbers
+import os as _os
+from decimal import Decimal as _Decimal
+from fractions import Fraction
+
+import numpy as _np
+
+from . import _core
+from ._core import Certificate, Contacts, Difference, Generated, InputError, VerifyReport, families
+
+__version__ = _core.__version__
+__all__ = [
+    "Certificate", "CheckReport", "Contacts", "Difference", "Fraction", "Generated", "InputError", "Margin",
+    "VerifyReport", "certify", "check", "contacts", "enumerate", "families", "fc_pairs", "fc_triples",
+    "generate", "is_force_closure", "margin", "parse", "read", "verify",
+]
+
+
+def _text(v, where):
+    """One number as exact text of the file grammar."""
+    if isinstance(v, str):
+        return v
+    if isinstance(v, (bool, _np.bool_)):
+        raise TypeError(f"{where}: a bool is not a number")
+    if isinstance(v, _numbers.Integral):
+        return str(int(v))
+    if isinstance(v, Fraction):
+        return f"{v.numerator}/{v.denominator}"
+    if isinstance(v, (float, _np.floating, _Decimal)):
+        finite = v.is_finite() if isinstance(v, _Decimal) else _math.isfinite(float(v))
+        if not finite:
+            raise InputError(f"<python>: {where}: {v} is not a finite number")
+        f = Fraction(v)  # the exact binary (or decimal) value
+        return f"{f.numerator}/{f.denominator}"
+    if isinstance(v, _numbers.Rational):
+        return f"{v.numerator}/{v.denominator}"
+    raise TypeError(f"{where}: {type(v).__name__} is not a number (use int, Fraction, str or float)")
+
+
+def _rows(name, a, n, width):
+    """A (n, width...) input as Python lists (object arrays and lists kept exact)."""
+    if isinstance(a, _np.ndarray):
+        arr = a
+    else:
+        arr = _np.array(a, dtype=object)
+    if arr.ndim == 1 and width == () and arr.shape[0] == n:
+        return [[x] for x in arr.tolist()]
+    if tuple(arr.shape[1:]) != width or (n is not None and arr.shape[0] != n):
+        want = ", ".join(["n"] + [str(w) for w in width])
+        raise InputError(f"<python>: {name}: expected an array of shape ({want}), got shape {tuple(arr.shape)}")
+    return [_np.asarray(r, dtype=object).reshape(-1).tolist() for r in arr]
+
+
+def contacts(positions, normals=None, mu=None, *, edges=None, ids=None, source="<python>"):
+    """A contact set from arrays: positions (n, 2) with normals (n, 2) and mu (n,) (or one mu for
+    all), or positions with explicit cone edges (n, 2, 2) ([c][0] left, [c][1] right).
+
+    Exact input: ints, Fractions, strings ("0.1" is 1/10); floats at their exact binary value.
+    """
+    pos = _rows("positions", positions, None, (2,))
+    n = len(pos)
+    rows = []
+    if edges is not None:
+        if normals is not None or mu is not None:
+            raise InputError("<python>: give normals and mu, or edges, not both")
+        e = _rows("edges", edges, n, (2, 2))
+        for c in range(n):
+            rows.append([_text(v, f"contacts[{c}]") for v in pos[c] + e[c]])
+    else:
+        if normals is None or mu is None:
+            raise InputError("<python>: contacts need normals and mu (or edges)")
+        nn = _rows("normals", normals, n, (2,))
+        if _np.ndim(mu) == 0:
+            mus = [[mu]] * n
+        else:
+            mus = _rows("mu", mu, n, ())
+        for c in range(n):
+            rows.append([_text(v, f"contacts[{c}]") for v in pos[c] + nn[c] + mus[c]])
+    id_list = [] if ids is None else [str(i) for i in ids]
+    return _core._contacts_from_text(rows, id_list, source)
+
+
+def read(path, *, as_double=False):
+    """Any contact file the command line reads (.json, or plain text); the same errors."""
+    return _core._read(_os.fspath(path), as_double)
+
+
+def parse(text, name="<text>"):
+    """A contact set from text in memory; `name` picks the format (ending in .json: JSON)."""
+    return _core._parse(text, name)
+
+
+def _as_contacts(c):
+    if isinstance(c, Contacts):
+        return c
+    if isinstance(c, Generated):
+        return c.contacts
+    if isinstance(c, (str, _os.PathLike)):
+        return read(c)
+    raise TypeError("expected exactgrasp.Contacts (from contacts(), read() or generate()) or a path")
+
+
+def _tol(tolerance):
+    return -1.0 if tolerance is None else float(tolerance)
+
+
+def enumerate(contacts, engine="fast", *, pairs=False, tolerance=None):
+    """FC triples (or pairs) as a (K, 3) (or (K, 2)) int32 array, lexicographic, from an engine:
+    "exact", "brute", "fast" (doubles with a tolerance: NOT exact; docs/fast.md), "double-brute"."""
+    c = _as_contacts(contacts)
+    return (_core._fc_pairs if pairs else _core._fc_triples)(c, engine, _tol(tolerance))
+
+
+def fc_triples(contacts, engine="exact", *, tolerance=None, callback=None):
+    """Every FC triple i < j < k once, lexicographic, as a (K, 3) int32 numpy array (the GIL is
+    released while the engine runs). With `callback`, callback(i, j, k) is called per triple."""
+    a = enumerate(contacts, engine, tolerance=tolerance)
+    if callback is None:
+        return a
+    for i, j, k in a.tolist():
+        callback(i, j, k)
+    return None
+
+
+def fc_pairs(contacts, engine="exact", *, tolerance=None, callback=None):
+    """Every FC pair j < k, lexicographic, as a (K, 2) int32 array (or to callback(j, k))."""
+    a = enumerate(contacts, engine, pairs=True, tolerance=tolerance)
+    if callback is None:
+        return a
+    for j, k in a.tolist():
+        callback(j, k)
+    return None
+
+
+def _grasp(g):
+    return [int(i) for i in _np.asarray(g).reshape(-1).tolist()]
+
+
+def is_force_closure(contacts, grasp):
+    """Whether the contacts `grasp` (any number of indices) together are force closure. Exact."""
+    return _core._is_force_closure(_as_contacts(contacts), _grasp(grasp))
+
+
+class Margin:
+    """The signed margin of a grasp: `exact` (a Fraction; > 0 iff FC, 0 exactly on the boundary),
+    `value` (its nearest float, for people), `direction` (a wrench direction attaining it)."""
+
+    __slots__ = ("exact", "value", "direction")
+
+    def __init__(self, exact, direction):
+        self.exact = exact
+        self.value = float(exact)
+        self.direction = direction
+
+    def __float__(self):
+        return self.value
+
+    def __repr__(self):
+        return f"Margin({self.exact} ≈ {self.value:.6g})"
+
+
+def margin(contacts, grasp):
+    """The exact signed margin of a grasp (verify's margin): Margin(exact, value, direction)."""
+    exact, direction = _core._margin(_as_contacts(contacts), _grasp(grasp))
+    return Margin(exact, direction)
+
+
+def certify(contacts, grasps=None, *, pairs=False):
+    """A Certificate (proof of FC or not FC) for one grasp, or a list of them for a list of grasps;
+    without grasps, for every triple (or pair): what `exactgrasp certify` writes."""
+    c = _as_contacts(contacts)
+    if grasps is None:
+        n = len(c)
+        if pairs:
+            grasps = [(i, j) for i in range(n) for j in range(i + 1, n)]
+        else:
+            grasps = [(i, j, k) for i in range(n) for j in range(i + 1, n) for k in range(j + 1, n)]
+        return [_core._certificate(c, list(g)) for g in grasps]
+    arr = _np.asarray(grasps)
+    if arr.ndim == 1:
+        return _core._certificate(c, _grasp(arr))
+    return [_core._certificate(c, _grasp(g)) for g in arr]
+
+
+class CheckReport:
+    """The checker's verdict on certificates: `total`, `held`, `failures` [(grasp, why)], `ok`."""
+
+    def __init__(self, total, failures):
+        self.total = total
+        self.failures = failures
+        self.held = total - len(failures)
+
+    @property
+    def ok(self):
+        return not self.failures
+
+    def __bool__(self):
+        return self.ok
+
+    def __repr__(self):
+        return f"<exactgrasp.CheckReport certificates {self.total} hold {self.held} fail {len(self.failures)}>"
+
+
+def check(contacts, certificates):
+    """Re-check certificates with the small independent checker (as `exactgrasp check`): one
+    Certificate, a list of them, or the path of a JSON-lines file. Returns a CheckReport."""
+    c = _as_contacts(contacts)
+    if isinstance(certificates, (str, _os.PathLike)):
+        path = _os.fspath(certificates)
+        text = _core._read_file(path).decode("utf-8", errors="surrogateescape")
+        certs = _core._read_certificates(text, path, c)
+    elif isinstance(certificates, Certificate):
+        certs = [certificates]
+    else:
+        certs = list(certificates)
+    failures = []
+    for cert in certs:
+        why = _core._check(c, cert)
+        if why:
+            failures.append((cert.grasp, why))
+    return CheckReport(len(certs), failures)
+
+
+def verify(contacts, grasps, *, pairs=False, max_explained=1000):
+    """Another tool's grasp list against the exact truth: a VerifyReport with the counts
+    (missing, extra, agree, reported, duplicates), `ok`, and `differences`, each with the reason
+    (key, reason, details), the exact margin and a certificate. `grasps`: a (K, 3) (or (K, 2) with
+    pairs=True) array or list of index lists in any order, or the path of a grasp-list file."""
+    c = _as_contacts(contacts)
+    arity = 2 if pairs else 3
+    if isinstance(grasps, (str, _os.PathLike)):
+        arr = _core._read_grasp_file(_os.fspath(grasps), arity, c)
+    else:
+        arr = _np.asarray(grasps)
+        if arr.size == 0:
+            arr = arr.reshape(0, arity)
+        if arr.dtype.kind not in "iu":
+            if arr.dtype.kind == "O" and all(isinstance(x, _numbers.Integral) for x in arr.reshape(-1).tolist()):
+                arr = arr.astype(_np.int64)
+            else:
+                raise InputError(f"<reported>: grasp indices must be integers, got dtype {arr.dtype}")
+    return _core._verify(c, arr, arity, int(max_explained))
+
+
+def generate(family, seed, *, min_n=3, max_n=8):
+    """One deterministic case of a fuzz family (families() lists them): a Generated with
+    .contacts, .family, .roles. The same (family, seed, min_n, max_n) give the same set."""
+    return _core._generate(str(family), int(seed), int(min_n), int(max_n))

@@ -1,0 +1,392 @@
+// exactgrasp._core: the pybind11 bindings of the public API (exactgrasp/exactgrasp.hpp). The
+// Python package (python/exactgrasp/__init__.py) turns user input into exact text and wraps the
+// results; docs/python.md. Input errors become exactgrasp.InputError, a ValueError whose message is
+// the command line's.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cstdlib>
+#include <limits>
+#include <new>
+
+#include "exactgrasp/exactgrasp.hpp"
+
+namespace py = pybind11;
+using namespace exactgrasp;
+
+namespace {
+
+// An exact rational as a fractions.Fraction (no double on the way).
+py::object to_fraction(const Q& q) {
+  static py::object fraction = py::module_::import("fractions").attr("Fraction");
+  const auto as_int = [](const mpz_class& z) {
+    PyObject* o = PyLong_FromString(z.get_str().c_str(), nullptr, 10);
+    if (!o) throw py::error_already_set();
+    return py::reinterpret_steal<py::object>(o);
+  };
+  return fraction(as_int(q.get_num()), as_int(q.get_den()));
+}
+
+py::tuple wrench_fractions(const Wrench& w) { return py::make_tuple(to_fraction(w.x), to_fraction(w.y), to_fraction(w.t)); }
+
+py::list fraction_list(const std::vector<Q>& v) {
+  py::list l;
+  for (const auto& q : v) l.append(to_fraction(q));
+  return l;
+}
+
+// A grasp from Python ints; a negative index is reported like an out-of-range one.
+Grasp grasp_of(const ContactSet& set, const std::vector<long long>& indices, const Where& where) {
+  Grasp g;
+  for (std::size_t k = 0; k < indices.size(); ++k) {
+    if (indices[k] < 0 || indices[k] > std::numeric_limits<std::uint32_t>::max())
+      throw InputError(Where{where.file, where.line, 0, "index " + std::to_string(k + 1)},
+                       "contact index " + std::to_string(indices[k]) + " is out of range (the set has " +
+                           std::to_string(set.size()) + " contacts)");
+    g.push_back(static_cast<std::uint32_t>(indices[k]));
+  }
+  return checked_grasp(set, std::move(g), where);
+}
+
+const Where kPython{"<python>", 0, 0, ""};
+
+// A growable array of int32 that numpy takes over without a copy. realloc of a large block moves
+// pages (mremap) rather than bytes, so growing costs nothing per element beyond the store.
+struct IndexBuffer {
+  std::int32_t* data = nullptr;
+  std::size_t size = 0, capacity = 0;
+  explicit IndexBuffer(std::size_t initial) { grow(initial); }
+  ~IndexBuffer() { std::free(data); }
+  void grow(std::size_t want) {
+    void* p = std::realloc(data, want * sizeof(std::int32_t));
+    if (!p) throw std::bad_alloc();
+    data = static_cast<std::int32_t*>(p);
+    capacity = want;
+  }
+  void push3(std::uint32_t i, std::uint32_t j, std::uint32_t k) {
+    if (size + 3 > capacity) grow(capacity * 2);
+    data[size] = static_cast<std::int32_t>(i);
+    data[size + 1] = static_cast<std::int32_t>(j);
+    data[size + 2] = static_cast<std::int32_t>(k);
+    size += 3;
+  }
+  // A (size/width, width) numpy array owning the memory.
+  py::array_t<std::int32_t> release(std::size_t width) {
+    if (size < capacity && size > 0) grow(size);
+    std::int32_t* p = data;
+    data = nullptr;
+    py::capsule owner(p, [](void* q) { std::free(q); });
+    const auto rows = static_cast<py::ssize_t>(size / width);
+    return py::array_t<std::int32_t>({rows, static_cast<py::ssize_t>(width)},
+                                     {static_cast<py::ssize_t>(width * sizeof(std::int32_t)),
+                                      static_cast<py::ssize_t>(sizeof(std::int32_t))},
+                                     p, owner);
+  }
+};
+
+void require_int32_indices(const ContactSet& set) {
+  if (set.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+    throw InputError(Where{set.source, 0, 0, ""}, "more than 2^31 - 1 contacts do not fit int32 indices");
+}
+
+EnumerateOptions enumerate_options(const std::string& engine, double tolerance) {
+  EnumerateOptions o;
+  o.engine = engine_from_name(engine);
+  if (tolerance >= 0 && o.engine != EngineKind::fast && o.engine != EngineKind::double_brute)
+    throw InputError(Where{"<python>", 0, 0, "tolerance"},
+                     "tolerance applies to the floating-point engines only (fast, double-brute)");
+  o.tolerance = tolerance;
+  return o;
+}
+
+py::array_t<std::int32_t> triples_array(const ContactSet& set, const std::string& engine, double tolerance) {
+  require_int32_indices(set);
+  const EnumerateOptions o = enumerate_options(engine, tolerance);
+  IndexBuffer buf(3 * 4096);
+  {
+    py::gil_scoped_release release;
+    fc_triples(set, [&](std::uint32_t i, std::uint32_t j, std::uint32_t k) { buf.push3(i, j, k); }, o);
+  }
+  return buf.release(3);
+}
+
+py::array_t<std::int32_t> pairs_array(const ContactSet& set, const std::string& engine, double tolerance) {
+  require_int32_indices(set);
+  const EnumerateOptions o = enumerate_options(engine, tolerance);
+  std::vector<Pair> pairs;
+  {
+    py::gil_scoped_release release;
+    pairs = fc_pairs(set, o);
+  }
+  py::array_t<std::int32_t> a({static_cast<py::ssize_t>(pairs.size()), py::ssize_t{2}});
+  auto m = a.mutable_unchecked<2>();
+  for (std::size_t r = 0; r < pairs.size(); ++r) {
+    m(static_cast<py::ssize_t>(r), 0) = static_cast<std::int32_t>(pairs[r][0]);
+    m(static_cast<py::ssize_t>(r), 1) = static_cast<std::int32_t>(pairs[r][1]);
+  }
+  return a;
+}
+
+// Contacts from rows of exact text: 5 fields (x y nx ny mu) or 6 (x y lx ly rx ry). Each number
+// is parsed with the file grammar; messages name "contacts[i].FIELD".
+ContactSet contacts_from_text(const std::vector<std::vector<std::string>>& rows, const std::vector<std::string>& ids,
+                              const std::string& source) {
+  static const char* const normal_fields[] = {"p[0]", "p[1]", "n[0]", "n[1]", "mu"};
+  static const char* const edge_fields[] = {"p[0]", "p[1]", "edges[0][0]", "edges[0][1]", "edges[1][0]", "edges[1][1]"};
+  std::vector<Contact> contacts;
+  contacts.reserve(rows.size());
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const std::string base = "contacts[" + std::to_string(r) + "]";
+    const Where at{source, 0, 0, base};
+    const auto& row = rows[r];
+    if (row.size() != 5 && row.size() != 6)
+      throw InputError(at, "a contact has 5 numbers (x y nx ny mu) or 6 (x y lx ly rx ry), this one has " +
+                               std::to_string(row.size()));
+    Q v[6];
+    for (std::size_t k = 0; k < row.size(); ++k)
+      v[k] = parse_rational(row[k], Where{source, 0, 0, base + "." + (row.size() == 5 ? normal_fields : edge_fields)[k]});
+    std::string id = r < ids.size() ? ids[r] : std::string();
+    if (row.size() == 5)
+      contacts.push_back(contact(Vec2{v[0], v[1]}, Vec2{v[2], v[3]}, v[4], at, std::move(id)));
+    else
+      contacts.push_back(contact_edges(Vec2{v[0], v[1]}, Vec2{v[2], v[3]}, Vec2{v[4], v[5]}, at, std::move(id)));
+  }
+  return contact_set(std::move(contacts), source);
+}
+
+// The nearest doubles of exact values (for plotting and numpy arithmetic; never for deciding).
+double approx(const Q& q) {
+  bool overflow = false;
+  const Q d = nearest_double(q, &overflow);
+  if (overflow) return sgn(q) > 0 ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+  return d.get_d();
+}
+
+py::array_t<double> positions_array(const ContactSet& set) {
+  py::array_t<double> a({static_cast<py::ssize_t>(set.size()), py::ssize_t{2}});
+  auto m = a.mutable_unchecked<2>();
+  for (std::size_t c = 0; c < set.size(); ++c) {
+    m(static_cast<py::ssize_t>(c), 0) = approx(set.contacts[c].p.x);
+    m(static_cast<py::ssize_t>(c), 1) = approx(set.contacts[c].p.y);
+  }
+  return a;
+}
+
+py::array_t<double> edges_array(const ContactSet& set) {
+  py::array_t<double> a({static_cast<py::ssize_t>(set.size()), py::ssize_t{2}, py::ssize_t{2}});
+  auto m = a.mutable_unchecked<3>();
+  for (std::size_t c = 0; c < set.size(); ++c) {
+    const auto i = static_cast<py::ssize_t>(c);
+    const Contact& k = set.contacts[c];
+    m(i, 0, 0) = approx(k.left.x);
+    m(i, 0, 1) = approx(k.left.y);
+    m(i, 1, 0) = approx(k.right.x);
+    m(i, 1, 1) = approx(k.right.y);
+  }
+  return a;
+}
+
+py::list exact_rows(const ContactSet& set) {
+  py::list rows;
+  for (const auto& c : set.contacts)
+    rows.append(py::make_tuple(to_fraction(c.p.x), to_fraction(c.p.y), to_fraction(c.left.x), to_fraction(c.left.y),
+                               to_fraction(c.right.x), to_fraction(c.right.y)));
+  return rows;
+}
+
+std::vector<Grasp> grasps_of(const ContactSet& set, py::array_t<long long, py::array::c_style | py::array::forcecast> a,
+                             std::size_t arity) {
+  if (a.ndim() != 2 || static_cast<std::size_t>(a.shape(1)) != arity)
+    throw InputError(Where{"<reported>", 0, 0, ""}, "the grasps must be a (K, " + std::to_string(arity) + ") array");
+  std::vector<Grasp> out;
+  out.reserve(static_cast<std::size_t>(a.shape(0)));
+  auto r = a.unchecked<2>();
+  std::vector<long long> g(arity);
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+    for (std::size_t k = 0; k < arity; ++k) g[k] = r(i, static_cast<py::ssize_t>(k));
+    out.push_back(grasp_of(set, g, Where{"<reported>", static_cast<std::size_t>(i) + 1, 0, ""}));
+  }
+  return out;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "exactgrasp: exact enumeration and verification of planar force-closure grasps (C++ core)";
+  m.attr("__version__") = "0.1.0";
+  static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      input_error(e.what());
+    }
+  });
+
+  py::class_<ContactSet>(m, "Contacts", "A contact set with exact rational coordinates.")
+      .def("__len__", &ContactSet::size)
+      .def_readonly("source", &ContactSet::source)
+      .def("positions", &positions_array, "Positions (n, 2) as the nearest doubles (for plotting; not exact).")
+      .def("edges", &edges_array, "Cone edges (n, 2, 2): [c][0] left, [c][1] right, as the nearest doubles.")
+      .def("exact", &exact_rows, "Per contact (x, y, lx, ly, rx, ry) as Fractions.")
+      .def("ids", [](const ContactSet& s) {
+        std::vector<std::string> ids;
+        for (const auto& c : s.contacts) ids.push_back(c.id);
+        return ids;
+      })
+      .def("text", [](const ContactSet& s) { return to_text(s); },
+           "Plain text the command line reads: one exact 'x y lx ly rx ry' line per contact.")
+      .def("__repr__", [](const ContactSet& s) {
+        return "<exactgrasp.Contacts n=" + std::to_string(s.size()) + " from " + s.source + ">";
+      });
+
+  m.def("_contacts_from_text", &contacts_from_text, py::arg("rows"), py::arg("ids"), py::arg("source"));
+  m.def("_read", [](const std::string& path, bool as_double) { return read_contact_file(path, ReadOptions{as_double}); },
+        py::arg("path"), py::arg("as_double") = false);
+  m.def("_parse", [](const std::string& text, const std::string& name) { return read_contacts(text, name); });
+
+  m.def("_fc_triples", &triples_array, py::arg("contacts"), py::arg("engine"), py::arg("tolerance"));
+  m.def("_fc_pairs", &pairs_array, py::arg("contacts"), py::arg("engine"), py::arg("tolerance"));
+
+  m.def("_is_force_closure", [](const ContactSet& s, const std::vector<long long>& g) {
+    const Grasp grasp = grasp_of(s, g, kPython);
+    py::gil_scoped_release release;
+    return is_force_closure(s, grasp);
+  });
+  m.def("_margin", [](const ContactSet& s, const std::vector<long long>& g) {
+    const Grasp grasp = grasp_of(s, g, kPython);
+    Margin mg;
+    {
+      py::gil_scoped_release release;
+      mg = margin(s, grasp);
+    }
+    return py::make_tuple(to_fraction(mg.value), wrench_fractions(mg.direction));
+  });
+
+  py::class_<Certificate>(m, "Certificate", "A proof that a grasp is (fc) or is not force closure.")
+      .def_property_readonly("grasp", [](const Certificate& c) { return py::tuple(py::cast(c.grasp)); })
+      .def_readonly("fc", &Certificate::fc)
+      .def_property_readonly("basis", [](const Certificate& c) { return py::tuple(py::cast(c.basis)); })
+      .def_property_readonly("lambdas", [](const Certificate& c) { return fraction_list(c.lambda); },
+                             "fc: one λ > 0 per boundary wrench with Σ λ w = 0.")
+      .def_property_readonly("normal", [](const Certificate& c) -> py::object {
+        if (c.fc) return py::none();
+        return wrench_fractions(c.normal);
+      }, "not fc: v ≠ 0 with v·w ≥ 0 for every boundary wrench.")
+      .def("json", &certificate_json_line, "The certificate's JSON line (formats.md), as `certify` writes it.")
+      .def("__repr__", [](const Certificate& c) {
+        std::string g;
+        for (auto k : c.grasp) g += (g.empty() ? "" : ", ") + std::to_string(k);
+        return "<exactgrasp.Certificate (" + g + ") " + (c.fc ? "FC" : "not FC") + ">";
+      });
+  m.def("_certificate", [](const ContactSet& s, const std::vector<long long>& g) {
+    const Grasp grasp = grasp_of(s, g, kPython);
+    py::gil_scoped_release release;
+    return certificate(s, grasp);
+  });
+  m.def("_check", [](const ContactSet& s, const Certificate& c) {
+    if (c.grasp.empty() || c.grasp.back() >= s.size())  // the reader's shape check, for hand-built ones
+      throw InputError(kPython, "the certificate's grasp does not index this contact set");
+    py::gil_scoped_release release;
+    return check(s, c);
+  });
+  m.def("_read_certificates", [](const std::string& text, const std::string& name, const ContactSet& s) {
+    return read_certificates(text, name, s.size());
+  });
+  m.def("_read_file", [](const std::string& path) { return py::bytes(read_file(path)); });
+
+  py::class_<VerifiedDifference>(m, "Difference", "A grasp on which the reported list and the exact truth differ.")
+      .def_property_readonly("grasp", [](const VerifiedDifference& d) { return py::tuple(py::cast(d.grasp)); })
+      .def_readonly("missing", &VerifiedDifference::missing, "FC but not reported (else: reported but not FC).")
+      .def_property_readonly("kind", [](const VerifiedDifference& d) { return d.missing ? "missing" : "extra"; })
+      .def_readonly("line", &VerifiedDifference::line, "extra: the 1-based position where it was first reported.")
+      .def_readonly("explained", &VerifiedDifference::explained)
+      .def_property_readonly("fc", [](const VerifiedDifference& d) { return d.missing; })
+      .def_property_readonly("key", [](const VerifiedDifference& d) { return d.explanation.key; })
+      .def_property_readonly("reason", [](const VerifiedDifference& d) { return d.explanation.reason; })
+      .def_property_readonly("details", [](const VerifiedDifference& d) { return d.explanation.details; })
+      .def_property_readonly("conditions", [](const VerifiedDifference& d) { return d.explanation.conditions; })
+      .def_property_readonly("margin", [](const VerifiedDifference& d) -> py::object {
+        if (!d.explained) return py::none();
+        return to_fraction(d.explanation.margin);
+      }, "The exact signed margin (Fraction): > 0 iff FC.")
+      .def_property_readonly("margin_float", [](const VerifiedDifference& d) -> py::object {
+        if (!d.explained) return py::none();
+        return py::float_(d.explanation.margin.get_d());
+      })
+      .def_property_readonly("direction", [](const VerifiedDifference& d) -> py::object {
+        if (!d.explained) return py::none();
+        return wrench_fractions(d.explanation.direction);
+      })
+      .def_property_readonly("certificate", [](const VerifiedDifference& d) -> py::object {
+        if (!d.explained) return py::none();
+        return py::cast(d.certificate);
+      })
+      .def_property_readonly("lines", [](const VerifiedDifference& d) {
+        return d.explained ? explanation_lines(d.explanation) : std::vector<std::string>{};
+      }, "The explanation as the text report prints it.")
+      .def("__repr__", [](const VerifiedDifference& d) {
+        std::string g;
+        for (auto k : d.grasp) g += (g.empty() ? "" : ", ") + std::to_string(k);
+        return "<exactgrasp.Difference " + std::string(d.missing ? "missing" : "extra") + " (" + g + ") " +
+               d.explanation.key + ">";
+      });
+
+  py::class_<VerifyResult>(m, "VerifyReport", "The diff of a reported grasp list against the exact truth.")
+      .def_property_readonly("missing", [](const VerifyResult& r) { return r.counts.missing; })
+      .def_property_readonly("extra", [](const VerifyResult& r) { return r.counts.extra; })
+      .def_property_readonly("agree", [](const VerifyResult& r) { return r.counts.agree; })
+      .def_property_readonly("reported", [](const VerifyResult& r) { return r.counts.reported; })
+      .def_property_readonly("duplicate_lines", [](const VerifyResult& r) { return r.counts.duplicate_lines; })
+      .def_property_readonly("duplicate_grasps", [](const VerifyResult& r) { return r.counts.duplicate_grasps; })
+      .def_property_readonly("ok", &VerifyResult::ok)
+      .def("__bool__", &VerifyResult::ok)
+      .def_readonly("differences", &VerifyResult::differences)
+      .def_property_readonly("duplicates", [](const VerifyResult& r) {
+        py::list l;
+        for (const auto& d : r.duplicates)
+          l.append(py::make_tuple(py::tuple(py::cast(d.grasp)), d.times, py::cast(d.lines)));
+        return l;
+      }, "(grasp, times listed, first lines) per grasp listed more than once.")
+      .def("__repr__", [](const VerifyResult& r) {
+        return "<exactgrasp.VerifyReport missing " + std::to_string(r.counts.missing) + " extra " +
+               std::to_string(r.counts.extra) + " agree " + std::to_string(r.counts.agree) + ">";
+      });
+  m.def("_verify", [](const ContactSet& s, py::array_t<long long, py::array::c_style | py::array::forcecast> grasps,
+                      std::size_t arity, std::size_t max_explained) {
+    std::vector<Grasp> g = grasps_of(s, std::move(grasps), arity);
+    VerifyOptions o;
+    o.arity = arity;
+    o.max_explained = max_explained;
+    py::gil_scoped_release release;
+    return verify(s, g, o);
+  });
+  m.def("_read_grasp_file", [](const std::string& path, std::size_t arity, const ContactSet& s) {
+    const GraspList list = read_grasp_file(path, arity, s.size());
+    py::array_t<std::int64_t> a({static_cast<py::ssize_t>(list.size()), static_cast<py::ssize_t>(arity)});
+    auto m2 = a.mutable_unchecked<2>();
+    for (std::size_t r = 0; r < list.size(); ++r)
+      for (std::size_t k = 0; k < arity; ++k)
+        m2(static_cast<py::ssize_t>(r), static_cast<py::ssize_t>(k)) = list.grasps[r].indices[k];
+    return a;
+  });
+
+  py::class_<fuzz::Generated>(m, "Generated", "One generated (degenerate) contact set of a fuzz family.")
+      .def_readonly("contacts", &fuzz::Generated::set)
+      .def_readonly("family", &fuzz::Generated::family)
+      .def_readonly("roles", &fuzz::Generated::roles, "Boundary-wrench indices the degeneracy is about (2c left, 2c+1 right).")
+      .def_readonly("moved", &fuzz::Generated::moved)
+      .def_readonly("near_bits", &fuzz::Generated::near_bits)
+      .def_readonly("near_side", &fuzz::Generated::near_side)
+      .def("__repr__", [](const fuzz::Generated& g) {
+        return "<exactgrasp.Generated " + g.family + " n=" + std::to_string(g.set.size()) + ">";
+      });
+  m.def("_generate", [](const std::string& family, std::uint64_t seed, std::size_t min_n, std::size_t max_n) {
+    fuzz::GenOptions o;
+    o.min_n = min_n;
+    o.max_n = max_n;
+    return generate(family, seed, o);
+  });
+  m.def("families", &family_names, "The names of the generator families (docs/fuzzing.md).");
+}

@@ -1,0 +1,158 @@
+// The public API (exactgrasp/exactgrasp.hpp): numbers, contacts built in code, the calls against
+// the internals they wrap, boundaries exactly and 2^-60 off, and the errors.
+#include <doctest/doctest.h>
+
+#include <functional>
+#include <limits>
+
+#include "exactgrasp/exactgrasp.hpp"
+
+using namespace exactgrasp;
+
+namespace {
+
+const Q kTiny(mpz_class(1), mpz_class(1) << 60);  // 2^-60
+
+// Two opposed contacts with μ = 1/2: FC iff |dy| < 1/2 (the segment strictly inside both cones).
+ContactSet antipodal(const Q& dy) {
+  return contact_set({contact(0, 0, 1, 0, "1/2"), contact(Vec2{1, Q(1, 2) + dy}, Vec2{-1, 0}, Q(1, 2), Where{"<t>", 0, 0, "c1"})});
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("Number: ints, text, mpq and doubles at their exact binary value") {
+  CHECK(Number(3).value() == 3);
+  CHECK(Number(-7LL).value() == -7);
+  CHECK(Number(18446744073709551615ULL).value() == Q(mpz_class("18446744073709551615")));
+  CHECK(Number("0.1").value() == Q(1, 10));
+  CHECK(Number("7/3").value() == Q(7, 3));
+  CHECK(Number(Q(2, 6)).value() == Q(1, 3));
+  CHECK(Number(0.5).value() == Q(1, 2));
+  // 0.1 as a double is 3602879701896397 / 2^55, not 1/10.
+  CHECK(Number(0.1).value() == Q(mpz_class(3602879701896397), mpz_class(1) << 55));
+  CHECK(Number(0.1).value() != Q(1, 10));
+  CHECK(error_of([] { Number("1/0"); }).find("denominator is zero") != std::string::npos);
+  CHECK(error_of([] { Number(std::numeric_limits<double>::quiet_NaN()); }).find("not finite") != std::string::npos);
+  CHECK(error_of([] { Number(std::numeric_limits<double>::infinity()); }).find("not finite") != std::string::npos);
+}
+
+TEST_CASE("contact: the readers' checks and the readers' contact") {
+  const ContactSet read = read_contacts("0 0 1 0 1/2\n1 1 1 1 -1 1\n", "<t>");
+  const Contact a = contact(0, 0, 1, 0, "0.5");
+  CHECK(a.left == read.contacts[0].left);
+  CHECK(a.right == read.contacts[0].right);
+  // Edges given clockwise-first are relabelled, as the reader does.
+  const Contact b = contact_edges(1, 1, -1, 1, 1, 1);
+  CHECK(b.left == read.contacts[1].left);
+  CHECK(b.right == read.contacts[1].right);
+  CHECK(error_of([] { contact(0, 0, 0, 0, 1); }) == "<code>: n: the normal (nx, ny) is the zero vector");
+  CHECK(error_of([] { contact(0, 0, 1, 0, "-1/2"); }) ==
+        "<code>: mu: the friction coefficient mu must be >= 0, got -1/2");
+  CHECK(error_of([] { contact(0, 0, 1, 0, Q(-1, mpz_class(1) << 60)); }).find("mu must be >= 0") != std::string::npos);
+  CHECK(error_of([] { contact(0, 0, 1, 0, 0); }).empty());  // μ = 0 exactly is allowed
+  CHECK(error_of([] { contact_edges(0, 0, 1, 0, -1, 0); }).find("edges") != std::string::npos);
+  CHECK(error_of([] { contact_edges(0, 0, 0, 0, 1, 0); }).find("the left edge (lx, ly) is the zero vector") !=
+        std::string::npos);
+  CHECK(error_of([] { contact(Vec2{0, 0}, Vec2{0, 0}, Q(1), Where{"f.txt", 3, 5, "contacts[2]"}); }) ==
+        "f.txt:3:5: contacts[2].n: the normal (nx, ny) is the zero vector");
+}
+
+TEST_CASE("a pair exactly on the friction-cone boundary and 2^-60 to either side") {
+  for (int side : {-1, 0, 1}) {
+    CAPTURE(side);
+    const ContactSet s = antipodal(side * kTiny);
+    const bool fc = side < 0;
+    CHECK(is_force_closure(s, {0, 1}) == fc);
+    CHECK(sgn(margin(s, {0, 1}).value) == -side);
+    CHECK(fc_pairs(s) == (fc ? std::vector<Pair>{{0, 1}} : std::vector<Pair>{}));
+    CHECK(fc_pairs(s, EnumerateOptions{EngineKind::brute}) == fc_pairs(s));
+    const Certificate c = certificate(s, {1, 0});
+    CHECK(c.fc == fc);
+    CHECK(check(s, c).empty());
+  }
+}
+
+TEST_CASE("fc_triples: every engine through one call, vector and callback alike") {
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    const fuzz::Generated g = generate(seed % 2 ? "a1" : "edge-line", seed);
+    const std::vector<Triple> exact = fc_triples(g.set);
+    std::vector<Triple> brute;
+    for_each_fc_triple(WrenchTable(g.set), [&](std::uint32_t i, std::uint32_t j, std::uint32_t k) { brute.push_back({i, j, k}); });
+    CHECK(exact == brute);
+    std::vector<Triple> via_callback;
+    EngineStats st;
+    fc_triples(g.set, [&](std::uint32_t i, std::uint32_t j, std::uint32_t k) { via_callback.push_back({i, j, k}); },
+               EnumerateOptions{EngineKind::exact, -1, &st});
+    CHECK(via_callback == exact);
+    CHECK(st.triples == exact.size());
+    CHECK(fc_triples(g.set, EnumerateOptions{engine_from_name("brute")}) == exact);
+    std::vector<Pair> pairs;
+    fc_pairs(g.set, [&](std::uint32_t j, std::uint32_t k) { pairs.push_back({j, k}); });
+    CHECK(pairs == fc_pairs(WrenchTable(g.set)));
+    for (const auto& [i, j, k] : exact) CHECK(is_force_closure(g.set, {k, i, j}));
+  }
+  CHECK(error_of([] { engine_from_name("exakt"); }).find("unknown engine 'exakt'") != std::string::npos);
+}
+
+TEST_CASE("generate: deterministic, and unknown families named") {
+  CHECK(to_text(generate("a3", 5).set) == to_text(generate("a3", 5).set));
+  CHECK(to_text(generate("a3", 5).set) != to_text(generate("a3", 6).set));
+  const auto names = family_names();
+  CHECK(names.size() == fuzz::families().size());
+  CHECK(error_of([] { generate("nope", 1); }).find("unknown family 'nope' (known: a1") != std::string::npos);
+  // to_text reads back to the same exact set.
+  const ContactSet s = generate("near-a1", 3).set;
+  CHECK(to_text(read_contacts(to_text(s), "<t>")) == to_text(s));
+}
+
+TEST_CASE("verify: counts, explained differences with certificates, duplicates, errors") {
+  const ContactSet s = contact_set({contact("0.5", 0, 0, 1, "1/2"), contact("1.5", 0, 0, 1, "1/2"),
+                                    contact(1, 1, 0, -1, "1/2"), contact(0, 0.5, 1, 0, Q(1, 2)),
+                                    contact(2, 0.5, -1, 0, 0.5)});
+  const std::vector<Triple> truth = fc_triples(s);
+  REQUIRE(truth.size() >= 2);
+  std::vector<Grasp> theirs;
+  for (std::size_t t = 1; t < truth.size(); ++t) theirs.push_back({truth[t][2], truth[t][0], truth[t][1]});
+  theirs.push_back({truth[1][0], truth[1][1], truth[1][2]});  // listed twice
+  theirs.push_back({0, 2, 3});                                // on the boundary, not FC
+  const VerifyResult r = verify(s, theirs);
+  CHECK_FALSE(r.ok());
+  CHECK(r.counts.missing == 1);
+  CHECK(r.counts.extra == 1);
+  CHECK(r.counts.agree == truth.size() - 1);
+  CHECK(r.counts.reported == theirs.size());
+  CHECK(r.counts.duplicate_lines == 1);
+  REQUIRE(r.duplicates.size() == 1);
+  CHECK(r.duplicates[0].lines == std::vector<std::uint64_t>{1, theirs.size() - 1});
+  REQUIRE(r.differences.size() == 2);
+  for (const auto& d : r.differences) {
+    CHECK(d.explained);
+    CHECK(d.certificate.fc == d.missing);
+    CHECK(check(s, d.certificate).empty());
+    CHECK((sgn(d.explanation.margin) > 0) == d.missing);
+  }
+  const auto& extra = r.differences[0].missing ? r.differences[1] : r.differences[0];
+  CHECK(extra.grasp == Grasp{0, 2, 3});
+  CHECK(extra.line == theirs.size());
+  CHECK(extra.explanation.key == "on-boundary");
+  CHECK(sgn(extra.explanation.margin) == 0);
+  // max_explained bounds the explanations, not the differences.
+  const VerifyResult r0 = verify(s, theirs, VerifyOptions{3, 0});
+  CHECK(r0.differences.size() == 2);
+  CHECK_FALSE(r0.differences[0].explained);
+  CHECK(verify(s, {}, VerifyOptions{3, 10}).counts.missing == truth.size());
+  CHECK(error_of([&] { verify(s, {{0, 1, 5}}); }) ==
+        "<reported>:1: index 3: contact index 5 is out of range (the set has 5 contacts, indices 0..4)");
+  CHECK(error_of([&] { verify(s, {{0, 1, 2}, {0, 1}}); }).find("<reported>:2: a grasp of 2 indices") == 0);
+  CHECK(error_of([&] { verify(s, {{0, 1, 1}}); }) == "<reported>:1: index 3: contact index 1 is repeated");
+  CHECK(error_of([&] { is_force_closure(s, {}); }).find("at least one contact") != std::string::npos);
+}
