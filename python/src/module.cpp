@@ -6,8 +6,11 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <sys/mman.h>
+
 #include <cstdlib>
 #include <limits>
+#include <memory>
 #include <new>
 
 #include "exactgrasp/exactgrasp.hpp"
@@ -51,16 +54,45 @@ Grasp grasp_of(const ContactSet& set, const std::vector<long long>& indices, con
 
 const Where kPython{"<python>", 0, 0, ""};
 
-// A growable array of int32 that numpy takes over without a copy. realloc of a large block moves
-// pages (mremap) rather than bytes, so growing costs nothing per element beyond the store.
+// A growable array of int32 that numpy takes over without a copy. It reserves address space for
+// the largest possible output at once (MAP_NORESERVE: no memory until written; the pages written
+// are the only ones used) backed by transparent huge pages (madvise), so writing a gigabyte of
+// triples costs a few hundred page faults and never a copy or a move. Where the reservation is
+// refused (strict overcommit), it grows by mremap instead (pages move, bytes are not copied).
 struct IndexBuffer {
+  struct Mapping {
+    void* p = nullptr;
+    std::size_t bytes = 0;
+    ~Mapping() {
+      if (p) munmap(p, bytes);
+    }
+  };
+  std::unique_ptr<Mapping> map = std::make_unique<Mapping>();
   std::int32_t* data = nullptr;
-  std::size_t size = 0, capacity = 0;
-  explicit IndexBuffer(std::size_t initial) { grow(initial); }
-  ~IndexBuffer() { std::free(data); }
+  std::size_t size = 0, capacity = 0;  // in int32s
+  IndexBuffer(std::size_t initial, std::size_t most) {
+    const std::size_t bytes = most * sizeof(std::int32_t);
+    void* p = bytes >= (std::size_t{4} << 20) && bytes < (std::size_t{1} << 46)
+                  ? mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0)
+                  : MAP_FAILED;
+    if (p == MAP_FAILED) {
+      grow(initial);
+      return;
+    }
+    madvise(p, bytes, MADV_HUGEPAGE);  // a hint; failure is harmless
+    map->p = p;
+    map->bytes = bytes;
+    data = static_cast<std::int32_t*>(p);
+    capacity = most;
+  }
   void grow(std::size_t want) {
-    void* p = std::realloc(data, want * sizeof(std::int32_t));
-    if (!p) throw std::bad_alloc();
+    const std::size_t bytes = want * sizeof(std::int32_t);
+    void* p = map->p ? mremap(map->p, map->bytes, bytes, MREMAP_MAYMOVE)
+                     : mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) throw std::bad_alloc();
+    map->p = p;
+    map->bytes = bytes;
+    if (bytes >= (std::size_t{4} << 20)) madvise(p, bytes, MADV_HUGEPAGE);  // a hint; failure is harmless
     data = static_cast<std::int32_t*>(p);
     capacity = want;
   }
@@ -71,12 +103,10 @@ struct IndexBuffer {
     data[size + 2] = static_cast<std::int32_t>(k);
     size += 3;
   }
-  // A (size/width, width) numpy array owning the memory.
+  // A (size/width, width) numpy array owning the mapping.
   py::array_t<std::int32_t> release(std::size_t width) {
-    if (size < capacity && size > 0) grow(size);
     std::int32_t* p = data;
-    data = nullptr;
-    py::capsule owner(p, [](void* q) { std::free(q); });
+    py::capsule owner(map.release(), [](void* m) { delete static_cast<Mapping*>(m); });
     const auto rows = static_cast<py::ssize_t>(size / width);
     return py::array_t<std::int32_t>({rows, static_cast<py::ssize_t>(width)},
                                      {static_cast<py::ssize_t>(width * sizeof(std::int32_t)),
@@ -103,7 +133,9 @@ EnumerateOptions enumerate_options(const std::string& engine, double tolerance) 
 py::array_t<std::int32_t> triples_array(const ContactSet& set, const std::string& engine, double tolerance) {
   require_int32_indices(set);
   const EnumerateOptions o = enumerate_options(engine, tolerance);
-  IndexBuffer buf(3 * 4096);
+  const std::uint64_t n = set.size();
+  const std::uint64_t all = n < 3 ? 0 : n * (n - 1) / 2 * (n - 2) / 3;  // C(n, 3), exactly
+  IndexBuffer buf(16384, static_cast<std::size_t>(3 * all + 3));  // 64 KiB start: a multiple of the page size
   {
     py::gil_scoped_release release;
     fc_triples(set, [&](std::uint32_t i, std::uint32_t j, std::uint32_t k) { buf.push3(i, j, k); }, o);
