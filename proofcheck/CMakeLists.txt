@@ -5,8 +5,12 @@ pkg_check_modules(EG_GMP_C REQUIRED IMPORTED_TARGET gmp)
 
 # The checks themselves, also used by `exactgrasp check --complete`.
 add_library(exactgrasp_proofcheck STATIC check_core.c)
-target_include_directories(exactgrasp_proofcheck PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(exactgrasp_proofcheck PUBLIC PkgConfig::EG_GMP_C PRIVATE exactgrasp_warnings)
+# exactgrasp_verify links it (check --complete), so it goes into the installed package too
+# (a static library's private dependency), its headers only in the build tree.
+target_include_directories(exactgrasp_proofcheck PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_link_libraries(exactgrasp_proofcheck PUBLIC PkgConfig::EG_GMP_C PRIVATE $<BUILD_INTERFACE:exactgrasp_warnings>)
+set_target_properties(exactgrasp_proofcheck PROPERTIES EXPORT_NAME proofcheck)
+set_property(GLOBAL APPEND PROPERTY EXACTGRASP_LIBRARIES exactgrasp_proofcheck)
 set_target_properties(exactgrasp_proofcheck PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 
 add_executable(exactgrasp-check main.c)
