@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <cstdlib>
-#include <unistd.h>
 
 #include "cli.hpp"
 
@@ -55,27 +54,6 @@ void Args::expect_positionals(std::size_t min, std::size_t max, const std::strin
   if (positionals_.size() < min || positionals_.size() > max)
     throw UsageError("expected " + what + ", got " + std::to_string(positionals_.size()) +
                      " argument(s)");
-}
-
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
-  tmp_ = path_ + ".tmp-" + std::to_string(::getpid());
-  out_.open(tmp_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw UsageError("cannot write '" + path_ + "'");
-}
-
-AtomicFile::~AtomicFile() {
-  if (!committed_) {
-    out_.close();
-    std::remove(tmp_.c_str());
-  }
-}
-
-void AtomicFile::commit() {
-  out_.flush();
-  if (!out_) throw UsageError("error writing '" + path_ + "'");
-  out_.close();
-  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) throw UsageError("cannot write '" + path_ + "'");
-  committed_ = true;
 }
 
 }  // namespace exactgrasp::cli

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "exactgrasp/exact/output_file.hpp"
+
 namespace exactgrasp::cli {
 
 // Bad usage: exit status 2 with the message and a pointer to --help.
@@ -42,22 +44,9 @@ class Args {
   std::vector<std::string> positionals_;
 };
 
-// An output file that appears only complete: written to a temporary name beside it and renamed
-// on commit(); removed if destroyed uncommitted (error, exception).
-class AtomicFile {
- public:
-  explicit AtomicFile(std::string path);
-  ~AtomicFile();
-  AtomicFile(const AtomicFile&) = delete;
-  AtomicFile& operator=(const AtomicFile&) = delete;
-  std::ostream& stream() { return out_; }
-  void commit();
-
- private:
-  std::string path_, tmp_;
-  std::ofstream out_;
-  bool committed_ = false;
-};
+// An output file that appears only complete, written safely (exact/output_file.hpp,
+// docs/reliability.md): write through to devices and FIFOs, follow symbolic links, keep the mode.
+using AtomicFile = exactgrasp::OutputFile;
 
 struct Command {
   const char* name;

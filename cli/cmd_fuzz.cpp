@@ -2,6 +2,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 
 #include <sys/resource.h>
@@ -15,7 +16,11 @@ namespace exactgrasp::cli {
 namespace {
 
 std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) { g_stop = true; }
+std::atomic<int> g_signal{0};
+extern "C" void on_signal(int sig) {
+  g_signal = sig;
+  g_stop = true;
+}
 
 std::uint64_t parse_count(const Args& args, const std::string& name, std::uint64_t dflt, std::uint64_t min = 0) {
   const auto v = args.value(name);
@@ -29,8 +34,11 @@ std::uint64_t parse_count(const Args& args, const std::string& name, std::uint64
 
 double parse_seconds(const std::string& name, const std::string& text) {
   const Q q = parse_rational(text, Where{"<command line>", 0, 0, name});
-  if (sgn(q) <= 0) throw UsageError(name + " must be > 0");
-  return q.get_d();
+  // The value used is the double: check that, not the text (1e-400 is > 0 but rounds to 0).
+  const double d = q.get_d();
+  if (sgn(q) <= 0 || !(d >= 1e-3) || !(d <= 1e9))
+    throw UsageError(name + " must lie between 0.001 and 1e9 seconds, got '" + text + "'");
+  return d;
 }
 
 void list_families(std::ostream& os) {
@@ -135,16 +143,28 @@ int cmd_fuzz(Args& args) {
   o.settings = settings;
   o.stop = &g_stop;
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  // A signal ends the campaign gracefully: the workers stop, the state is saved.
+  const auto old_int = std::signal(SIGINT, on_signal);
+  const auto old_term = std::signal(SIGTERM, on_signal);
+  struct Restore {
+    void (*i)(int), (*t)(int);
+    ~Restore() {
+      std::signal(SIGINT, i);
+      std::signal(SIGTERM, t);
+    }
+  } restore{old_int, old_term};
   fuzz::CampaignResult r;
   try {
     r = fuzz::run_campaign(o, engines, std::cerr);
+  } catch (const OutputError& e) {
+    throw OutputError(std::string(e.what()) +
+                      " (the campaign stopped; its state file keeps every case completed before: --resume "
+                      "continues)");
+  } catch (const InputError&) {
+    throw;
   } catch (const std::runtime_error& e) {
     throw UsageError(e.what());
   }
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
 
   // The summary, on stdout.
   std::cout << "fuzz: seed " << o.seed << ", shard " << o.shard << "/" << o.shards << ", families "
@@ -179,6 +199,14 @@ int cmd_fuzz(Args& args) {
     std::cout << "corpus " << o.out_dir << ": " << r.recorded << " new case(s), " << r.duplicates
               << " already there\n";
   if (r.strict_failed) std::cout << "RESULT: a must-never-differ pair differed (see stderr and the corpus)\n";
+  if (r.interrupted) {
+    const int sig = g_signal.load() ? g_signal.load() : SIGINT;
+    std::cout << "INTERRUPTED by signal " << sig << " (" << strsignal(sig) << "): "
+              << (o.out_dir.empty() ? std::string("the campaign is incomplete")
+                                    : "--resume with the same options continues it")
+              << "\n";
+    return 128 + sig;  // as the shell reports a process ended by that signal
+  }
   return r.strict_failed ? 1 : 0;
 }
 

@@ -118,7 +118,7 @@ int cmd_verify(Args& args) {
   else
     write_text_report(std::cout, v, opt, hook);
   std::cout.flush();
-  if (!std::cout) throw UsageError("error writing the report to standard output");
+  check_stream(std::cout);
   return v.counts().missing || v.counts().extra ? 1 : 0;
 }
 

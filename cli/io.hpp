@@ -16,7 +16,7 @@ namespace exactgrasp::cli {
 class GraspOut {
  public:
   explicit GraspOut(std::ostream& os) : os_(os) {}
-  ~GraspOut() { flush(); }
+  ~GraspOut() { write_buffer(); }  // never throws: the caller's commit() or main reports
   void put(std::initializer_list<std::uint32_t> g) {
     if (buf_.size() > (1u << 16)) flush();
     bool first = true;
@@ -29,12 +29,17 @@ class GraspOut {
     }
     buf_.push_back('\n');
   }
+  // Writes out the buffer; OutputError at the first failed write (no silent truncation).
   void flush() {
-    os_.write(buf_.data(), static_cast<std::streamsize>(buf_.size()));
-    buf_.clear();
+    write_buffer();
+    check_stream(os_);
   }
 
  private:
+  void write_buffer() {
+    if (os_) os_.write(buf_.data(), static_cast<std::streamsize>(buf_.size()));
+    buf_.clear();
+  }
   std::ostream& os_;
   std::string buf_;
 };
@@ -49,10 +54,11 @@ void with_output(const Args& args, F&& body) {
   } else {
     body(std::cout);
     std::cout.flush();
+    check_stream(std::cout);
   }
 }
 
-// A grasp-list file (spec/formats.md) as the verifier's input.
+// A grasp-list file (docs/formats.md) as the verifier's input.
 std::vector<ReportedGrasp> load_grasps(const std::string& path, std::size_t arity, std::size_t n);
 
 }  // namespace exactgrasp::cli

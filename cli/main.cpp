@@ -1,10 +1,14 @@
 // exactgrasp: exact enumeration and verification of planar force-closure grasps.
+#include <csignal>
+#include <cstring>
 #include <exception>
 #include <iostream>
 #include <new>
 
 #include "cli.hpp"
 #include "exactgrasp/exact/error.hpp"
+#include "exactgrasp/exact/output_file.hpp"
+#include "exactgrasp/exact/reader.hpp"
 
 namespace {
 
@@ -16,8 +20,46 @@ void print_overview(std::ostream& os) {
     os << "  " << c.name << std::string(12 - std::min<std::size_t>(11, std::string(c.name).size()), ' ')
        << c.summary << "\n";
   os << "\n'exactgrasp <command> --help' describes one command. Exit status: 0 success, 1 the\n"
-        "answer is negative (differences found, a certificate failed), 2 bad input or usage,\n"
-        "3 internal error (a bug: please report it with the input).\n";
+        "answer is negative (differences found, a certificate failed), 2 bad input or usage, or\n"
+        "an output that could not be written, 3 internal error (a bug: please report it with the\n"
+        "input), 128+N ended by signal N (docs/reliability.md).\n\n"
+        "Every command also takes --max-input BYTES (suffix K, M or G: powers of 1024): input\n"
+        "files larger than this are refused (default 1G).\n";
+}
+
+// --max-input BYTES anywhere among the arguments (any command): taken out, applied.
+void take_max_input(std::vector<std::string>& args) {
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    std::string value;
+    std::size_t used = 0;
+    if (args[k] == "--") break;
+    if (args[k] == "--max-input") {
+      if (k + 1 >= args.size()) throw exactgrasp::cli::UsageError("--max-input needs a value");
+      value = args[k + 1];
+      used = 2;
+    } else if (args[k].rfind("--max-input=", 0) == 0) {
+      value = args[k].substr(12);
+      used = 1;
+    } else {
+      continue;
+    }
+    std::uint64_t scale = 1;
+    std::string digits = value;
+    if (!digits.empty()) {
+      const char s = digits.back();
+      if (s == 'K' || s == 'k') scale = 1ULL << 10;
+      if (s == 'M' || s == 'm') scale = 1ULL << 20;
+      if (s == 'G' || s == 'g') scale = 1ULL << 30;
+      if (scale != 1) digits.pop_back();
+    }
+    if (digits.empty() || digits.size() > 12 || digits.find_first_not_of("0123456789") != std::string::npos ||
+        std::stoull(digits) == 0)
+      throw exactgrasp::cli::UsageError("--max-input expects a positive size in bytes (e.g. 4096, 64M, 2G), got '" +
+                                        value + "'");
+    exactgrasp::set_max_input_bytes(static_cast<std::size_t>(std::stoull(digits) * scale));
+    args.erase(args.begin() + static_cast<std::ptrdiff_t>(k), args.begin() + static_cast<std::ptrdiff_t>(k + used));
+    --k;
+  }
 }
 
 }  // namespace
@@ -25,18 +67,34 @@ void print_overview(std::ostream& os) {
 int main(int argc, char** argv) {
   using namespace exactgrasp::cli;
   std::ios::sync_with_stdio(false);
+  // Standard output through a buffer that keeps the reason of a failed write; EPIPE ends the
+  // process as SIGPIPE (quietly, 141). Never freed: std::cout flushes it at exit.
+  auto* out_buf = new exactgrasp::FdStreamBuf(1, "standard output", true);
+  std::cout.rdbuf(out_buf);
+  std::signal(SIGXFSZ, SIG_IGN);  // ulimit -f: EFBIG, reported, rather than a silent death
+  exactgrasp::install_output_signal_cleanup();
+  const std::string name = argc >= 2 ? argv[1] : "";
+  // The status, unless standard output could not be written: then 2, with the reason.
+  auto finish = [&](int status) {
+    std::cout.flush();
+    if (out_buf->error()) {
+      std::cerr << "exactgrasp" << (name.empty() ? "" : " " + name)
+                << ": cannot write standard output: " << std::strerror(out_buf->error()) << "\n";
+      return 2;
+    }
+    return status;
+  };
   if (argc < 2) {
     print_overview(std::cerr);
     return 2;
   }
-  const std::string name = argv[1];
   if (name == "--help" || name == "-h" || name == "help") {
     print_overview(std::cout);
-    return 0;
+    return finish(0);
   }
   if (name == "--version") {
     std::cout << "exactgrasp 0.1.0\n";
-    return 0;
+    return finish(0);
   }
   const Command* cmd = nullptr;
   for (const auto& c : commands())
@@ -50,19 +108,18 @@ int main(int argc, char** argv) {
   for (const auto& a : rest)
     if (a == "--help" || a == "-h") {
       std::cout << cmd->help;
-      return 0;
+      return finish(0);
     }
   try {
+    take_max_input(rest);
     Args args(name, rest);
     const int status = cmd->run(args);
-    std::cout.flush();
-    if (!std::cout) {
-      std::cerr << "exactgrasp " << name << ": error writing standard output\n";
-      return 2;
-    }
-    return status;
+    return finish(status);
   } catch (const exactgrasp::InputError& e) {
-    std::cout.flush();
+    const int status = finish(2);
+    std::cerr << "exactgrasp " << name << ": " << e.what() << "\n";
+    return status;
+  } catch (const exactgrasp::OutputError& e) {
     std::cerr << "exactgrasp " << name << ": " << e.what() << "\n";
     return 2;
   } catch (const UsageError& e) {

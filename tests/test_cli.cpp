@@ -742,7 +742,7 @@ TEST_CASE("verify: a failed write to stdout is an error, not success") {
   const Result r = run_in(dir.path(), {"verify", "demo.txt", "mine.txt"}, default_timeout(), "/dev/full");
   CLI_REQUIRE_CLEAN(r);
   CHECK_MESSAGE(r.status == 2, r);
-  CHECK_MESSAGE(contains(r.err, "error writing"), r);
+  CHECK_MESSAGE(contains(r.err, "cannot write standard output: No space left on device"), r);
 }
 
 TEST_CASE("a failed write to stdout is an error, not success") {

@@ -418,7 +418,7 @@ TEST_CASE("malformed certificate files") {
       {"fc false with lambdas", "both.jsonl", both, Kind::Certificates, "both.jsonl:1:52: lambda: ", "no lambda"},
       {"a negative index", "neg.jsonl", neg, Kind::Certificates, "neg.jsonl:1:13: grasp: ", "nonnegative"},
       {"a duplicate key", "dup.jsonl", dup, Kind::Certificates, "dup.jsonl:1:" + place(dup, "\"fc\"", 1).substr(2) + ": ", "duplicate"},
-      {"a NUL byte", "nul.jsonl", nul, Kind::Certificates, "nul.jsonl:2:", "JSON"},
+      {"a NUL byte", "nul.jsonl", nul, Kind::Certificates, "nul.jsonl:2:", "NUL byte"},
       {"a 1 MB number", "mb.jsonl", mb, Kind::Certificates, "mb.jsonl:1:29: normal[0]: ", "1000000 characters"},
       {"a 1 MB line of digits after a number", "mbt.jsonl", mb_trail, Kind::Certificates, "mbt.jsonl:1:", "invalid JSON"},
       {"nesting 100000 deep", "deep.jsonl", deep, Kind::Certificates, "deep.jsonl:1:2: grasp: ", "index"},

@@ -347,8 +347,9 @@ TEST_CASE("text: large inputs are linear") {
                     "big.txt", 1, 1, "field 1 (x)", "the limit is 100000");
   std::string fields;
   for (int i = 0; i < 500000; ++i) fields += "1 ";
+  // Bounded as read (issue 16): the split stops at field kMaxFieldsPerLine + 1.
   CHECK_INPUT_ERROR(read_contacts_text(fields, "big.txt"), "big.txt", 1, 13, "field 7",
-                    "this one has 500000");
+                    "this one has more than 4096");
   CHECK(seconds_since(t0) < 5.0);
 }
 
@@ -665,11 +666,13 @@ struct TempDir {
 };
 }  // namespace
 
-TEST_CASE("files: read_file is binary safe and reports unreadable paths") {
+TEST_CASE("files: read_file keeps bytes, rejects NUL while reading, reports unreadable paths") {
   const TempDir dir;
-  const std::string bytes("a\0b\r\n\xFF\x00", 7);
-  const std::string path = dir.write("bin.dat", bytes);
-  CHECK(read_file(path) == bytes);
+  const std::string bytes("a\r\n\xFF\x01", 5);
+  CHECK(read_file(dir.write("bin.dat", bytes)) == bytes);
+  // A NUL is an error at its line and column as soon as its chunk is read (issue 16).
+  const std::string nul = dir.write("nul.dat", std::string("a\nb\0c", 5));
+  CHECK_INPUT_ERROR(read_file(nul), nul, 2, 2, "", "NUL byte");
   CHECK(read_file(dir.write("empty.txt", "")).empty());
   const std::string big(3 << 16, 'z');  // larger than one read buffer
   CHECK(read_file(dir.write("big.txt", big)) == big);

@@ -13,6 +13,7 @@
 #include "exactgrasp/exact/reader.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -253,15 +254,31 @@ std::string read_file(const std::string& path) {
     throw InputError(where, std::string("cannot open: ") +
                                 (err != 0 ? std::strerror(err) : "unknown error"));
   }
+  const std::size_t limit = max_input_bytes();
   std::string data;
   char buf[1 << 16];
   while (in) {
     in.read(buf, sizeof buf);
-    data.append(buf, static_cast<std::size_t>(in.gcount()));
+    const auto got = static_cast<std::size_t>(in.gcount());
+    if (std::memchr(buf, '\0', got) != nullptr) {
+      data.append(buf, got);  // (to name the NUL's line and column)
+      reject_nul_bytes(data, path);
+    }
+    if (data.size() + got > limit) {
+      throw InputError(where, "the input is larger than " + std::to_string(limit) +
+                                  " bytes (the limit; --max-input BYTES raises it)");
+    }
+    data.append(buf, got);
   }
   if (in.bad()) throw InputError(where, "read error");
   return data;
 }
+
+namespace {
+std::atomic<std::size_t> g_max_input{kDefaultMaxInputBytes};
+}  // namespace
+std::size_t max_input_bytes() { return g_max_input.load(); }
+void set_max_input_bytes(std::size_t bytes) { g_max_input.store(bytes); }
 
 ContactSet read_contact_file(const std::string& path, const ReadOptions& options) {
   return read_contacts(read_file(path), path, options);
@@ -319,6 +336,7 @@ void for_each_text_line(std::string_view text, const std::string& name,
       line = line.substr(0, hash);
     }
     tl.fields.clear();
+    tl.more = false;
     // Columns of increasing offsets within the line, counted incrementally.
     std::size_t cpos = 0, ccol = 1;
     const auto column = [&](std::size_t p) {
@@ -341,6 +359,10 @@ void for_each_text_line(std::string_view text, const std::string& name,
         std::size_t k = skip_space(j);
         if (k == line.size()) break;
         if (line[k] == ',') k = skip_space(k + 1);  // after a comma a field must follow
+        if (tl.fields.size() > kMaxFieldsPerLine) {  // bounded as read: the rest is not split
+          tl.more = true;
+          break;
+        }
         i = k;
       }
       visit(tl);
@@ -377,7 +399,7 @@ ContactSet read_contacts_text(std::string_view text, const std::string& name, co
     }
     if (k > 6) {
       throw InputError(at(6), "unexpected field: " + std::string(kShapes) + ", this one has " +
-                                  std::to_string(k));
+                                  (tl.more ? "more than " + std::to_string(kMaxFieldsPerLine) : std::to_string(k)));
     }
     if (k < 5) {
       throw InputError(Where{name, tl.line, tl.end_column, "field " + std::to_string(k + 1)},
@@ -515,7 +537,7 @@ struct JNode {
 constexpr std::size_t kKeptDepth = 5;
 
 std::string key_path(const std::string& parent, const std::string& key) {
-  const bool plain = !key.empty() && std::all_of(key.begin(), key.end(), [](char c) {
+  const bool plain = !key.empty() && key.size() <= 64 && std::all_of(key.begin(), key.end(), [](char c) {
     return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || is_digit(c) || c == '_';
   });
   if (plain) return parent.empty() ? key : parent + "." + key;

@@ -1,6 +1,7 @@
 #include "exactgrasp/fuzz/campaign.hpp"
 
 #include <chrono>
+#include <exception>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -10,6 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "exactgrasp/exact/explain.hpp"
@@ -59,9 +61,13 @@ std::string summary_text(const Difference& d) {
 }  // namespace
 
 ContactSet shrink_difference(const ContactSet& set, const PairSpec& pair, const Engines& engines, std::size_t budget,
-                             std::size_t* runs) {
+                             std::size_t* runs, const std::function<void()>& checkpoint) {
   std::string scratch;
   if (pair.test == "cmd" || pair.ref == "cmd") scratch = make_scratch_dir();
+  struct Cleanup {
+    std::string& dir;
+    ~Cleanup() { remove_tree(dir); }
+  } cleanup{scratch};
   CaseContext c0(set, scratch);
   const Difference d0 = compare(pair, engines, c0);
   ShrinkStats st;
@@ -70,13 +76,13 @@ ContactSet shrink_difference(const ContactSet& set, const PairSpec& pair, const 
     out = shrink(
         set,
         [&](const ContactSet& cand) {
+          if (checkpoint) checkpoint();
           CaseContext c(cand, scratch);
           const Difference d = compare(pair, engines, c);
           return d.any() && same_kind(d, d0);
         },
         budget, &st);
   }
-  remove_tree(scratch);
   if (runs) *runs = st.runs;
   return out;
 }
@@ -123,6 +129,14 @@ struct State {
   std::map<std::string, PairCounts> pairs;
   std::map<std::string, std::map<std::string, std::uint64_t>> by_family;
   std::map<std::string, std::uint64_t> family_cases;
+  std::map<std::pair<std::string, std::string>, std::uint64_t> recorded;  // (pair, family) → recorded
+};
+
+// What one completed case adds to the counts; folded into State in shard order.
+struct Contribution {
+  std::string family;
+  std::vector<bool> differ, failed;  // per pair of the campaign
+  std::vector<std::pair<std::string, std::string>> recorded;
 };
 
 std::string identity(const CampaignOptions& o) {
@@ -145,11 +159,16 @@ std::string state_text(const CampaignOptions& o, const State& st) {
   for (const auto& [f, n] : st.family_cases) s += "family-cases " + f + " " + std::to_string(n) + "\n";
   for (const auto& [p, m] : st.by_family)
     for (const auto& [f, n] : m) s += "differ " + p + " " + f + " " + std::to_string(n) + "\n";
+  for (const auto& [k, n] : st.recorded)
+    s += "recorded " + (k.first.empty() ? std::string("-") : k.first) + " " + k.second + " " + std::to_string(n) + "\n";
   return s;
 }
 
 // Reads a state file; false if there is none. Throws if it belongs to another campaign.
 bool read_state(const std::string& path, const CampaignOptions& o, State& st) {
+  struct stat info {};
+  if (::stat(path.c_str(), &info) == 0 && !S_ISREG(info.st_mode))
+    throw std::runtime_error("the state file '" + path + "' is not a regular file");
   std::ifstream in(path);
   if (!in) return false;
   std::stringstream buf;
@@ -175,6 +194,11 @@ bool read_state(const std::string& path, const CampaignOptions& o, State& st) {
       std::uint64_t n = 0;
       rest >> f >> n;
       st.family_cases[f] = n;
+    } else if (key == "recorded") {
+      std::string p, f;
+      std::uint64_t n = 0;
+      rest >> p >> f >> n;
+      st.recorded[{p == "-" ? std::string() : p, f}] = n;
     } else if (key == "differ") {
       std::string p, f;
       std::uint64_t n = 0;
@@ -199,6 +223,9 @@ CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, st
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   if (o.shards == 0 || o.shard >= o.shards) throw std::invalid_argument("shard must be k/N with 0 <= k < N");
+  if (!(o.seconds >= 0) || o.seconds > 1e9) throw std::invalid_argument("the time limit must be 0 (none) or in (0, 1e9] s");
+  const bool timed = o.seconds > 0;
+  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timed ? o.seconds : 0));
   std::unique_ptr<Corpus> corpus;
   std::string state_path;
   State st;
@@ -210,20 +237,51 @@ CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, st
   for (const auto& p : o.pairs) st.pairs[p.label()];
   CampaignResult res;
   res.first = st.next;
+  const std::uint64_t cases_before = st.cases;
 
-  // Shard positions; pos is done once its case is compared and any finding written.
-  std::mutex mu;  // guards st, res, done, recorded counts
-  std::set<std::uint64_t> done;
+  // Shard positions; pos is done once its case is compared and any finding written. Its
+  // contribution waits in `pending` until every position before it is done too.
+  std::mutex mu;  // guards st, res, pending, recorded_per, error
+  std::map<std::uint64_t, Contribution> pending;
   std::atomic<std::uint64_t> next_pos{st.next};
   std::atomic<bool> halt{false};
-  std::map<std::pair<std::string, std::string>, std::size_t> recorded_per;
+  std::exception_ptr error;  // the first failure of a worker or of a state write
+  std::map<std::pair<std::string, std::string>, std::uint64_t> recorded_per = st.recorded;  // live, this run
   const std::uint64_t limit_pos =
       o.runs == 0 ? UINT64_MAX : (o.runs > o.shard ? (o.runs - o.shard + o.shards - 1) / o.shards : 0);
 
+  struct Abandoned {};  // the deadline, a signal or another worker's error cut a case short
+  auto must_stop = [&]() {
+    if (halt.load()) return true;
+    if (o.stop && o.stop->load()) return true;
+    return timed && Clock::now() >= deadline;
+  };
+  auto checkpoint = [&]() {
+    if (must_stop()) throw Abandoned{};
+  };
+
+  auto fold = [&](std::uint64_t pos, Contribution c) {  // under mu
+    pending.emplace(pos, std::move(c));
+    while (!pending.empty() && pending.begin()->first == st.next) {
+      const Contribution& k = pending.begin()->second;
+      ++st.cases;
+      ++st.family_cases[k.family];
+      for (std::size_t q = 0; q < o.pairs.size(); ++q) {
+        PairCounts& pc = st.pairs[o.pairs[q].label()];
+        ++pc.cases;
+        if (k.differ[q]) ++pc.differ, ++st.by_family[o.pairs[q].label()][k.family];
+        if (k.failed[q]) ++pc.failed;
+      }
+      for (const auto& r : k.recorded) ++st.recorded[r];
+      pending.erase(pending.begin());
+      ++st.next;
+    }
+  };
+
   // A difference of `pair` on case `index` (pair == nullptr: a case kept without a difference).
+  // Returns whether it counted against the family's --record budget.
   auto finding = [&](const Generated& g, std::uint64_t index, const PairSpec* pp, const Difference& d) {
     const PairSpec pair = pp ? *pp : PairSpec{"", "", false};
-    // Decide whether to shrink and record.
     bool record;
     {
       std::lock_guard<std::mutex> lock(mu);
@@ -231,12 +289,17 @@ CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, st
       record = pair.strict || n < (pp ? o.record_expected : o.keep_per_family);
       if (record && !pair.strict) ++n;
     }
-    if (!record || (!pp && !corpus)) return;
+    if (!record || (!pp && !corpus)) return record && !pair.strict;
     std::size_t runs = 0;
     const ContactSet small =
-        (o.shrink && pp) ? shrink_difference(g.set, pair, engines, o.shrink_budget, &runs) : g.set;
+        (o.shrink && pp) ? shrink_difference(g.set, pair, engines, o.shrink_budget, &runs, checkpoint) : g.set;
+    checkpoint();
     std::string scratch;
     if (pair.test == "cmd" || pair.ref == "cmd") scratch = make_scratch_dir();
+    struct Cleanup {
+      std::string& dir;
+      ~Cleanup() { remove_tree(dir); }
+    } cleanup{scratch};
     CaseContext c(small, scratch);
     Finding f;
     f.family = g.family;
@@ -263,7 +326,6 @@ CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, st
       const Answer& ex = engines.run("exact", c);
       name = corpus->add(small, f, ex.triples, ex.pairs, fast_lines);
     }
-    remove_tree(scratch);
     std::lock_guard<std::mutex> lock(mu);
     if (corpus) {
       if (name.empty()) ++res.duplicates;
@@ -277,50 +339,60 @@ CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, st
       log << ":\n" << canonical_json(small);
       log.flush();
     }
+    return !pair.strict;
+  };
+
+  bool uses_cmd = false;
+  for (const auto& p : o.pairs) uses_cmd |= p.test == "cmd" || p.ref == "cmd";
+  auto one_case = [&](std::uint64_t pos) {
+    const std::uint64_t index = case_index(o.shard, o.shards, pos);
+    const Generated g = campaign_case(o.families, o.seed, index, o.gen);
+    std::string scratch;
+    if (uses_cmd) scratch = make_scratch_dir();
+    std::vector<std::pair<const PairSpec*, Difference>> found;
+    Contribution contrib;
+    contrib.family = g.family;
+    contrib.differ.assign(o.pairs.size(), false);
+    contrib.failed.assign(o.pairs.size(), false);
+    {
+      struct Cleanup {
+        std::string& dir;
+        ~Cleanup() { remove_tree(dir); }
+      } cleanup{scratch};
+      CaseContext c(g.set, scratch);
+      for (std::size_t k = 0; k < o.pairs.size(); ++k) {
+        checkpoint();
+        Difference d = compare(o.pairs[k], engines, c);
+        if (!d.any()) continue;
+        contrib.differ[k] = true;
+        contrib.failed[k] = d.status != Answer::Status::ok;
+        found.emplace_back(&o.pairs[k], std::move(d));
+      }
+    }
+    for (const auto& [p, d] : found)
+      if (finding(g, index, p, d)) contrib.recorded.emplace_back(p->label(), g.family);
+    if (found.empty() && o.keep_per_family && finding(g, index, nullptr, Difference{}))
+      contrib.recorded.emplace_back("", g.family);
+    std::lock_guard<std::mutex> lock(mu);
+    for (std::size_t k = 0; k < o.pairs.size(); ++k)
+      if (contrib.differ[k] && o.pairs[k].strict) res.strict_failed = true;
+    fold(pos, std::move(contrib));
   };
 
   auto worker = [&]() {
-    for (;;) {
-      if (halt.load() || (o.stop && o.stop->load())) return;
-      const std::uint64_t pos = next_pos.fetch_add(1);
-      if (pos >= limit_pos) return;
-      const std::uint64_t index = case_index(o.shard, o.shards, pos);
-      const Generated g = campaign_case(o.families, o.seed, index, o.gen);
-      std::string scratch;
-      bool uses_cmd = false;
-      for (const auto& p : o.pairs) uses_cmd |= p.test == "cmd" || p.ref == "cmd";
-      if (uses_cmd) scratch = make_scratch_dir();
-      CaseContext c(g.set, scratch);
-      std::vector<std::pair<const PairSpec*, Difference>> found;
-      std::vector<bool> differ(o.pairs.size());
-      for (std::size_t k = 0; k < o.pairs.size(); ++k) {
-        Difference d = compare(o.pairs[k], engines, c);
-        if (d.any()) found.emplace_back(&o.pairs[k], std::move(d));
-        differ[k] = found.size() && found.back().first == &o.pairs[k];
+    try {
+      for (;;) {
+        if (must_stop()) return;
+        const std::uint64_t pos = next_pos.fetch_add(1);
+        if (pos >= limit_pos) return;
+        one_case(pos);
       }
-      remove_tree(scratch);
-      for (const auto& [p, d] : found) finding(g, index, p, d);
-      if (found.empty() && o.keep_per_family) finding(g, index, nullptr, Difference{});
+    } catch (const Abandoned&) {
+      // cut short: not counted, runs again on --resume
+    } catch (...) {
       std::lock_guard<std::mutex> lock(mu);
-      ++st.cases;
-      ++res.cases_this_run;
-      ++st.family_cases[g.family];
-      for (std::size_t k = 0; k < o.pairs.size(); ++k) {
-        PairCounts& pc = st.pairs[o.pairs[k].label()];
-        ++pc.cases;
-        if (differ[k]) {
-          ++pc.differ;
-          ++st.by_family[o.pairs[k].label()][g.family];
-          if (o.pairs[k].strict) res.strict_failed = true;
-        }
-      }
-      for (const auto& [p, d] : found)
-        if (d.status != Answer::Status::ok) ++st.pairs[p->label()].failed;
-      done.insert(pos);
-      while (!done.empty() && *done.begin() == st.next) {
-        done.erase(done.begin());
-        ++st.next;
-      }
+      if (!error) error = std::current_exception();
+      halt = true;
     }
   };
 
@@ -330,7 +402,6 @@ CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, st
 
   const bool tty = ::isatty(2);
   auto last_state = Clock::now(), last_progress = Clock::now();
-  std::uint64_t last_cases = 0;
   auto save_state = [&]() {
     if (state_path.empty()) return;
     std::string text;
@@ -345,7 +416,7 @@ CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, st
     const double el = std::chrono::duration<double>(Clock::now() - t0).count();
     char head[160];
     std::snprintf(head, sizeof head, "fuzz: %llu cases, %.0f cases/s", static_cast<unsigned long long>(st.cases),
-                  el > 0 ? static_cast<double>(res.cases_this_run) / el : 0.0);
+                  el > 0 ? static_cast<double>(st.cases - cases_before) / el : 0.0);
     std::string line = head;
     for (const auto& p : o.pairs) line += ", " + p.label() + " differ " + std::to_string(st.pairs[p.label()].differ);
     if (tty) log << "\r" << line << "   " << (final ? "\n" : "");
@@ -356,26 +427,38 @@ CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, st
     bool running;
     {
       std::lock_guard<std::mutex> lock(mu);
-      running = next_pos.load() < limit_pos || st.next < std::min(next_pos.load(), limit_pos);
+      running = st.next < limit_pos && !(error && halt.load());
     }
-    const double el = std::chrono::duration<double>(Clock::now() - t0).count();
-    if (o.seconds > 0 && el >= o.seconds) halt = true;
     if (o.stop && o.stop->load()) halt = true, res.interrupted = true;
+    if (timed && Clock::now() >= deadline) halt = true, res.deadline = true;
     if (halt || !running) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    auto nap = std::chrono::milliseconds(10);  // the deadline is honoured to about this
+    std::this_thread::sleep_for(nap);
     const auto now = Clock::now();
-    if (now - last_state > std::chrono::seconds(1)) save_state(), last_state = now;
+    try {
+      if (now - last_state > std::chrono::seconds(1)) save_state(), last_state = now;
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mu);
+      if (!error) error = std::current_exception();
+      halt = true;
+    }
     if (o.progress && now - last_progress > std::chrono::seconds(tty ? 1 : 10)) {
       progress_line(false);
       last_progress = now;
     }
-    (void)last_cases;
   }
+  halt = true;
   for (auto& t : threads) t.join();
-  save_state();
+  try {
+    save_state();
+  } catch (...) {
+    if (!error) error = std::current_exception();  // (the last good state file stays)
+  }
+  if (error) std::rethrow_exception(error);
   if (o.progress) progress_line(true);
   res.next = st.next;
   res.cases = st.cases;
+  res.cases_this_run = st.cases - cases_before;
   res.pairs = st.pairs;
   res.by_family = st.by_family;
   res.family_cases = st.family_cases;

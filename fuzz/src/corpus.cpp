@@ -58,19 +58,6 @@ std::string format_pairs(const std::vector<Pair>& p) {
   return s;
 }
 
-void write_file_atomic(const std::string& path, std::string_view bytes) {
-  static std::atomic<unsigned> counter{0};
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw std::runtime_error("cannot write '" + path + "'");
-  const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() && std::fflush(f) == 0 &&
-                  ::fsync(::fileno(f)) == 0;
-  if (std::fclose(f) != 0 || !ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write '" + path + "'");
-  }
-}
-
 namespace {
 
 void make_dirs(const std::string& dir) {
@@ -105,6 +92,7 @@ std::vector<std::string> corpus_cases(const std::string& dir) {
 
 Corpus::Corpus(std::string dir) : dir_(std::move(dir)) {
   make_dirs(dir_);
+  remove_stale_temporaries(dir_);  // what a SIGKILLed campaign left half-written
   for (const auto& name : corpus_cases(dir_)) {
     const std::size_t dash = name.rfind('-');
     if (dash == std::string::npos || name.size() - dash != 17) continue;

@@ -120,8 +120,17 @@ bool ReportReader::fill() {
   // Keep the unconsumed tail at the front; grow when a line does not fit.
   const std::size_t keep = text_.size();
   if (keep > 0 && text_.data() != buf_.data()) std::memmove(buf_.data(), text_.data(), keep);
-  if (keep == buf_.size()) buf_.resize(buf_.size() * 2);
+  if (keep == buf_.size()) {
+    // A line longer than the buffer: never read an endless stream (/dev/zero) to its end.
+    if (std::memchr(buf_.data(), '\0', keep))
+      throw InputError(Where{name_, 0, 0, ""}, "NUL byte in the input: this does not look like a text file");
+    buf_.resize(buf_.size() * 2);
+  }
   const std::size_t got = std::fread(buf_.data() + keep, 1, buf_.size() - keep, file_);
+  bytes_read_ += got;
+  if (bytes_read_ > max_input_bytes())
+    throw InputError(Where{name_, 0, 0, ""}, "the input is larger than " + std::to_string(max_input_bytes()) +
+                                                 " bytes (the limit; --max-input BYTES raises it)");
   if (got == 0) {
     if (std::ferror(file_))
       throw InputError(Where{name_, 0, 0, ""}, std::string("cannot read the grasp list: ") + std::strerror(errno));

@@ -78,8 +78,21 @@ ContactSet read_contacts_text(std::string_view text, const std::string& name,
                               const ReadOptions& options = {});
 
 // Whole file into memory, byte for byte; InputError (line 0) if it is missing, a directory or
-// cannot be read.
+// cannot be read. Read in chunks: a NUL byte is an InputError as soon as its chunk arrives, and
+// so is an input longer than max_input_bytes() (never read an endless stream such as /dev/zero
+// or `yes |` to its end).
 std::string read_file(const std::string& path);
+
+// The largest input file read_file (and the streamed grasp-list reader) accepts, in bytes.
+// Default kDefaultMaxInputBytes; the command line's --max-input BYTES sets it.
+inline constexpr std::size_t kDefaultMaxInputBytes = std::size_t{1} << 30;
+std::size_t max_input_bytes();
+void set_max_input_bytes(std::size_t bytes);
+
+// The most fields of a plain-text line that are split and kept (contacts have 5 or 6, grasps
+// 2-4): for_each_text_line keeps kMaxFieldsPerLine + 1 of a longer line, sets TextLine::more and
+// does not look at the rest, so a 200 MB line of fields costs no more than its bytes.
+inline constexpr std::size_t kMaxFieldsPerLine = 4096;
 
 // ---- Plain-text line splitting, shared by the contact and grasp-list readers ----
 //
@@ -97,6 +110,7 @@ struct TextLine {
   std::size_t line = 0;        // 1-based line number
   std::vector<TextField> fields;
   std::size_t end_column = 0;  // column just after the last field (for "missing field" errors)
+  bool more = false;           // the line has more than kMaxFieldsPerLine fields (only that many + 1 kept)
 };
 void for_each_text_line(std::string_view text, const std::string& name,
                         const std::function<void(const TextLine&)>& visit);

@@ -13,6 +13,7 @@
 #pragma once
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <ostream>
 #include <string>
@@ -58,12 +59,22 @@ struct CampaignResult {
   std::map<std::string, std::uint64_t> family_cases;
   std::uint64_t recorded = 0, duplicates = 0;
   bool strict_failed = false;  // a strict pair differed
-  bool interrupted = false;
+  bool interrupted = false;   // `stop` was set (a signal)
+  bool deadline = false;      // `seconds` ran out
   std::vector<std::string> recorded_names;
 };
 
 // Runs the campaign; progress and every strict difference (with the shrunk case as JSON) go to
 // `log`. std::runtime_error if the state file belongs to another campaign.
+//
+// Counting: a case counts (cases, differ, failed, the per-family --record budget) only once every
+// case before it in the shard is done too, and that prefix is what the state file holds; a case
+// cut short by the deadline, a signal or an error is not counted and runs again on --resume. So a
+// campaign killed (even by SIGKILL) and resumed reaches exactly the counts of an uninterrupted run
+// with the same seed, and with --jobs 1 exactly its corpus. The deadline (`seconds`) is checked
+// before every case and every shrink candidate. A corpus or state write that fails in a worker
+// stops all workers; the state file keeps the last completed prefix and an OutputError (the
+// reason) is thrown once the workers have stopped.
 CampaignResult run_campaign(const CampaignOptions& options, const Engines& engines, std::ostream& log);
 
 // The name of the campaign's state file in its output directory.
@@ -79,8 +90,11 @@ Generated campaign_case(const std::vector<const Family*>& families, std::uint64_
 
 // Shrinks the case of a difference of `pair` and writes the note lines (explanations of the
 // first differing triples, from exact/explain.hpp). Used by the campaign and the tests.
+// `checkpoint` (if given) runs before each candidate and may throw to abandon the shrink (the
+// campaign does at its deadline or on a signal).
 ContactSet shrink_difference(const ContactSet& set, const PairSpec& pair, const Engines& engines,
-                             std::size_t budget, std::size_t* runs = nullptr);
+                             std::size_t budget, std::size_t* runs = nullptr,
+                             const std::function<void()>& checkpoint = {});
 std::vector<std::string> explain_lines(const ContactSet& set, const Difference& d, std::size_t max_triples = 3);
 
 }  // namespace exactgrasp::fuzz

@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "exactgrasp/exact/output_file.hpp"
 #include "exactgrasp/exact/contact.hpp"
 #include "exactgrasp/fuzz/differential.hpp"
 
@@ -30,9 +31,9 @@ std::string hex16(std::uint64_t h);
 std::string format_triples(const std::vector<Triple>& t);
 std::string format_pairs(const std::vector<Pair>& p);
 
-// Writes `bytes` to `path` through a temporary file in the same directory and rename(2).
-// std::runtime_error if it cannot.
-void write_file_atomic(const std::string& path, std::string_view bytes);
+// exactgrasp::write_file_atomic (exact/output_file.hpp): through a temporary in the same
+// directory and rename(2); an OutputError (a std::runtime_error) naming the reason if it cannot.
+using exactgrasp::write_file_atomic;
 
 // What a corpus entry records besides the contact set.
 struct Finding {

@@ -94,6 +94,7 @@ class ReportReader {
   std::string_view text_;   // the bytes not yet consumed: in buf_ or in the caller's text
   bool memory_ = false;
   bool eof_ = false;
+  std::size_t bytes_read_ = 0;  // bounded by max_input_bytes()
   bool first_chunk_ = true;
   std::size_t line_no_ = 0;
   std::uint64_t count_ = 0;
