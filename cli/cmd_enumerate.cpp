@@ -7,6 +7,7 @@
 #include "exactgrasp/exact/oracle.hpp"
 #include "exactgrasp/exact/reader.hpp"
 #include "exactgrasp/fast/double_brute.hpp"
+#include "exactgrasp/fast/double_range.hpp"
 #include "exactgrasp/fast/fast_engine.hpp"
 #include "exactgrasp/fast/shadow.hpp"
 
@@ -66,6 +67,8 @@ int cmd_enumerate(Args& args) {
     tol = q.get_d();
   }
   const ContactSet set = read_contact_file(args.positionals()[0], ReadOptions{args.has("--as-double")});
+  if (engine == "fast" || engine == "double-brute")  // never a garbage answer with exit 0
+    if (const auto problem = fast::double_range_problem(set)) throw InputError(problem->where, problem->message);
   const bool pairs = args.has("--pairs");
   if (args.has("--json") && !args.has("--shadow")) throw UsageError("--json goes with --shadow");
   if (args.has("--shadow")) {

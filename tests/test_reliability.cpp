@@ -12,6 +12,8 @@
 
 #include "cli_support.hpp"
 #include "exactgrasp/exact/output_file.hpp"
+#include "exactgrasp/exact/reader.hpp"
+#include "exactgrasp/fast/double_range.hpp"
 
 using namespace cli_test;
 
@@ -464,6 +466,54 @@ TEST_SUITE("fuzz campaigns") {
       CHECK(temporaries(d, run).empty());
       const bool corpus = std::string(jobs) == "1";  // which findings are recorded is deterministic with one job
       CHECK(dir_text(ref, corpus) == dir_text(run, corpus));
+    }
+  }
+}
+
+TEST_SUITE("the double engines outside binary64") {
+  // A frictionless contact at (x, 0) with normal (0, 1): its wrench is (0, 1, x), so x is the
+  // torque component exactly.
+  static std::string at_x(const std::string& x) { return "0 0 1 0 1\n" + x + " 0 0 1 0\n0 1 0 -1 1\n"; }
+  static std::string pow2(int e) {
+    mpz_class p;
+    mpz_ui_pow_ui(p.get_mpz_t(), 2, static_cast<unsigned long>(e < 0 ? -e : e));
+    return e < 0 ? "1/" + p.get_str() : p.get_str();
+  }
+
+  TEST_CASE("double_range_problem: exactly on 2^±340 is in range, just off either side is not") {
+    using exactgrasp::fast::double_range_problem;
+    auto check = [](const std::string& x) {
+      return double_range_problem(exactgrasp::read_contacts_text(at_x(x), "t.txt")).has_value();
+    };
+    CHECK(!check(pow2(340)));
+    const mpz_class mega = mpz_class(pow2(340)) * 1000000;
+    CHECK(check(mpz_class(mega + 1).get_str() + "/1000000"));   // 2^340 + 10^-6: a hair above
+    CHECK(!check(mpz_class(mega - 1).get_str() + "/1000000"));  // 2^340 - 10^-6: a hair below
+    CHECK(!check(pow2(-340)));
+    mpz_class p;
+    mpz_ui_pow_ui(p.get_mpz_t(), 2, 340);
+    CHECK(check("1/" + mpz_class(p + 1).get_str()));   // just below 2^-340
+    CHECK(!check("1/" + mpz_class(p - 1).get_str()));  // just above 2^-340
+    CHECK(!check("0"));
+    const auto problem = double_range_problem(exactgrasp::read_contacts_text(at_x("1e400"), "t.txt"));
+    REQUIRE(problem.has_value());
+    CHECK(problem->contact == 1);
+    CHECK(problem->where.line == 2);
+  }
+
+  TEST_CASE("enumerate --engine fast|double-brute refuse 1e400 and 1e-400 (exit 2, the reason); exact answers") {
+    TempDir d;
+    d.write("huge.txt", at_x("1e400"));
+    d.write("tiny.txt", at_x("1e-400"));
+    for (const char* f : {"huge.txt", "tiny.txt"}) {
+      for (const char* e : {"fast", "double-brute"}) {
+        const Result r = run_in(d, {"enumerate", f, "--engine", e});
+        CLI_CHECK_STATUS(r, 2);
+        CHECK(contains(r.err, std::string(f) + ":2:1: contact 1:"));
+        CHECK(contains(r.err, std::string(f) == "huge.txt" ? "too large" : "too small"));
+        CHECK(r.out.empty());
+      }
+      CLI_CHECK_STATUS(run_in(d, {"enumerate", f}), 0);
     }
   }
 }
