@@ -98,7 +98,9 @@ const std::vector<Command>& commands() {
        "  --no-shrink      record cases as generated; --shrink-budget N engine runs per shrink\n"
        "  --quiet          no progress line on stderr\n\n"
        "Exit status: 0 no must-never-differ pair differed (exact:brute, cmd:exact); 1 one did\n"
-       "(each such case is printed on stderr); 2 bad input or usage.\n",
+       "(each such case is printed on stderr); 2 bad input or usage, or a corpus/state write\n"
+       "failed (workers stopped, state kept); 128+N interrupted by signal N (130 Ctrl-C, 143\n"
+       "SIGTERM: state saved, --resume continues).\n",
        cmd_fuzz},
       {"explain", "which case condition of the thesis algorithm makes a triple FC, per anchor",
        "usage: exactgrasp explain [--json] [--stats] CONTACTS i j k\n\n"
