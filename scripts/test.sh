@@ -2,6 +2,7 @@
 # Set up, build, and run the whole test suite through ctest.
 #   scripts/test.sh            Release build in build/
 #   scripts/test.sh sanitize   ASan + UBSan build in build-sanitize/
+#   scripts/test.sh tsan       ThreadSanitizer build in build-tsan/ (exactgrasp, test_reliability)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 preset="${1:-default}"

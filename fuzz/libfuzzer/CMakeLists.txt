@@ -13,7 +13,7 @@ set(eg_fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-reco
 foreach(lib exactgrasp_exact exactgrasp_fast exactgrasp_verify exactgrasp_fuzz)
   target_compile_options(${lib} PRIVATE ${eg_fuzz_flags})
 endforeach()
-foreach(h readers engines)
+foreach(h readers engines proofs)
   add_executable(libfuzzer_${h} libfuzzer_${h}.cpp)
   target_link_libraries(libfuzzer_${h} PRIVATE exactgrasp_verify exactgrasp_fast exactgrasp_fuzz exactgrasp_exact
                         exactgrasp_warnings)
