@@ -27,6 +27,11 @@ void print_stats(const std::string& engine, const EngineStats* es, const FilterS
       std::fprintf(stderr, "stats: %-46s %12llu %12llu %12llu\n", EngineStats::kSourceNames[s],
                    static_cast<unsigned long long>(es->proposed[s]), static_cast<unsigned long long>(es->found[s]),
                    static_cast<unsigned long long>(es->only[s]));
+    std::fprintf(stderr, "stats: (b): source %.3f s, its exact tests %.3f s; row evaluations %llu, exact tests of "
+                         "(b)-only candidates %llu (rejected %llu), rows refusing an arc's wrench %llu\n",
+                 es->seconds_case_b, es->seconds_b_tests, static_cast<unsigned long long>(es->b_row_evaluations),
+                 static_cast<unsigned long long>(es->b_tested), static_cast<unsigned long long>(es->b_rejected),
+                 static_cast<unsigned long long>(es->b_arc_row_mismatch));
     std::fprintf(stderr, "stats: time: pairs %.3f s, triples %.3f s; (c) sweep looked at %llu wrenches\n",
                  es->seconds_pairs, es->seconds_triples, static_cast<unsigned long long>(es->wedge_scanned));
     std::fprintf(stderr, "stats: triples by phase: (b) and angular order %.3f s, (a) crossings %.3f s, "
@@ -49,6 +54,7 @@ int cmd_enumerate(Args& args) {
   args.flag("--json");
   args.option("--engine");
   args.option("--tolerance");
+  args.option("--case-b");
   args.option("-o");
   args.flag("--as-double");
   args.parse();
@@ -64,6 +70,13 @@ int cmd_enumerate(Args& args) {
     const Q q = parse_rational(*t, Where{"<command line>", 0, 0, "--tolerance"});
     if (sgn(q) < 0) throw UsageError("--tolerance must be >= 0");
     tol = q.get_d();
+  }
+  CaseBMode case_b = CaseBMode::rows;
+  if (auto m = args.value("--case-b")) {
+    if (*m == "wholesale") case_b = CaseBMode::wholesale;
+    else if (*m != "rows") throw UsageError("unknown --case-b '" + *m + "' (expected rows or wholesale)");
+    if (engine != "exact" && engine != "fast") throw UsageError("--case-b applies to the engines exact and fast");
+    if (args.has("--shadow")) throw UsageError("--shadow runs the rows (--case-b rows)");
   }
   const ContactSet set = read_contact_file(args.positionals()[0], ReadOptions{args.has("--as-double")});
   const bool pairs = args.has("--pairs");
@@ -98,7 +111,7 @@ int cmd_enumerate(Args& args) {
       if (pairs)
         for (const auto& [j, k] : exact_fc_pairs(*table, &es)) out.put({j, k});
       else
-        exact_fc_triples(*table, triple, &es);
+        exact_fc_triples(*table, triple, &es, case_b);
     } else if (engine == "brute") {
       if (pairs)
         for (const auto& [j, k] : fc_pairs(*table)) out.put({j, k});
@@ -109,7 +122,7 @@ int cmd_enumerate(Args& args) {
       if (pairs)
         for (const auto& [j, k] : fast::fast_fc_pairs(set, tol, &es)) out.put({j, k});
       else
-        fast::fast_fc_triples(set, tol, triple, &es);
+        fast::fast_fc_triples(set, tol, triple, &es, case_b);
     } else {
       if (pairs)
         for (const auto& [j, k] : fast::double_fc_pairs(set, tol)) out.put({j, k});

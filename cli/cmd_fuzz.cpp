@@ -133,6 +133,7 @@ int cmd_fuzz(Args& args) {
   if (o.keep_per_family && o.out_dir.empty()) throw UsageError("--keep needs --out DIR");
   o.progress = !args.has("--quiet");
   o.settings = settings;
+  o.tolerance = tol;
   o.stop = &g_stop;
 
   std::signal(SIGINT, on_signal);

@@ -2,7 +2,7 @@
 file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(exactgrasp_fuzz ${fuzz_sources})
 target_include_directories(exactgrasp_fuzz PUBLIC include)
-target_link_libraries(exactgrasp_fuzz PUBLIC exactgrasp_exact exactgrasp_warnings)
+target_link_libraries(exactgrasp_fuzz PUBLIC exactgrasp_exact exactgrasp_fast exactgrasp_warnings)  # fast: the shadow in notes
 if(EXACTGRASP_LIBFUZZER)  # libFuzzer harnesses (clang; docs/fuzzing.md)
   add_subdirectory(libfuzzer)
 endif()

@@ -20,9 +20,9 @@ Triples brute(const ContactSet& s) {
   for_each_fc_triple(WrenchTable(s), [&](auto i, auto j, auto k) { t.push_back({i, j, k}); });
   return t;
 }
-Triples engine(const ContactSet& s, EngineStats* st = nullptr) {
+Triples engine(const ContactSet& s, EngineStats* st = nullptr, CaseBMode mode = CaseBMode::rows) {
   Triples t;
-  exact_fc_triples(WrenchTable(s), [&](auto i, auto j, auto k) { t.push_back({i, j, k}); }, st);
+  exact_fc_triples(WrenchTable(s), [&](auto i, auto j, auto k) { t.push_back({i, j, k}); }, st, mode);
   return t;
 }
 
@@ -47,6 +47,15 @@ ContactSet small_integer_set(fuzz::Rng& rng, std::size_t n) {
     }
   }
   return s;
+}
+
+// A contact with explicit edges.
+Contact edge(Q px, Q py, Q lx, Q ly, Q rx, Q ry) {
+  Contact c;
+  c.p = {px, py};
+  c.left = {lx, ly};
+  c.right = {rx, ry};
+  return c;
 }
 
 std::size_t runs_from_env(std::size_t dflt) {
@@ -121,20 +130,73 @@ TEST_CASE("engine equals brute force on random small-integer configurations") {
 
 TEST_CASE("triangle corners: cones exactly the interior angles, FC through the degenerate sources") {
   ContactSet s;
-  auto edge = [](Q px, Q py, Q lx, Q ly, Q rx, Q ry) {
-    Contact c;
-    c.p = {px, py};
-    c.left = {lx, ly};
-    c.right = {rx, ry};
-    return c;
-  };
   s.contacts = {edge(0, 0, 0, 1, 1, 0), edge(4, 0, -1, 0, -4, 3), edge(0, 3, 4, -3, 0, -1)};
   EngineStats st;
   const Triples got = engine(s, &st);
   REQUIRE(got.size() == 1);
   // Every anchor edge passes through another contact: found by the (b) span source only.
-  CHECK(st.found[EngineStats::kSpan] == 1);
   CHECK(st.found[EngineStats::kCrossing] == 0);
+  // Both anchor edges coincide with edges of the others, whose pairing wrenches are antipodal:
+  // A.4 (b2-iii) reports it with no test; the former wholesale source tested it.
+  CHECK(st.found[EngineStats::kB2iii] == 1);
+  CHECK(st.tested == 0);
+  EngineStats sw;
+  CHECK(engine(s, &sw, CaseBMode::wholesale) == got);
+  CHECK(sw.found[EngineStats::kSpan] == 1);
+  CHECK(sw.tested == 1);
+}
+
+TEST_CASE("Case (b) by rows equals the brute force and the wholesale source on every fuzz family") {
+  fuzz::Rng rng(1111);
+  std::size_t by_rows = 0, families = 0;
+  for (const auto& fam : fuzz::families()) {
+    CAPTURE(fam.name);
+    ++families;
+    for (int rep = 0; rep < 25; ++rep) {
+      const fuzz::Generated g = fuzz::generate(fam, rng, fuzz::GenOptions{});
+      EngineStats sr, sw;
+      const Triples want = brute(g.set);
+      CHECK(engine(g.set, &sr) == want);
+      CHECK(engine(g.set, &sw, CaseBMode::wholesale) == want);
+      CHECK(sr.b_arc_row_mismatch == 0);  // exact signs: every wrench of an arc satisfies its row
+      CHECK(sr.b_tested <= sw.b_tested);
+      for (unsigned src : {EngineStats::kB1i, EngineStats::kB1ii, EngineStats::kB2ii, EngineStats::kB2iii})
+        by_rows += sr.found[src];
+    }
+  }
+  CHECK(families >= 10);
+  CHECK(by_rows > 0);
+}
+
+TEST_CASE("Case (b) on grid-sampled rectangles: the rows find what the wholesale source tested, with far fewer tests") {
+  for (const Q& mu : {Q(1), Q(1, 2)}) {
+    const ContactSet s = fuzz::grid_rectangle(3, 2, 3, mu);
+    CAPTURE(mu.get_str());
+    EngineStats sr, sw;
+    const Triples want = brute(s);
+    CHECK(engine(s, &sr) == want);
+    CHECK(engine(s, &sw, CaseBMode::wholesale) == want);
+    CHECK(sr.b_row_evaluations > 0);
+    CHECK(sr.found[EngineStats::kOnPlane] + sr.found[EngineStats::kB1i] + sr.found[EngineStats::kB2ii] > 0);
+    // The wholesale source's tests were mostly refused; the rows' remainder is a small fraction.
+    CHECK(sw.b_rejected > 10 * (sr.b_tested + 1));
+    CHECK(sr.b_tested * 20 < sw.b_tested);
+  }
+}
+
+TEST_CASE("the tested remainder of (b) is needed: FC only through -w_ir inside F_j + F_k (pinned)") {
+  // Found by the random run below with the remainder switched off: anchor 0's left edge is a
+  // positive multiple of w_2r (a ∈ span(F_2), no A.1), A.3 sits on its boundary, and the triple
+  // is FC only because −w_0r ∈ int(F_1 + F_2) — the beta (c) this engine does not run.
+  ContactSet s;
+  s.contacts = {edge(2, 1, 1, 2, 0, -2), edge(1, -2, 0, 2, 2, 0), edge(1, -1, Q(1, 2), -1, Q(-1, 2), -1)};
+  EngineStats st;
+  const Triples got = engine(s, &st);
+  REQUIRE(got == brute(s));
+  REQUIRE(got.size() == 1);
+  CHECK(st.only[EngineStats::kSpan] == 1);
+  CHECK(st.b_tested == 1);
+  CHECK(st.b_rejected == 0);
 }
 
 TEST_CASE("--stats: per-source counts agree with an independent count of the (a) condition and the pairs") {

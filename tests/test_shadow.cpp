@@ -7,6 +7,7 @@
 #include "exactgrasp/exact/reader.hpp"
 #include "exactgrasp/fast/fast_engine.hpp"
 #include "exactgrasp/fast/shadow.hpp"
+#include "exactgrasp/fuzz/differential.hpp"
 #include "exactgrasp/fuzz/generators.hpp"
 
 using namespace exactgrasp;
@@ -156,4 +157,47 @@ TEST_CASE("fast engine = exact engine on a perturbed-free polygon; report text a
   const auto j = fast::shadow_json(r);
   CHECK(j["disagreements"].get<std::uint64_t>() == r.disagreements);
   CHECK(j["per_decision"].size() == static_cast<std::size_t>(Decision::kCount));
+}
+
+TEST_CASE("shadow per condition: an anchor edge 1e-13 off a contact is the A.1 row the double engine gets wrong") {
+  // The default tolerance takes det[w_1l, w_1r, w_0l] ≈ 1e-13 for a zero: the double engine
+  // evaluates A.1 on F_1 where the exact one has no incidence; the shadow names the condition,
+  // its row, the anchor and the contact.
+  const ContactSet p = edge_through_contact(Q(1, mpz_class("10000000000000")));
+  const fast::ShadowReport r = fast::run_shadow(p, fast::kDefaultTolerance, false);
+  REQUIRE_FALSE(r.kept_conditions.empty());
+  const auto& first = r.kept_conditions.front();
+  CHECK(first.condition == Condition::kA1);
+  CHECK(first.anchor == 0);
+  CHECK(first.contacts[0] == 1);
+  CHECK(first.sign.fast_answer != first.sign.exact_answer);
+  const auto& a1 = r.rows[static_cast<std::size_t>(Condition::kA1)];
+  CHECK(a1[first.row].evaluations > 0);
+  CHECK(a1[first.row].disagreements > 0);
+  // Text and JSON: one line per condition and row, the first disagreement named.
+  const std::string text = fast::shadow_text(r);
+  for (const char* line : {"A.1 row 1 ", "A.1 row 6 ", "A.2 row 6 ", "A.3 row 8 ", "A.4 row 6 ", "(a) ", "(c) "})
+    CHECK(text.find(line) != std::string::npos);
+  CHECK(text.find("first condition disagreements") != std::string::npos);
+  CHECK(text.find("A.1 row " + std::to_string(first.row) + ", anchor 0, contacts 1") != std::string::npos);
+  const nlohmann::json j = fast::shadow_json(r);
+  CHECK(j["per_condition"].size() == 6 + 6 + 8 + 6 + 4);
+  CHECK(j["first_condition_disagreements"][0]["condition"] == "A.1");
+  CHECK(j["first_condition_disagreements"][0]["anchor"] == 0);
+  // On the exact incidence the same rows are evaluated with no disagreement.
+  const fast::ShadowReport e = fast::run_shadow(edge_through_contact(Q(0)), fast::kDefaultTolerance, false);
+  CHECK(e.rows[static_cast<std::size_t>(Condition::kA1)][first.row].evaluations > 0);
+  for (const auto& rows : e.rows)
+    for (const auto& c : rows) CHECK(c.disagreements == 0);
+}
+
+TEST_CASE("fuzz notes name the first condition the double engine got wrong") {
+  const ContactSet off = edge_through_contact(Q(1, mpz_class("10000000000000")));
+  const std::string line = fuzz::fast_first_condition(off, fast::kDefaultTolerance);
+  CHECK(line.rfind("fast first condition A.1 row ", 0) == 0);
+  CHECK(line.find(", anchor 0, contacts 1") != std::string::npos);
+  CHECK(line.find("fast 0 / exact") != std::string::npos);
+  // No disagreement at all on the exact incidence.
+  CHECK(fuzz::fast_first_condition(edge_through_contact(Q(0)), fast::kDefaultTolerance) ==
+        "fast first condition none (no sign disagreed)");
 }

@@ -11,8 +11,8 @@ std::vector<std::array<std::uint32_t, 2>> exact_fc_pairs(const WrenchTable& tabl
 
 void exact_fc_triples(const WrenchTable& table,
                       const std::function<void(std::uint32_t, std::uint32_t, std::uint32_t)>& out,
-                      EngineStats* stats) {
-  Engine<WrenchTable> e(table);
+                      EngineStats* stats, CaseBMode case_b) {
+  Engine<WrenchTable> e(table, case_b);
   e.fc_triples(out);
   if (stats) *stats = e.stats;
 }

@@ -1,5 +1,7 @@
 #include "exactgrasp/exact/wrench_table.hpp"
 
+#include "exactgrasp/exact/anchor_frame.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -149,6 +151,40 @@ int WrenchTable::coef_sign(std::size_t r, std::size_t p, std::size_t q) const {
   const auto x = cr(scaled_[p], scaled_[r]);
   const auto y = cr(scaled_[p], scaled_[q]);
   return sgn(mpz_class(x[0] * y[0] + x[1] * y[1] + x[2] * y[2]));
+}
+
+WrenchTable::FrameRow WrenchTable::frame_row(std::size_t il, std::size_t ir) const {
+  FrameRow f{};
+  const auto frame = AnchorFrame::make(exact_[il], exact_[ir]);
+  if (!frame) return f;  // no frame: never asked (the engine runs (b) rows for frame anchors only)
+  f.n = frame->t_row();
+  f.ok = true;
+  const Q* comp[3] = {&f.n.x, &f.n.y, &f.n.t};
+  for (int k = 0; k < 3; ++k) {
+    f.d[k] = comp[k]->get_d();  // truncation: relative error < 2^-52 in the normal range
+    if (!std::isfinite(f.d[k])) f.ok = false;
+  }
+  return f;
+}
+
+int WrenchTable::frame_sign(const FrameRow& f, std::size_t r) const {
+  const Magnitude& m = magnitude_[r];
+  if (f.ok && m.ok) {
+    // approx_[r] is a positive multiple ρ w_r rounded (relative error < 2^-52 a component), d the
+    // rounded n: |fl(d·ṽ) − ρ n·w_r| ≤ 6u·Σ|d_k||ṽ_k| in the normal range (u = 2^-53), far below
+    // 2^-40·s. s ∈ (2^-600, 2^1000) keeps every product normal or its underflow error (≤ 2^-1074
+    // each, or ≤ 2^-874 from a subnormal d_k times a 200-bit component) below the bound.
+    const Approx& w = approx_[r];
+    const double d = f.d[0] * w.v[0] + f.d[1] * w.v[1] + f.d[2] * w.v[2];
+    const double s = std::fabs(f.d[0]) * m.abs[0] + std::fabs(f.d[1]) * m.abs[1] + std::fabs(f.d[2]) * m.abs[2];
+    if (s > 0x1p-600 && s < 0x1p+1000) {
+      const double bound = 0x1p-40 * s;
+      if (d > bound) return 1;
+      if (d < -bound) return -1;
+    }
+  }
+  ++stats.exact;
+  return sgn(dot(f.n, exact_[r]));
 }
 
 }  // namespace exactgrasp

@@ -14,9 +14,9 @@ std::vector<std::array<std::uint32_t, 2>> fast_fc_pairs(const ContactSet& set, d
 
 void fast_fc_triples(const ContactSet& set, double tolerance,
                      const std::function<void(std::uint32_t, std::uint32_t, std::uint32_t)>& out,
-                     EngineStats* stats) {
+                     EngineStats* stats, CaseBMode case_b) {
   const DoubleSigns k(set, tolerance);
-  Engine<DoubleSigns> e(k);
+  Engine<DoubleSigns> e(k, case_b);
   e.fc_triples(out);
   if (stats) *stats = e.stats;
 }

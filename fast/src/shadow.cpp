@@ -19,6 +19,20 @@ std::string question_text(const ShadowDisagreement& d) {
   return "sign det[" + wrench_name(w[0]) + ", " + wrench_name(w[1]) + ", " + wrench_name(w[2]) + "]";
 }
 
+// "A.2 row 5"; the one-row conditions by name alone.
+std::string condition_row_name(std::size_t c, unsigned row) {
+  std::string s = kConditionNames[c];
+  if (kConditionRows[c] > 1) s += " row " + std::to_string(row);
+  return s;
+}
+// The distinct contacts of an evaluation, "4 7".
+std::string contacts_text(const std::array<std::uint32_t, 3>& c) {
+  std::string s = std::to_string(c[0]);
+  if (c[1] != c[0]) s += " " + std::to_string(c[1]);
+  if (c[2] != c[0] && c[2] != c[1]) s += " " + std::to_string(c[2]);
+  return s;
+}
+
 void diff(const std::vector<std::vector<std::uint32_t>>& fast, const std::vector<std::vector<std::uint32_t>>& exact,
           ShadowReport& r) {
   std::size_t a = 0, b = 0;
@@ -48,9 +62,21 @@ ShadowReport run_shadow(const ContactSet& set, double tolerance, bool pairs) {
   }
   r.counts = shadow.counts();
   r.kept = shadow.kept();
+  r.rows = shadow.row_counts();
+  r.kept_conditions = shadow.kept_conditions();
   r.disagreements = shadow.total_disagreements();
   diff(r.fast_grasps, exact, r);
   return r;
+}
+
+std::string disagreement_text(const ShadowDisagreement& d) {
+  return "[" + std::string(kDecisionNames[static_cast<unsigned>(d.decision)]) + "] " + question_text(d) + ": fast " +
+         std::to_string(d.fast_answer) + " / exact " + std::to_string(d.exact_answer);
+}
+std::string condition_disagreement_text(const ShadowKernel::ConditionDisagreement& d) {
+  return condition_row_name(static_cast<std::size_t>(d.condition), d.row) + ", anchor " + std::to_string(d.anchor) +
+         ", contacts " + contacts_text(d.contacts) + ": " + question_text(d.sign) + ": fast " +
+         std::to_string(d.sign.fast_answer) + " / exact " + std::to_string(d.sign.exact_answer);
 }
 
 std::string shadow_text(const ShadowReport& r, std::size_t max_listed) {
@@ -66,6 +92,17 @@ std::string shadow_text(const ShadowReport& r, std::size_t max_listed) {
                   static_cast<unsigned long long>(r.counts[d].disagreements));
     s += line;
   }
+  s += "conditions (one line per condition and row: evaluations, evaluations with a sign that disagreed):\n";
+  for (std::size_t c = 0; c < r.rows.size(); ++c)
+    for (unsigned row = 1; row <= kConditionRows[c]; ++row) {
+      char line[160];
+      std::snprintf(line, sizeof line, "  %-34s evaluations %12llu  disagree %8llu\n", condition_row_name(c, row).c_str(),
+                    static_cast<unsigned long long>(r.rows[c][row].evaluations),
+                    static_cast<unsigned long long>(r.rows[c][row].disagreements));
+      s += line;
+    }
+  if (!r.kept_conditions.empty()) s += "first condition disagreements (fast answer / exact answer):\n";
+  for (const auto& d : r.kept_conditions) s += "  " + condition_disagreement_text(d) + "\n";
   if (!r.kept.empty()) s += "first disagreements (fast answer / exact answer):\n";
   for (const auto& d : r.kept)
     s += "  [" + std::string(kDecisionNames[static_cast<unsigned>(d.decision)]) + "] " + question_text(d) + ": " +
@@ -102,6 +139,22 @@ nlohmann::json shadow_json(const ShadowReport& r) {
                     {"fast", d.fast_answer},
                     {"exact", d.exact_answer}});
   j["first_disagreements"] = kept;
+  nlohmann::json cond = nlohmann::json::array();
+  for (std::size_t c = 0; c < r.rows.size(); ++c)
+    for (unsigned row = 1; row <= kConditionRows[c]; ++row)
+      cond.push_back({{"condition", kConditionNames[c]}, {"row", row}, {"evaluations", r.rows[c][row].evaluations},
+                      {"disagreements", r.rows[c][row].disagreements}});
+  j["per_condition"] = cond;
+  nlohmann::json kc = nlohmann::json::array();
+  for (const auto& d : r.kept_conditions)
+    kc.push_back({{"condition", kConditionNames[static_cast<std::size_t>(d.condition)]},
+                  {"row", d.row},
+                  {"anchor", d.anchor},
+                  {"contacts", d.contacts},
+                  {"question", question_text(d.sign)},
+                  {"fast", d.sign.fast_answer},
+                  {"exact", d.sign.exact_answer}});
+  j["first_condition_disagreements"] = kc;
   j["missing"] = r.missing;
   j["extra"] = r.extra;
   j["agree"] = r.agree;

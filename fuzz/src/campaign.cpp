@@ -257,6 +257,7 @@ CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, st
       for (const auto& t : fd.extra) fast_lines.push_back("fast extra " + grasp_text(t));
       for (const auto& t : fd.missing_pairs) fast_lines.push_back("fast missing-pair " + grasp_text(t));
       for (const auto& t : fd.extra_pairs) fast_lines.push_back("fast extra-pair " + grasp_text(t));
+      if (o.fast_label == "fast" && fd.any()) fast_lines.push_back(fast_first_condition(small, o.tolerance));
     }
     std::string name;
     if (corpus) {

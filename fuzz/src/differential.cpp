@@ -1,5 +1,7 @@
 #include "exactgrasp/fuzz/differential.hpp"
 
+#include "exactgrasp/fast/shadow.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
@@ -175,6 +177,13 @@ Difference compare(const PairSpec& pair, const Engines& engines, CaseContext& c)
   diff_lists(r.triples, t.triples, d.missing, d.extra);
   if (t.has_pairs && r.has_pairs) diff_lists(r.pairs, t.pairs, d.missing_pairs, d.extra_pairs);
   return d;
+}
+
+std::string fast_first_condition(const ContactSet& set, double tolerance) {
+  const fast::ShadowReport r = fast::run_shadow(set, tolerance, false);
+  if (!r.kept_conditions.empty()) return "fast first condition " + fast::condition_disagreement_text(r.kept_conditions.front());
+  if (!r.kept.empty()) return "fast first condition none (first sign: " + fast::disagreement_text(r.kept.front()) + ")";
+  return "fast first condition none (no sign disagreed)";
 }
 
 // ---- Outside commands ----

@@ -76,6 +76,8 @@ class AnchorFrame {
   const Wrench& b() const { return b_; }  // −w_ir
   const Wrench& c() const { return c_; }  // b × a
   const Q& scale() const { return c2_; }  // |c|² = 2 det M > 0
+  // The row of |c|²·T giving t' (c × (b − a)): its sign on r is the dual sign of r.
+  const Wrench& t_row() const { return row_t_; }
 
   // r* = |c|²·T r, exact, with enclosures and class.
   FramePoint map(const Wrench& r) const;

@@ -359,6 +359,50 @@ bool a4(const Ord<K>& o, const typename K::Point& pp, const typename K::Point& q
   return false;
 }
 
+// The row of each condition that a class pattern selects, numbered as in the formulas above
+// (1-based; 0: no row of the condition matches the classes, so it compares nothing and is false).
+// A.1 is unordered (C1): rows 1, 2 are (p, q) ∈ (V_R^+, V_L^+) and (V_L^+, V_R^+) in the given
+// order, rows 3–6 either order. A.2 by the class of r; A.3 the corrected table of
+// docs/seed-errata.md E2 (row k = k-th line, left column first); A.4 rows 1–4 the seed's, 5–6
+// the two rows E3 adds. The engine and the shadow count evaluations per row with these.
+inline unsigned a1_row(const PointClass& p, const PointClass& q) {
+  auto unordered = [&](Side s1, int g1, Side s2, int g2) {
+    return (p.is(s1, g1) && q.is(s2, g2)) || (p.is(s2, g2) && q.is(s1, g1));
+  };
+  if (p.is(Side::R, 1) && q.is(Side::L, 1)) return 1;
+  if (p.is(Side::L, 1) && q.is(Side::R, 1)) return 2;
+  if (unordered(Side::L, 1, Side::R, 0)) return 3;
+  if (unordered(Side::R, 1, Side::L, 0)) return 4;
+  if (unordered(Side::R, 1, Side::R, -1)) return 5;
+  if (unordered(Side::L, 1, Side::L, -1)) return 6;
+  return 0;
+}
+inline unsigned a2_row(const PointClass& r) {
+  if (r.side == Side::M) return r.sign >= 0 ? 5 : 6;
+  const bool left = r.side == Side::L;
+  if (r.sign >= 0) return left ? 1 : 2;
+  return left ? 3 : 4;
+}
+inline unsigned a3_row(const PointClass& pp, const PointClass& r) {
+  if (pp.side == Side::M || r.side == Side::M) return 0;
+  const bool pl = pp.side == Side::L, rl = r.side == Side::L;
+  const bool p_pos = pp.sign >= 0, r_pos = r.sign >= 0;
+  if (p_pos && r_pos && pl != rl) return pl ? 1 : 2;
+  if (p_pos && !r_pos && pl == rl) return pl ? 3 : 4;
+  if (!p_pos && r_pos && pl == rl) return pl ? 5 : 6;
+  if (!p_pos && !r_pos && pl != rl) return pl ? 7 : 8;
+  return 0;
+}
+inline unsigned a4_row(const PointClass& pp, const PointClass& qq) {
+  if (pp.is(Side::L, 1) && qq.is(Side::L, -1)) return 1;
+  if (pp.is(Side::R, 1) && qq.is(Side::R, -1)) return 2;
+  if (pp.is(Side::L, 0) && qq.is(Side::R, 0)) return 3;
+  if (pp.is(Side::R, 0) && qq.is(Side::L, 0)) return 4;
+  if (pp.is(Side::L, -1) && qq.is(Side::L, 1)) return 5;
+  if (pp.is(Side::R, -1) && qq.is(Side::R, 1)) return 6;
+  return 0;
+}
+
 // (a), reconstructed in the frame (the seed describes it only through FINDINTS): with p, q
 // unordered,
 //   (p ∈ V_R^+, q ∈ V_L^+ ∪ V_L^0 or p ∈ V_L^+, q ∈ V_R^+ ∪ V_R^0): α_p + α_q < π ∧ β_p + β_q < π;

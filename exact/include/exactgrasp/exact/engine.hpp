@@ -32,11 +32,14 @@
 #include <array>
 #include <bit>
 #include <chrono>
+#include <optional>
 #include <utility>
 #include <cstdint>
 #include <vector>
 
 #include "exactgrasp/exact/brute_force.hpp"
+#include "exactgrasp/exact/conditions.hpp"
+#include "exactgrasp/exact/engine_frame.hpp"
 
 namespace exactgrasp {
 
@@ -54,13 +57,44 @@ enum class Decision : unsigned {
   kConeArc,        // (c) the arc −P(F_l) in the α order
   kConeInside,     // (c) w on a's side of the plane of F_l, strictly or not
   kVerify,         // the brute-force test of an uncertain candidate
+  kFrameClass,     // (b) the seed's classes: dual sign and on-A / on-B of a wrench
+  kCaseBArc,       // (b) the arcs of the angular order the A.2 / A.3 rows are read from
+  kCaseBRows,      // (b) the A.1–A.4 rows themselves (also counted per row: Condition)
   kCount
 };
 inline constexpr const char* kDecisionNames[static_cast<unsigned>(Decision::kCount)] = {
     "FC pairs (candidates and test)", "(b) anchor edge in a fan's plane (A.1-A.4 incidences)",
     "side of the anchor plane (V_L/V_R/V_M)", "(b) wrench on the anchor plane inside -F_i",
     "alpha order", "beta order", "(a) crossing: alpha+alpha<pi, beta+beta<pi", "(c) arc of -F_l around a",
-    "(c) inside SPAN+{a,-w_ll,-w_lr}", "exact test of a candidate"};
+    "(c) inside SPAN+{a,-w_ll,-w_lr}", "exact test of a candidate", "(b) classes (dual sign, on A/B)",
+    "(b) arcs of the angular order (A.2, A.3 ranges)", "(b) rows of A.1-A.4"};
+
+// The conditions whose rows the engine evaluates, for a kernel that counts them per row (the
+// shadow kernel). Each evaluation of one row on specific wrenches is announced by
+// `void condition(Condition, unsigned row, std::uint32_t anchor, std::uint32_t c1, std::uint32_t c2,
+// std::uint32_t c3) const` before its signs are asked and closed by `void condition_end() const`.
+// Rows are those of seed::a1_row … a4_row; the engine's own (b) rules have row 1: "on the plane"
+// (a wrench of j on Π_i inside −F_i: b1-i with F_i as the fan), "coplanar" (A.1 with F_k ⊂ Π_i,
+// seed-errata C2); (a) is one query, (c) one arc or one visited wrench.
+enum class Condition : unsigned { kA1, kA2, kA3, kA4, kOnPlane, kCoplanar, kCaseA, kCaseC, kCount };
+inline constexpr const char* kConditionNames[static_cast<unsigned>(Condition::kCount)] = {
+    "A.1", "A.2", "A.3", "A.4", "(b) on the anchor plane", "(b) coplanar A.1 (C2)", "(a)", "(c)"};
+inline constexpr unsigned kConditionRows[static_cast<unsigned>(Condition::kCount)] = {6, 6, 8, 6, 1, 1, 1, 1};
+
+template <class K>
+void note_condition(const K& k, Condition c, unsigned row, std::uint32_t anchor, std::uint32_t c1,
+                    std::uint32_t c2, std::uint32_t c3) {
+  if constexpr (requires { k.condition(c, row, anchor, c1, c2, c3); }) k.condition(c, row, anchor, c1, c2, c3);
+}
+template <class K>
+void note_condition_end(const K& k) {
+  if constexpr (requires { k.condition_end(); }) k.condition_end();
+}
+
+// How the engine handles Case (b): `rows` evaluates the seed's A.1–A.4 (docs/engine.md step 4);
+// `wholesale` is the former source (every partner of a degenerate incidence, settled by the exact
+// test), kept as a differential check (`enumerate --case-b wholesale`).
+enum class CaseBMode : std::uint8_t { rows, wholesale };
 
 // Bits set in x. std::popcount is a libgcc call unless the target has POPCNT; this is the
 // branch-free SWAR count (GCC turns it into the instruction where there is one).
@@ -78,10 +112,12 @@ void note_decision(const K& k, Decision d) {
 
 // Where each FC triple came from, for --stats.
 struct EngineStats {
-  enum Source : unsigned { kCrossing = 0, kOnPlane, kSpan, kCone, kPair, kSources };
+  enum Source : unsigned { kCrossing = 0, kOnPlane, kSpan, kCone, kB1i, kB1ii, kB2ii, kB2iii, kPair, kSources };
   static constexpr const char* kSourceNames[kSources] = {
       "(a) fan crossing", "(b) wrench on the anchor plane inside -F_i",
-      "(b) anchor edge in the plane of a fan", "(c) -w_il inside F_j + F_k", "FC pair + any third"};
+      "(b) anchor edge in the plane of a fan (tested)", "(c) -w_il inside F_j + F_k",
+      "(b) b1-i: A.1 and A.2 (and C2)", "(b) b1-ii: A.1, A.2 on a mixed fan", "(b) b2-ii: A.3",
+      "(b) b2-iii: A.4", "FC pair + any third"};
   // Proposals by each source, none with an FC pair: (a) and (c) count repeats (a pair proposed by
   // several wrench pairs); the (b) sources count, per anchor and contact they mark, its partners.
   std::uint64_t proposed[kSources] = {};
@@ -94,6 +130,12 @@ struct EngineStats {
   std::uint64_t pair_candidates = 0;
   std::uint64_t anchors_without_frame = 0;  // dependent w_il, w_ir (frictionless anchor)
   std::uint64_t wedge_scanned = 0;          // wrenches looked at by the (c) sweeps (FC-pair ones skipped)
+  // Case (b): the exact tests of candidates only (b) proposed (wholesale: every (b) candidate;
+  // rows: the tested remainder, docs/engine.md) and how many of those the test refused; the row
+  // evaluations of A.1–A.4; rows refusing a wrench the arc proposed (exact kernels: never).
+  std::uint64_t b_tested = 0, b_rejected = 0, b_row_evaluations = 0, b_arc_row_mismatch = 0;
+  double seconds_case_b = 0;   // the (b) source (rows: classes, rows, arcs; wholesale: the marking)
+  double seconds_b_tests = 0;  // the exact tests of (b)-only candidates (inside seconds_rows)
   double seconds_pairs = 0, seconds_triples = 0;
   // The triples' time by phase: (b) and the angular order, (a) crossings (the β order
   // included), (c) sweeps, and the rows (exact tests of uncertain candidates, and the output).
@@ -114,8 +156,8 @@ class Engine {
   static constexpr bool kExactSigns = has_exact_signs<K>();
 
  public:
-  explicit Engine(const K& k)
-      : k_(k), n_(static_cast<std::uint32_t>(k.contacts())), stride_((std::size_t{n_} + 63) / 64) {
+  explicit Engine(const K& k, CaseBMode mode = CaseBMode::rows)
+      : k_(k), mode_(mode), n_(static_cast<std::uint32_t>(k.contacts())), stride_((std::size_t{n_} + 63) / 64) {
     ray_.resize(n_);
     for (std::uint32_t c = 0; c < n_; ++c) ray_[c] = k_.parallel(2 * std::size_t{c}, 2 * std::size_t{c} + 1);
   }
@@ -132,6 +174,8 @@ class Engine {
     fc_pairs();
     const auto t0 = std::chrono::steady_clock::now();
     cand_bits_.assign(std::size_t{n_} * stride_ * kSlots, 0);
+    b_bits_.assign(std::size_t{n_} * stride_ * kBSlots, 0);
+    b_dirty_.assign(n_, 0);
     for (std::uint32_t i = 0; i + 2 < n_; ++i) anchor_triples(i, out);
     stats.seconds_triples += seconds_since(t0);
   }
@@ -141,6 +185,10 @@ class Engine {
   void anchor_fc_triples(std::uint32_t i, Out&& out) {
     fc_pairs();
     if (cand_bits_.size() != std::size_t{n_} * stride_ * kSlots) cand_bits_.assign(std::size_t{n_} * stride_ * kSlots, 0);
+    if (b_bits_.size() != std::size_t{n_} * stride_ * kBSlots) {
+      b_bits_.assign(std::size_t{n_} * stride_ * kBSlots, 0);
+      b_dirty_.assign(n_, 0);
+    }
     if (i + 2 < n_) anchor_triples(i, out);
   }
 
@@ -251,37 +299,54 @@ class Engine {
     // (b) proposes whole rows: contacts in span and contacts with a wrench on Π_i inside S.
     note_decision(k_, Decision::kSpan);
     in_span_.assign(n_, 0);
+    a_span_.assign(n_, 0);
     on_plane_.assign(n_, 0);
     span_bits_.assign(stride_, 0);
     plane_bits_.assign(stride_, 0);
+    // Wholesale, or an anchor without a frame (no rows): every contact in span is a (b) row.
+    const bool wholesale = mode_ == CaseBMode::wholesale || !A.frame;
+    const auto tw = Clock::now();
     for (std::uint32_t l = i + 1; l < n_; ++l)
       if (a_in_span(i, l)) {
-        in_span_[l] = 1;
-        span_bits_[l / 64] |= std::uint64_t{1} << (l % 64);
-        stats.proposed[EngineStats::kSpan] += pair_free_partners(i, l);
+        a_span_[l] = 1;
+        if (wholesale) mark_span(i, l);
       }
+    if (wholesale) stats.seconds_case_b += seconds_since(tw);
     // The wrenches of the later contacts, off the line of a, in angular order around a.
     ang_.clear();
     note_decision(k_, Decision::kSide);
     std::size_t n1 = A.ir;
     bool have_n1 = A.frame;
+    raw_side_.assign(2 * std::size_t{n_}, 0);
+    on_a_.clear();
     for (std::size_t w = 2 * std::size_t{i} + 2; w < 2 * std::size_t{n_}; ++w) {
-      if (k_.parallel(w, A.il)) continue;  // on the line of a: its contact is in_span
+      if (k_.parallel(w, A.il)) {  // on the line of a: its contact is in span
+        on_a_.push_back(static_cast<std::uint32_t>(w));
+        continue;
+      }
       if (!have_n1) n1 = w, have_n1 = true;
       const int x = -k_.orient(n1, w, A.il);
+      raw_side_[w] = static_cast<std::int8_t>(x);
       int half = x > 0 ? 0 : 1;
       if (x == 0) half = k_.coef_sign(w, A.il, n1) > 0 ? 0 : 1;
       ang_.push_back({w, x, half, k_.pair(A.il, w)});
     }
+    on_plane_w_.clear();
     if (A.frame) {
       // (b): a wrench on Π_i inside the open sector S.
       note_decision(k_, Decision::kOnPlane);
       for (const auto& e : ang_) {
         const std::uint32_t c = contact(e.w);
-        if (e.x == 0 && !on_plane_[c] && in_open_sector(A, e.w)) {
-          on_plane_[c] = 1;
-          plane_bits_[c / 64] |= std::uint64_t{1} << (c % 64);
-          stats.proposed[EngineStats::kOnPlane] += pair_free_partners(i, c);
+        if (e.x == 0 && in_open_sector(A, e.w)) {
+          if (mode_ == CaseBMode::rows) {
+            on_plane_w_.push_back(static_cast<std::uint32_t>(e.w));
+          } else if (!on_plane_[c]) {
+            const auto tp = Clock::now();
+            on_plane_[c] = 1;
+            plane_bits_[c / 64] |= std::uint64_t{1} << (c % 64);
+            stats.proposed[EngineStats::kOnPlane] += pair_free_partners(i, c);
+            stats.seconds_case_b += seconds_since(tp);
+          }
         }
       }
     }
@@ -291,6 +356,17 @@ class Engine {
       if (p.half != q.half) return p.half < q.half;
       return k_.orient(p.pa, A.il, p.w, q.w) < 0;
     });
+    half_index_.assign(2 * std::size_t{n_}, -1);
+    ang_w_.clear();
+    for (const auto& e : ang_) {
+      half_index_[e.w] = e.half;
+      ang_w_.push_back(static_cast<std::uint32_t>(e.w));
+    }
+    if (A.frame && mode_ == CaseBMode::rows) {
+      const auto tb = Clock::now();
+      case_b_rows(A);
+      stats.seconds_case_b += seconds_since(tb);
+    }
     const auto t1 = Clock::now();
     if (A.frame) crossings(A);
     const auto t2 = Clock::now();
@@ -303,6 +379,13 @@ class Engine {
     stats.seconds_crossings += std::chrono::duration<double>(t2 - t1).count();
     stats.seconds_cones += std::chrono::duration<double>(t3 - t2).count();
     stats.seconds_rows += std::chrono::duration<double>(t4 - t3).count();
+  }
+
+  // Contact l proposed with every partner (the wholesale (b) row of a contact in span).
+  void mark_span(std::uint32_t i, std::uint32_t l) {
+    in_span_[l] = 1;
+    span_bits_[l / 64] |= std::uint64_t{1} << (l % 64);
+    stats.proposed[EngineStats::kSpan] += pair_free_partners(i, l);
   }
 
   // The number of third contacts m > i, m ≠ l, for which {i, l, m} contains no FC pair.
@@ -350,6 +433,8 @@ class Engine {
         for (std::uint32_t k = j + 1; k < n_; ++k) out(i, j, k);
         from_pairs += n_ - j - 1;
         std::fill(row + first * kSlots, row + (last + 1) * kSlots, 0);
+        if (b_dirty_[j]) std::fill(&b_bits_[j * stride_ * kBSlots], &b_bits_[(j + 1) * stride_ * kBSlots], 0);
+        b_dirty_[j] = 0;
         continue;
       }
       const std::uint64_t* pj = &pair_bits_[j * stride_];
@@ -363,24 +448,46 @@ class Engine {
         c[kCrossSlot] = c[kConeSlot] = c[kStrictSlot] = 0;
         std::uint64_t span = (in_span_[j] ? valid : span_bits_[w]) & free;
         std::uint64_t plane = (on_plane_[j] ? valid : plane_bits_[w]) & free;
-        std::uint64_t cand = cross | cone | span | plane;
+        // (b) rows: certain, one slot per condition (the rule "on the plane" in kOnPlaneSlot).
+        std::uint64_t bs[kBSlots] = {};
+        std::uint64_t brows = 0;
+        if (b_dirty_[j]) {
+          std::uint64_t* bw = &b_bits_[(j * stride_ + w) * kBSlots];
+          for (std::size_t t = 0; t < kBSlots; ++t) {
+            bs[t] = bw[t] & free, bw[t] = 0;
+            if (t < kCertainBSlots) brows |= bs[t];
+          }
+        }
+        plane |= bs[kOnPlaneSlot];
+        span |= bs[kRemainderSlot];
+        std::uint64_t cand = cross | cone | span | plane | brows;
         if (cand == 0 && pairs == 0) continue;
         stats.candidates += popcount64(cand);
-        std::uint64_t uncertain = cand & ~(cross | strict);
+        std::uint64_t uncertain = cand & ~(cross | strict | brows);
+        const std::uint64_t b_only = uncertain & (span | plane) & ~cone;
         if (uncertain) stats.tested += popcount64(uncertain);
+        if (b_only) stats.b_tested += popcount64(b_only);
         while (uncertain) {
           const std::uint64_t b = uncertain & (~uncertain + 1);
           uncertain ^= b;
           const auto k = static_cast<std::uint32_t>(64 * w + static_cast<std::size_t>(std::countr_zero(b)));
           const std::uint32_t idx[6] = {2 * i, 2 * i + 1, 2 * j, 2 * j + 1, 2 * k, 2 * k + 1};
-          if (!spans(k_, idx, 6)) cand ^= b, ++stats.rejected;
+          const bool by_b = (b & b_only) != 0;
+          const auto tt = by_b ? Clock::now() : Clock::time_point{};
+          const bool fc = spans(k_, idx, 6);
+          if (by_b) stats.seconds_b_tests += seconds_since(tt);
+          if (!fc) {
+            cand ^= b, ++stats.rejected;
+            if (by_b) ++stats.b_rejected;
+          }
         }
         cross &= cand, cone &= cand, span &= cand, plane &= cand;
-        count_sources(cross, plane, span, cone);
+        count_sources(cross, plane, span, cone, bs);
         if (pairs) from_pairs += popcount64(pairs);
         for (std::uint64_t all = cand | pairs; all; all &= all - 1)
           out(i, j, static_cast<std::uint32_t>(64 * w + static_cast<std::size_t>(std::countr_zero(all))));
       }
+      b_dirty_[j] = 0;
     }
     stats.found[EngineStats::kPair] += from_pairs;
     stats.only[EngineStats::kPair] += from_pairs;
@@ -388,19 +495,309 @@ class Engine {
   }
 
   // Triples, and found / only per source, for 64 verified candidates at once (a bit set per source).
-  void count_sources(std::uint64_t cross, std::uint64_t plane, std::uint64_t span, std::uint64_t cone) {
-    const std::uint64_t by[4] = {cross, plane, span, cone};
+  void count_sources(std::uint64_t cross, std::uint64_t plane, std::uint64_t span, std::uint64_t cone,
+                     const std::uint64_t* bs) {
+    const std::uint64_t by[8] = {cross, plane, span, cone, bs[kB1iSlot], bs[kB1iiSlot], bs[kB2iiSlot], bs[kB2iiiSlot]};
     static_assert(EngineStats::kCrossing == 0 && EngineStats::kOnPlane == 1 && EngineStats::kSpan == 2 &&
-                  EngineStats::kCone == 3);
-    const std::uint64_t all = cross | plane | span | cone;
+                  EngineStats::kCone == 3 && EngineStats::kB1i == 4 && EngineStats::kB2iii == 7);
+    std::uint64_t all = 0, multi = 0;  // multi: proposed by two sources or more
+    for (unsigned s = 0; s < 8; ++s) multi |= all & by[s], all |= by[s];
     if (all == 0) return;
     stats.triples += popcount64(all);
-    // Proposed by two sources or more.
-    const std::uint64_t multi = (cross & (plane | span | cone)) | (plane & (span | cone)) | (span & cone);
-    for (unsigned s = 0; s < 4; ++s)
+    for (unsigned s = 0; s < 8; ++s)
       if (by[s]) {
-        stats.found[s] += popcount64(by[s]);
+        stats.found[s] += popcount64(by[s] & all);
         stats.only[s] += popcount64(by[s] & ~multi);
+      }
+  }
+
+  // ---- Case (b): the seed's A.1–A.4 on the anchor's own data (docs/engine.md step 4) ----
+  // Every pair a row certifies is FC (the row holds strictly), so it is reported with no test,
+  // one slot per condition for --stats.
+  enum BSlot : std::size_t { kOnPlaneSlot = 0, kB1iSlot, kB1iiSlot, kB2iiSlot, kB2iiiSlot, kRemainderSlot, kBSlots };
+  static constexpr std::size_t kCertainBSlots = kRemainderSlot;  // the slots before it need no test
+  void propose_b(BSlot slot, std::uint32_t j, std::uint32_t k) {
+    if (j > k) std::swap(j, k);
+    b_bits_[(j * stride_ + k / 64) * kBSlots + slot] |= bit(k);
+    b_dirty_[j] = 1;
+  }
+  using Frame = EngineFrame<K>;
+  using FPoint = typename Frame::Point;
+
+  // Calls f(p) for the positions p of the open arc of the angular order around a that runs
+  // counter-clockwise from the direction D1 = ±P(w1) to D2 = ±P(w2) (both ends excluded, with
+  // the wrenches projecting onto them). h1, h2: the halves of D1, D2.
+  template <class F>
+  void open_arc(const Anchor& A, std::size_t w1, bool neg1, int h1, std::size_t w2, bool neg2, int h2, F&& f) {
+    const std::size_t from = bound(w1, neg1, h1, true, A.il), to = bound(w2, neg2, h2, false, A.il);
+    const bool wraps = h1 > h2 || (h1 == h2 && turn(w1, w2, neg1 != neg2, A.il) <= 0);
+    if (!wraps) {
+      for (std::size_t p = from; p < to; ++p) f(p);
+    } else {
+      for (std::size_t p = from; p < ang_.size(); ++p) f(p);
+      for (std::size_t p = 0; p < to; ++p) f(p);
+    }
+  }
+  // The half of ±P(w) for a wrench w in the angular order, or the anchor's w_ir (angle 0).
+  int half_of(std::size_t w, bool negated, const Anchor& A) const {
+    const int h = w == A.ir ? 0 : half_index_[w];
+    return negated ? 1 - h : h;
+  }
+
+  void case_b_rows(const Anchor& A) {
+    const std::uint32_t i = A.i;
+    const std::size_t W = 2 * std::size_t{n_};
+    std::optional<Frame> frame;
+    pts_.resize(W);
+    pts_ok_.assign(W, 0);
+    auto pt = [&](std::size_t w) -> const FPoint& {
+      if (!frame) frame.emplace(k_, A.il, A.ir);
+      if (!pts_ok_[w]) {
+        note_decision(k_, Decision::kFrameClass);
+        pts_[w] = frame->point(w);
+        pts_ok_[w] = 1;
+      }
+      return pts_[w];
+    };
+    const seed::Ord<Frame> ord{Version::alpha};
+    std::uint64_t evals = 0, mismatch = 0, proposed[kBSlots] = {};
+    auto row = [&](Condition c, unsigned r, std::uint32_t c1, std::uint32_t c2, std::uint32_t c3, auto&& eval) {
+      ++evals;
+      note_condition(k_, c, r, i, c1, c2, c3);
+      const bool ok = eval();
+      note_condition_end(k_);
+      return ok;
+    };
+    auto report = [&](BSlot slot, std::uint32_t l, std::uint32_t m) {
+      if (l == m || is_pair(i, m) || is_pair(l, m)) return;
+      propose_b(slot, l, m);
+      ++proposed[slot];
+    };
+    // The later contacts with a wrench strictly above Π_i, strictly below, and both.
+    bool sides_done = false;
+    auto sides = [&] {
+      if (sides_done) return;
+      sides_done = true;
+      above_.clear(), below_.clear(), both_.clear();
+      for (std::uint32_t m = i + 1; m < n_; ++m) {
+        const int s0 = raw_side_[2 * m], s1 = raw_side_[2 * m + 1];
+        const bool up = s0 > 0 || s1 > 0, down = s0 < 0 || s1 < 0;
+        if (up) above_.push_back(m);
+        if (down) below_.push_back(m);
+        if (up && down) both_.push_back(m);
+      }
+    };
+    // The plane lemma: when F_i ∪ F_l positively spans a plane H, {i, l, m} is FC iff the other
+    // wrenches have some strictly on both sides of H. Here H = Π_i: σ = side of the remaining
+    // wrench of F_l (0: none off the plane).
+    auto on_plane_partners = [&](BSlot slot, std::uint32_t l, int sigma) {
+      sides();
+      for (std::uint32_t m : sigma > 0 ? below_ : sigma < 0 ? above_ : both_) report(slot, l, m);
+    };
+
+    // On the plane: u ∈ F_j on Π_i inside −F_i, i.e. −u ∈ RI(F_i) (b1-i with F_i as the fan).
+    note_decision(k_, Decision::kCaseBRows);
+    for (std::uint32_t u : on_plane_w_) {
+      const std::uint32_t j = contact(u);
+      if (is_pair(i, j)) continue;
+      row(Condition::kOnPlane, 1, j, j, j, [] { return true; });
+      on_plane_partners(kOnPlaneSlot, j, raw_side_[u ^ 1u]);
+    }
+
+    // b1-i: −w_il ∈ RI(F_l) (A.1), r strictly beyond the plane of F_l, away from w_ir (A.2).
+    for (std::uint32_t l = i + 1; l < n_; ++l) {
+      if (!a_span_[l] || is_pair(i, l)) continue;
+      const std::size_t p = 2 * std::size_t{l}, q = p + 1;
+      std::optional<seed::LineRef<Frame>> line;
+      if (!fan_is_ray(l)) {
+        note_decision(k_, Decision::kCaseBRows);
+        const FPoint &P = pt(p), &Qp = pt(q);
+        row(Condition::kA1, seed::a1_row(P.cls, Qp.cls), l, l, l, [&] {
+          line = seed::a1(ord, P, Qp);
+          return line.has_value();
+        });
+        if (!line && raw_side_[p] == 0 && raw_side_[q] == 0) {
+          // C2: F_l ⊂ Π_i. A.1 geometric: w_il = −λ w_lp − μ w_lq with λ, μ > 0.
+          const bool ri = row(Condition::kCoplanar, 1, l, l, l, [&] {
+            return k_.coef_sign(A.il, p, q) < 0 && k_.coef_sign(A.il, q, p) < 0;
+          });
+          if (ri) {
+            on_plane_partners(kB1iSlot, l, 0);
+            continue;
+          }
+        }
+      }
+      if (!line) {
+        remainder(A, l, proposed[kRemainderSlot]);  // tested
+        continue;
+      }
+      // A.2's r: the open half-space beyond the plane of F_l (which contains a) away from w_ir,
+      // an open arc of the angular order from ±P(w_lp) to ∓P(w_lp): the one not holding P(w_ir).
+      note_decision(k_, Decision::kCaseBArc);
+      const bool neg = turn(p, A.ir, false, A.il) > 0;  // w_ir ccw from P(w_lp): start at −P(w_lp)
+      const int h = half_of(p, neg, A);
+      open_arc(A, p, neg, h, p, !neg, 1 - h, [&](std::size_t pos) {
+        const std::size_t r = ang_w_[pos];
+        const std::uint32_t m = contact(r);
+        if (m == l || is_pair(i, m) || is_pair(l, m)) return;
+        note_decision(k_, Decision::kCaseBRows);
+        const FPoint& R = pt(r);
+        if (row(Condition::kA2, seed::a2_row(R.cls), l, m, m, [&] { return seed::a2(ord, *line, R); }))
+          report(kB1iSlot, l, m);
+        else
+          ++mismatch;
+      });
+    }
+
+    // b1-ii: a mixed fan SPAN+{p, q} (p, q of different contacts) with −w_il in its relative
+    // interior: P(p), P(q) opposite, so p and q lie in opposite runs of equal direction of the
+    // angular order. S: the wrenches whose pairing wrench satisfies A.2 for the line through
+    // A and p (the A.1 line); the pairs of S in opposite runs that satisfy A.1 are reported.
+    note_decision(k_, Decision::kCaseBArc);
+    runs_.clear();
+    for (std::size_t s0 = 0; s0 < ang_.size();) {
+      std::size_t e0 = s0 + 1;
+      while (e0 < ang_.size() && ang_[e0].half == ang_[s0].half &&
+             k_.orient(ang_[s0].pa, A.il, ang_[s0].w, ang_[e0].w) == 0)
+        ++e0;
+      runs_.push_back({static_cast<std::uint32_t>(s0), static_cast<std::uint32_t>(e0)});
+      s0 = e0;
+    }
+    std::size_t r1 = 0;
+    while (r1 < runs_.size() && ang_[runs_[r1].first].half == 0) ++r1;
+    for (std::size_t r0 = 0, r0_end = r1; r0 < r0_end && r1 < runs_.size();) {
+      const std::size_t w0 = ang_[runs_[r0].first].w, w1 = ang_[runs_[r1].first].w;
+      const int t = turn(w0, w1, true, A.il);  // > 0: −P(w1) ccw from P(w0)
+      if (t > 0) { ++r0; continue; }
+      if (t < 0) { ++r1; continue; }
+      mixed_fans(A, runs_[r0], runs_[r1], pt, ord, row, report);
+      ++r0, ++r1;
+    }
+
+    // b2-ii: p ∈ F_k a positive multiple of −w_il (C3); r with −r in the open wedge of
+    // F_i ∪ F_k (A.3 corrected): P(r) strictly between −P(p′) and P(b) = −P(w_ir).
+    fa_.clear();
+    for (std::uint32_t pw : on_a_) {
+      const std::uint32_t k = contact(pw);
+      if (is_pair(i, k)) continue;
+      note_decision(k_, Decision::kCaseBRows);
+      if (!ord.at_anchor(pt(pw))) continue;
+      const std::size_t pp = pw ^ 1u;
+      fa_.push_back(static_cast<std::uint32_t>(pp));
+      if (raw_side_[pp] == 0) continue;  // p′ on Π_i (or ∥ a): no wedge, A.3 has no row
+      const FPoint& PP = pt(pp);
+      note_decision(k_, Decision::kCaseBArc);
+      const bool ccw = turn(pp, A.ir, false, A.il) > 0;  // −P(w_ir) ccw from −P(p′)
+      auto visit = [&](std::size_t pos) {
+        const std::size_t r = ang_w_[pos];
+        const std::uint32_t m = contact(r);
+        if (m == k || is_pair(i, m) || is_pair(k, m)) return;
+        note_decision(k_, Decision::kCaseBRows);
+        const FPoint& R = pt(r);
+        if (row(Condition::kA3, seed::a3_row(PP.cls, R.cls), k, m, m, [&] { return seed::a3(ord, PP, R); }))
+          report(kB2iiSlot, k, m);
+        else
+          ++mismatch;
+      };
+      const int hp = half_of(pp, true, A), hb = half_of(A.ir, true, A);
+      if (ccw) open_arc(A, pp, true, hp, A.ir, true, hb, visit);
+      else open_arc(A, A.ir, true, hb, pp, true, hp, visit);
+    }
+
+    // b2-iii: p ≡ −w_il (p ∈ F_k), q ≡ −w_ir (q ∈ F_j, j ≠ k), p′ and q′ antipodal (A.4 with E3).
+    if (!fa_.empty()) {
+      fb_.clear();
+      note_decision(k_, Decision::kCaseBRows);
+      for (const auto& e : ang_)
+        if (e.x == 0 && !is_pair(i, contact(e.w)) && k_.parallel(e.w, A.ir) && ord.at_other(pt(e.w)))
+          fb_.push_back(static_cast<std::uint32_t>(e.w ^ 1u));
+      for (std::uint32_t pp : fa_)
+        for (std::uint32_t qq : fb_) {
+          const std::uint32_t k = contact(pp), j = contact(qq);
+          if (j == k) continue;
+          const FPoint &PP = pt(pp), &QQ = pt(qq);
+          if (row(Condition::kA4, seed::a4_row(PP.cls, QQ.cls), k, j, j, [&] { return seed::a4(ord, PP, QQ); }))
+            report(kB2iiiSlot, k, j);
+        }
+    }
+    stats.b_row_evaluations += evals;
+    stats.b_arc_row_mismatch += mismatch;
+    stats.proposed[EngineStats::kOnPlane] += proposed[kOnPlaneSlot];
+    stats.proposed[EngineStats::kB1i] += proposed[kB1iSlot];
+    stats.proposed[EngineStats::kB1ii] += proposed[kB1iiSlot];
+    stats.proposed[EngineStats::kB2ii] += proposed[kB2iiSlot];
+    stats.proposed[EngineStats::kB2iii] += proposed[kB2iiiSlot];
+    stats.proposed[EngineStats::kSpan] += proposed[kRemainderSlot];
+  }
+
+  // The tested remainder of (b): a ∈ span(F_l) without A.1 (a on F_l's boundary or outside it:
+  // the b2 situations, where A.3 / A.4 are sufficient but not necessary, and −w_ir ∈ int C is
+  // not a source of this engine). Its partners m are restricted by two necessary conditions of
+  // FC, both exact: the six wrenches have some strictly on both sides of H = span(F_l) (F_l and
+  // w_il lie in H, so F_m must supply the side w_ir does not: A.2's arc, or both sides when
+  // w_ir ∈ H) and of Π_i (F_i lies in it). The survivors are settled by the exact test.
+  void remainder(const Anchor& A, std::uint32_t l, std::uint64_t& proposed) {
+    const std::uint32_t i = A.i;
+    const std::size_t ll = 2 * std::size_t{l}, lr = ll + 1;
+    if (fan_is_ray(l)) {  // F_l along ±a: no plane
+      mark_span(i, l);
+      return;
+    }
+    const int l_up = (raw_side_[ll] > 0 || raw_side_[lr] > 0), l_down = (raw_side_[ll] < 0 || raw_side_[lr] < 0);
+    auto add = [&](std::uint32_t m) {
+      if (m == l || is_pair(i, m) || is_pair(l, m)) return;
+      const int s0 = raw_side_[2 * m], s1 = raw_side_[2 * m + 1];
+      if (!((l_up || s0 > 0 || s1 > 0) && (l_down || s0 < 0 || s1 < 0))) return;  // Π_i
+      propose_b(kRemainderSlot, l, m);
+      ++proposed;
+    };
+    note_decision(k_, Decision::kCaseBArc);
+    const int sigma = k_.orient(ll, lr, A.ir);
+    if (sigma == 0) {  // w_ir ∈ H: F_m needs both sides of H = Π_i
+      for (std::uint32_t m = i + 1; m < n_; ++m)
+        if ((raw_side_[2 * m] > 0 || raw_side_[2 * m + 1] > 0) && (raw_side_[2 * m] < 0 || raw_side_[2 * m + 1] < 0)) add(m);
+      return;
+    }
+    const std::size_t p = k_.parallel(ll, A.il) ? lr : ll;  // in the angular order, on H's trace
+    const bool neg = turn(p, A.ir, false, A.il) > 0;
+    const int h = half_of(p, neg, A);
+    std::uint32_t last = n_;
+    open_arc(A, p, neg, h, p, !neg, 1 - h, [&](std::size_t pos) {
+      const std::uint32_t m = contact(ang_w_[pos]);
+      if (m != last) add(m), last = m;
+    });
+  }
+
+  // b1-ii on one pair of opposite runs of the angular order.
+  template <class Pt, class Ord, class Row, class Report>
+  void mixed_fans(const Anchor& A, std::pair<std::uint32_t, std::uint32_t> run0,
+                  std::pair<std::uint32_t, std::uint32_t> run1, Pt& pt, const Ord& ord, Row& row, Report& report) {
+    const std::uint32_t i = A.i;
+    auto in_s = [&](std::uint32_t from, std::uint32_t to, std::vector<std::uint32_t>& out) {
+      out.clear();
+      for (std::uint32_t pos = from; pos < to; ++pos) {
+        const std::size_t p = ang_[pos].w;
+        const std::uint32_t l = contact(p);
+        if (is_pair(i, l)) continue;
+        note_decision(k_, Decision::kCaseBRows);
+        const FPoint& P = pt(p);
+        if (P.cls.side == Side::M) continue;  // A.1's rows need both points off the axis
+        const seed::LineRef<Frame> line{&P, P.cls.side == Side::L, &P};
+        const FPoint& PP = pt(p ^ 1u);
+        if (row(Condition::kA2, seed::a2_row(PP.cls), l, l, l, [&] { return seed::a2(ord, line, PP, nullptr, "p'"); }))
+          out.push_back(static_cast<std::uint32_t>(p));
+      }
+    };
+    in_s(run0.first, run0.second, s0_);
+    if (s0_.empty()) return;
+    in_s(run1.first, run1.second, s1_);
+    for (std::uint32_t p : s0_)
+      for (std::uint32_t q : s1_) {
+        const std::uint32_t l = contact(p), m = contact(q);
+        if (l == m || is_pair(l, m)) continue;
+        const FPoint &P = pt(p), &Qp = pt(q);
+        if (row(Condition::kA1, seed::a1_row(P.cls, Qp.cls), l, m, m, [&] { return seed::a1(ord, P, Qp).has_value(); }))
+          report(kB1iiSlot, l, m);
       }
   }
 
@@ -442,6 +839,7 @@ class Engine {
     note_decision(k_, Decision::kCrossing);
     queries_.clear();
     for (std::size_t u : up_) {
+      note_condition(k_, Condition::kCaseA, 1, A.i, contact(u), contact(u), contact(u));
       // prefix in α order: orient(u, v, il) = det[il, u, v] < 0.
       const Pair ua = k_.pair(A.il, u), ub = k_.pair(A.ir, u);
       std::size_t lo = 0, hi = m;
@@ -462,6 +860,7 @@ class Engine {
       if (!is_pair(A.i, contact(u)))
         queries_.push_back({static_cast<std::uint32_t>(pa), static_cast<std::uint32_t>(lo), contact(u)});
     }
+    note_condition_end(k_);
     std::sort(queries_.begin(), queries_.end(), [](const Query& x, const Query& y) { return x.alpha < y.alpha; });
     const std::size_t words = (m + 63) / 64;
     beta_bits_.assign(words, 0);
@@ -520,15 +919,10 @@ class Engine {
   // −P(w_lr), and w lies on a's side of the plane of F_l.
   void cones(const Anchor& A) {
     if (ang_.empty()) return;
-    half_index_.assign(2 * std::size_t{n_}, -1);
-    ang_w_.clear();
-    for (const auto& e : ang_) {
-      half_index_[e.w] = e.half;
-      ang_w_.push_back(static_cast<std::uint32_t>(e.w));
-    }
     std::uint64_t proposed = 0, scanned = 0;
     for (std::uint32_t l = A.i + 1; l < n_; ++l) {
-      if (in_span_[l] || is_pair(A.i, l)) continue;  // (b) or an FC pair: every {i, l, m} is a candidate
+      if (a_span_[l] || is_pair(A.i, l)) continue;  // (b) or an FC pair: every {i, l, m} is decided there
+      note_condition(k_, Condition::kCaseC, 1, A.i, l, l, l);
       const std::size_t ll = 2 * std::size_t{l}, lr = ll + 1;
       const bool ray = fan_is_ray(l);
       std::size_t s = ll, e = lr;
@@ -593,11 +987,13 @@ class Engine {
         for (std::size_t p = 0; p < hi; ++p) visit(p);
       }
     }
+    note_condition_end(k_);
     stats.proposed[EngineStats::kCone] += proposed;
     stats.wedge_scanned += scanned;
   }
 
   const K& k_;
+  CaseBMode mode_;
   std::uint32_t n_;
   std::vector<char> ray_;
   bool pairs_done_ = false;
@@ -606,7 +1002,16 @@ class Engine {
   std::vector<std::uint64_t> pair_bits_;
   // per-anchor scratch, reused
   std::vector<std::uint64_t> cand_bits_;         // n rows × stride_ × kSlots, zero between anchors
-  std::vector<char> in_span_, on_plane_;         // (b) contacts proposed with every other
+  std::vector<char> in_span_, on_plane_;         // (b) contacts proposed with every other (tested)
+  std::vector<char> a_span_;                     // a ∈ span(F_l)
+  std::vector<std::int8_t> raw_side_;            // sign det[w_ir, w_il, w] per wrench (0: on Π_i)
+  std::vector<std::uint32_t> on_a_, on_plane_w_;  // wrenches ∥ a; wrenches on Π_i inside −F_i
+  std::vector<std::uint64_t> b_bits_;            // (b) rows' certain pairs: n rows × stride_ × kBSlots
+  std::vector<char> b_dirty_;                    // row j of b_bits_ has a bit set
+  std::vector<FPoint> pts_;                      // (b) classes of the anchor's frame, on demand
+  std::vector<char> pts_ok_;
+  std::vector<std::uint32_t> above_, below_, both_, fa_, fb_, s0_, s1_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> runs_;  // runs of equal direction in ang_
   std::vector<std::uint64_t> span_bits_, plane_bits_;  // the same as one bitmap row
   std::vector<Ang> ang_;
   std::vector<std::uint32_t> ang_w_;  // ang_[p].w, compact for the (c) sweeps

@@ -16,6 +16,6 @@ std::vector<std::array<std::uint32_t, 2>> exact_fc_pairs(const WrenchTable& tabl
 // Every FC triple i < j < k once, in lexicographic order.
 void exact_fc_triples(const WrenchTable& table,
                       const std::function<void(std::uint32_t, std::uint32_t, std::uint32_t)>& out,
-                      EngineStats* stats = nullptr);
+                      EngineStats* stats = nullptr, CaseBMode case_b = CaseBMode::rows);
 
 }  // namespace exactgrasp

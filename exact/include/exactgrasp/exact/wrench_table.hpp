@@ -57,6 +57,20 @@ class WrenchTable {
   // sign((w_p × w_r)·(w_p × w_q)). Exact; meant for degenerate (coplanar) situations only.
   int coef_sign(std::size_t r, std::size_t p, std::size_t q) const;
 
+  // The seed's dual sign of w_r in the frame of the anchor with boundary wrenches w_il, w_ir
+  // (docs/theory.md §3: the sign of t' in T r, +1 positive dual point, 0 at infinity, −1
+  // negative). It is the sign of n·w_r for the frame's t' row n = c × (b − a) (a = −w_il,
+  // b = −w_ir, c = b × a): a dot product, not an orientation, so it is a primitive of its own.
+  // frame_row precomputes n per anchor (w_il, w_ir independent); frame_sign filters n·w_r in
+  // doubles with a proved bound (docs/engine.md) and falls back to exact rationals.
+  struct FrameRow {
+    Wrench n;     // exact
+    double d[3];  // n rounded to double (|d_k − n_k| ≤ 2^-52 |n_k| when ok)
+    bool ok;      // d finite and usable by the filter
+  };
+  FrameRow frame_row(std::size_t il, std::size_t ir) const;
+  int frame_sign(const FrameRow& f, std::size_t r) const;
+
   // The filter's view of one pair: the approximate cross product fl(ũ × ṽ) (zero if either
   // wrench is not filterable).
   struct PairApprox {

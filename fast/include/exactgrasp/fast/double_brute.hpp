@@ -66,6 +66,25 @@ class DoubleSigns {
     const double scale = tol_ * x.cabs.dot(y.cabs);
     return d > scale ? 1 : d < -scale ? -1 : 0;
   }
+  // The seed's dual sign of w_r in the frame of anchor (il, ir) (WrenchTable::frame_row): the sign
+  // of n·w_r, n = c × (b − a), zero within tolerance × Σ|n_k||w_r,k| (|n| taken term by term).
+  struct FrameRow {
+    V n, nabs;
+  };
+  FrameRow frame_row(std::size_t il, std::size_t ir) const {
+    const V a = -w_[il], b = -w_[ir];
+    const V aa = abs_[il], ba = abs_[ir];
+    const V c = b.cross(a);
+    const V cabs(ba.y() * aa.z() + ba.z() * aa.y(), ba.z() * aa.x() + ba.x() * aa.z(), ba.x() * aa.y() + ba.y() * aa.x());
+    const V d = b - a, dabs = aa + ba;
+    return {c.cross(d), V(cabs.y() * dabs.z() + cabs.z() * dabs.y(), cabs.z() * dabs.x() + cabs.x() * dabs.z(),
+                          cabs.x() * dabs.y() + cabs.y() * dabs.x())};
+  }
+  int frame_sign(const FrameRow& f, std::size_t r) const {
+    const double d = f.n.dot(w_[r]);
+    const double scale = tol_ * f.nabs.dot(abs_[r]);
+    return d > scale ? 1 : d < -scale ? -1 : 0;
+  }
 
  private:
   std::vector<V> w_, abs_;

@@ -16,6 +16,6 @@ std::vector<std::array<std::uint32_t, 2>> fast_fc_pairs(const ContactSet& set, d
                                                         EngineStats* stats = nullptr);
 void fast_fc_triples(const ContactSet& set, double tolerance,
                      const std::function<void(std::uint32_t, std::uint32_t, std::uint32_t)>& out,
-                     EngineStats* stats = nullptr);
+                     EngineStats* stats = nullptr, CaseBMode case_b = CaseBMode::rows);
 
 }  // namespace exactgrasp::fast

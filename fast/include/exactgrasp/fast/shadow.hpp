@@ -45,7 +45,41 @@ class ShadowKernel {
   int coef_sign(std::size_t r, std::size_t p, std::size_t q) const {
     return check("coefficient sign", r, p, q, f_.coef_sign(r, p, q), e_.coef_sign(r, p, q));
   }
+  struct FrameRow {
+    DoubleSigns::FrameRow f;
+    WrenchTable::FrameRow e;
+    std::size_t il, ir;
+  };
+  FrameRow frame_row(std::size_t il, std::size_t ir) const { return {f_.frame_row(il, ir), e_.frame_row(il, ir), il, ir}; }
+  int frame_sign(const FrameRow& r, std::size_t w) const {
+    return check("frame sign", w, r.il, r.ir, f_.frame_sign(r.f, w), e_.frame_sign(r.e, w));
+  }
   void decide(Decision d) const { current_ = d; }
+  // One evaluation of a condition's row (engine.hpp `Condition`): the signs it asks are also
+  // counted against it; it disagrees when one of them does.
+  void condition(Condition c, unsigned row, std::uint32_t anchor, std::uint32_t c1, std::uint32_t c2,
+                 std::uint32_t c3) const {
+    cond_ = {c, row, anchor, {c1, c2, c3}};
+    in_cond_ = true;
+    cond_flagged_ = false;
+    ++rows_[static_cast<std::size_t>(c)][row].evaluations;
+  }
+  void condition_end() const { in_cond_ = false; }
+
+  struct RowCount {
+    std::uint64_t evaluations = 0, disagreements = 0;
+  };
+  static constexpr std::size_t kMaxRows = 9;  // rows 1..8, row 0: no row matched the classes
+  using RowCounts = std::array<std::array<RowCount, kMaxRows>, static_cast<std::size_t>(Condition::kCount)>;
+  struct ConditionDisagreement {
+    Condition condition;
+    unsigned row;
+    std::uint32_t anchor;
+    std::array<std::uint32_t, 3> contacts;
+    ShadowDisagreement sign;  // the first sign of the evaluation that disagreed
+  };
+  const RowCounts& row_counts() const { return rows_; }
+  const std::vector<ConditionDisagreement>& kept_conditions() const { return kept_cond_; }
 
   struct Count {
     std::uint64_t decisions = 0, disagreements = 0;
@@ -65,9 +99,26 @@ class ShadowKernel {
     if (fast != exact) {
       ++n.disagreements;
       if (kept_.size() < kKept) kept_.push_back({current_, what, {a, b, c}, fast, exact});
+      if (in_cond_ && !cond_flagged_) {
+        cond_flagged_ = true;
+        ++rows_[static_cast<std::size_t>(cond_.condition)][cond_.row].disagreements;
+        if (kept_cond_.size() < kKept)
+          kept_cond_.push_back({cond_.condition, cond_.row, cond_.anchor, cond_.contacts,
+                                {current_, what, {a, b, c}, fast, exact}});
+      }
     }
     return fast;
   }
+  struct Current {
+    Condition condition = Condition::kA1;
+    unsigned row = 0;
+    std::uint32_t anchor = 0;
+    std::array<std::uint32_t, 3> contacts{};
+  };
+  mutable Current cond_;
+  mutable bool in_cond_ = false, cond_flagged_ = false;
+  mutable RowCounts rows_{};
+  mutable std::vector<ConditionDisagreement> kept_cond_;
   const DoubleSigns& f_;
   const WrenchTable& e_;
   mutable Decision current_ = Decision::kPairs;
@@ -80,12 +131,18 @@ struct ShadowReport {
   std::size_t arity = 3;
   std::array<ShadowKernel::Count, static_cast<std::size_t>(Decision::kCount)> counts{};
   std::vector<ShadowDisagreement> kept;
+  ShadowKernel::RowCounts rows{};  // per condition and row
+  std::vector<ShadowKernel::ConditionDisagreement> kept_conditions;
   std::uint64_t disagreements = 0;
   std::vector<std::vector<std::uint32_t>> fast_grasps, missing, extra;  // missing/extra: fast vs exact
   std::size_t agree = 0;
 };
 
 ShadowReport run_shadow(const ContactSet& set, double tolerance, bool pairs);
+
+// "A.2 row 5, anchor 0, contacts 1 3: sign det[w_1l, w_3r, w_0l]: fast 0 / exact 1", and a sign alone.
+std::string condition_disagreement_text(const ShadowKernel::ConditionDisagreement& d);
+std::string disagreement_text(const ShadowDisagreement& d);
 
 // Text report (docs/fast.md) and its JSON form.
 std::string shadow_text(const ShadowReport& r, std::size_t max_listed = 10);

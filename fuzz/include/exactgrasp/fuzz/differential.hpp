@@ -102,6 +102,11 @@ Difference compare(const PairSpec& pair, const Engines& engines, CaseContext& c)
 
 // Canonical answers of the exact engines (for corpus files).
 std::vector<Triple> exact_triples(const WrenchTable& t);
+// The fast engine's shadow on a case (docs/fast.md): one note line naming the first condition
+// and row whose evaluation saw a sign of the double kernel differ from the exact one, with the
+// anchor, the contacts and the sign ("fast first condition A.2 row 5, anchor 0, contacts 1 3: …"),
+// or "none" and the first disagreeing decision when no condition's sign differed.
+std::string fast_first_condition(const ContactSet& set, double tolerance);
 std::vector<Pair> exact_pairs(const WrenchTable& t);
 
 // ---- Outside commands ----
