@@ -372,6 +372,23 @@ TEST_CASE("enumerate --stats: stdout unchanged, stderr only stats lines that add
   CHECK(contains(b.err, "stats: engine brute"));
 }
 
+TEST_CASE("enumerate --case-b: rows and wholesale give the same bytes; --stats counts per condition") {
+  TempDir dir;
+  dir.copy("cli/box5.txt", "box5.txt");
+  const std::string triples = golden("box5.triples");
+  for (const char* engine : {"exact", "fast"}) {
+    const Result rows = expect(dir, {"enumerate", "--engine", engine, "--case-b", "rows", "--stats", "box5.txt"}, 0);
+    const Result whole = expect(dir, {"enumerate", "--engine", engine, "--case-b", "wholesale", "box5.txt"}, 0);
+    CHECK(rows.out == whole.out);
+    if (std::string(engine) == "exact") CHECK(rows.out == triples);
+    for (const char* cond : {"(b) b1-i: A.1 and A.2", "(b) b1-ii:", "(b) b2-ii: A.3", "(b) b2-iii: A.4", "stats: (b): source "})
+      CHECK(contains(rows.err, cond));
+  }
+  const Result bad = expect(dir, {"enumerate", "--case-b", "some", "box5.txt"}, 2);
+  CHECK(contains(bad.err, "--case-b"));
+  expect(dir, {"enumerate", "--engine", "brute", "--case-b", "rows", "box5.txt"}, 2);
+}
+
 TEST_CASE("enumerate: the same contacts spelled differently give the same bytes") {
   TempDir dir;
   const std::string triples = golden("box5.triples"), pairs = golden("box5.pairs");

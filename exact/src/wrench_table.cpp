@@ -157,11 +157,10 @@ WrenchTable::FrameRow WrenchTable::frame_row(std::size_t il, std::size_t ir) con
   FrameRow f{};
   const auto frame = AnchorFrame::make(exact_[il], exact_[ir]);
   if (!frame) return f;  // no frame: never asked (the engine runs (b) rows for frame anchors only)
-  f.n = frame->t_row();
+  f.n = primitive(frame->t_row());  // a positive multiple: the same signs
   f.ok = true;
-  const Q* comp[3] = {&f.n.x, &f.n.y, &f.n.t};
   for (int k = 0; k < 3; ++k) {
-    f.d[k] = comp[k]->get_d();  // truncation: relative error < 2^-52 in the normal range
+    f.d[k] = mpz_get_d(f.n[k].get_mpz_t());  // truncation: relative error < 2^-52 in the normal range
     if (!std::isfinite(f.d[k])) f.ok = false;
   }
   return f;
@@ -184,7 +183,11 @@ int WrenchTable::frame_sign(const FrameRow& f, std::size_t r) const {
     }
   }
   ++stats.exact;
-  return sgn(dot(f.n, exact_[r]));
+  const auto& v = scaled_[r];  // a positive multiple of w_r
+  mpz_mul(t0_.get_mpz_t(), f.n[0].get_mpz_t(), v[0].get_mpz_t());
+  mpz_addmul(t0_.get_mpz_t(), f.n[1].get_mpz_t(), v[1].get_mpz_t());
+  mpz_addmul(t0_.get_mpz_t(), f.n[2].get_mpz_t(), v[2].get_mpz_t());
+  return mpz_sgn(t0_.get_mpz_t());
 }
 
 }  // namespace exactgrasp

@@ -211,7 +211,7 @@ std::optional<LineRef<K>> a1(const Ord<K>& o, const typename K::Point& p,
                      (cx.is(Side::L, 1) && cy.is(Side::R, 0));
     if (opp) {
       const int s = o.sum(x, y);
-      note(ns, std::string("A.1: ") + o.n() + "_" + xn + " + " + o.n() + "_" + yn + " " + rel(s) +
+      if (ns) note(ns, std::string("A.1: ") + o.n() + "_" + xn + " + " + o.n() + "_" + yn + " " + rel(s) +
                    " π (" + xn + " ∈ " + cls_name(cx) + ", " + yn + " ∈ " + cls_name(cy) + ")");
       if (s == 0) {
         const auto* left_pt = cy.side == Side::L ? &y : &x;
@@ -224,7 +224,7 @@ std::optional<LineRef<K>> a1(const Ord<K>& o, const typename K::Point& p,
     if (same && o.def_other(x) && o.def_other(y)) {
       const int e = o.cmp(x, y);
       const int f = e == 0 ? o.cmp_other(x, y) : 1;
-      note(ns,
+      if (ns) note(ns,
            std::string("A.1: ") + o.n() + "_" + xn + " " + rel(e) + " " + o.n() + "_" + yn +
                (e == 0 ? std::string(", ") + o.n_other() + "_" + xn + " " + rel(f) + " " +
                              o.n_other() + "_" + yn
@@ -246,16 +246,16 @@ bool a2(const Ord<K>& o, const LineRef<K>& line, const typename K::Point& r, Not
         const char* rn = "r") {
   const PointClass& c = K::cls(r);
   if (!o.def(r)) {
-    note(ns, std::string("A.2: ") + rn + " at the anchor point (on the plane)", true);
+    if (ns) note(ns, std::string("A.2: ") + rn + " at the anchor point (on the plane)", true);
     return false;
   }
   const auto& L = *line.ref;
   // sign(λ − α_r) and sign((π − λ) − α_r).
   auto lam = [&] { return line.left ? o.cmp(L, r) : -o.sum(L, r); };
   auto comp = [&] { return line.left ? -o.sum(L, r) : o.cmp(L, r); };
-  const std::string a_r = std::string(o.n()) + "_" + rn;
+  const std::string a_r = ns ? std::string(o.n()) + "_" + rn : std::string();
   auto report = [&](const char* lhs, int s, int need) {
-    note(ns, std::string("A.2: ") + lhs + " " + rel(s) + " " + a_r + " (" + rn + " ∈ " +
+    if (ns) note(ns, std::string("A.2: ") + lhs + " " + rel(s) + " " + a_r + " (" + rn + " ∈ " +
                  cls_name(c) + ", needs " + rel(need) + ")",
          s == 0);
     return s == need;
@@ -266,11 +266,11 @@ bool a2(const Ord<K>& o, const LineRef<K>& line, const typename K::Point& r, Not
   if (c.is(Side::R, -1)) return report("π − λ", comp(), -1);
   if (c.sign >= 0) {
     const bool z = o.is_zero(r);
-    note(ns, std::string("A.2: ") + a_r + (z ? " = 0" : " = π") + " (" + rn + " ∈ " + cls_name(c) + ")");
+    if (ns) note(ns, std::string("A.2: ") + a_r + (z ? " = 0" : " = π") + " (" + rn + " ∈ " + cls_name(c) + ")");
     return z;
   }
   const bool pi = o.is_pi(r);
-  note(ns, std::string("A.2: ") + a_r + (pi ? " = π" : " = 0") + " (" + rn + " ∈ " + cls_name(c) + ")");
+  if (ns) note(ns, std::string("A.2: ") + a_r + (pi ? " = π" : " = 0") + " (" + rn + " ∈ " + cls_name(c) + ")");
   return pi;
 }
 
@@ -304,7 +304,7 @@ bool a3(const Ord<K>& o, const typename K::Point& pp, const typename K::Point& r
   else if (!p_pos && r_pos && same_side) { s = o.cmp(pp, r); need = 1; lhs = "α_p'"; }
   else if (!p_pos && !r_pos && !same_side) { s = -o.sum(pp, r); need = -1; lhs = "π − α_p'"; }
   else return false;  // r on the same side of the plane of F_i as p′
-  note(ns, std::string("A.3: ") + lhs + " " + rel(s) + " α_r (p' ∈ " + cls_name(cp) + ", r ∈ " +
+  if (ns) note(ns, std::string("A.3: ") + lhs + " " + rel(s) + " α_r (p' ∈ " + cls_name(cp) + ", r ∈ " +
                cls_name(cr) + ", needs " + rel(need) + ")" + (o.v == Version::beta ? " [β]" : ""),
        s == 0);
   return s == need;
@@ -341,7 +341,7 @@ bool a4(const Ord<K>& o, const typename K::Point& pp, const typename K::Point& q
     if (literal && cp.sign < 0) return false;
     const int e = o.cmp(pp, qq);
     const int f = e == 0 ? o.cmp_other(pp, qq) : 1;
-    note(ns, std::string("A.4: ") + o.n() + "_p' " + rel(e) + " " + o.n() + "_q'" +
+    if (ns) note(ns, std::string("A.4: ") + o.n() + "_p' " + rel(e) + " " + o.n() + "_q'" +
                  (e == 0 ? std::string(", ") + o.n_other() + "_p' " + rel(f) + " " + o.n_other() + "_q'"
                          : std::string()) +
                  " (p' ∈ " + cls_name(cp) + ", q' ∈ " + cls_name(cq) + ")");
@@ -350,7 +350,7 @@ bool a4(const Ord<K>& o, const typename K::Point& pp, const typename K::Point& q
   if (cp.sign == 0 && cq.sign == 0 && cp.side != cq.side) {
     const int e = o.sum(pp, qq);
     const int f = e == 0 ? o.sum_other(pp, qq) : 1;
-    note(ns, std::string("A.4: ") + o.n() + "_p' + " + o.n() + "_q' " + rel(e) + " π" +
+    if (ns) note(ns, std::string("A.4: ") + o.n() + "_p' + " + o.n() + "_q' " + rel(e) + " π" +
                  (e == 0 ? std::string(", ") + o.n_other() + "_p' + " + o.n_other() + "_q' " + rel(f) + " π"
                          : std::string()) +
                  " (p' ∈ " + cls_name(cp) + ", q' ∈ " + cls_name(cq) + ")");
@@ -420,7 +420,7 @@ bool crossing(const typename K::Point& p, const typename K::Point& q, Notes* ns 
     if (cy.side == other && cy.sign >= 0) {
       const int s1 = K::compare_alpha_sum_pi(x, y);
       const int s2 = s1 < 0 ? K::compare_beta_sum_pi(x, y) : 1;
-      note(ns, std::string("(a): α_p + α_q ") + rel(s1) + " π" +
+      if (ns) note(ns, std::string("(a): α_p + α_q ") + rel(s1) + " π" +
                    (s1 < 0 ? std::string(", β_p + β_q ") + rel(s2) + " π" : std::string()),
            s1 == 0 || s2 == 0);
       return s1 < 0 && s2 < 0;
@@ -428,7 +428,7 @@ bool crossing(const typename K::Point& p, const typename K::Point& q, Notes* ns 
     if (cy.side == cx.side && cy.sign < 0) {
       const int s1 = K::compare_alpha(x, y);
       const int s2 = s1 < 0 ? K::compare_beta(x, y) : 1;
-      note(ns, std::string("(a): α_p ") + rel(s1) + " α_q" +
+      if (ns) note(ns, std::string("(a): α_p ") + rel(s1) + " α_q" +
                    (s1 < 0 ? std::string(", β_p ") + rel(s2) + " β_q" : std::string()),
            s1 == 0 || s2 == 0);
       return s1 < 0 && s2 < 0;
@@ -449,7 +449,7 @@ bool interior(const Ord<K>& o, std::span<const typename K::Point* const> W, Note
       for (std::size_t z = y + 1; z < m && !rank3; ++z)
         rank3 = K::orient(*W[x], *W[y], *W[z]) != 0;
   if (!rank3) {
-    note(ns, "(c): the four wrenches do not span R³");
+    if (ns) note(ns, "(c): the four wrenches do not span R³");
     return false;
   }
   for (std::size_t x = 0; x < m; ++x)
@@ -464,7 +464,7 @@ bool interior(const Ord<K>& o, std::span<const typename K::Point* const> W, Note
       if (pos == neg) continue;  // not a facet (both sides), or u ∥ v (all zero)
       const int s = (pos ? 1 : -1) * o.orient_anchor(*W[x], *W[y]);
       if (s <= 0) {
-        note(ns, std::string("(c): the anchor point is ") + (s == 0 ? "on" : "outside") +
+        if (ns) note(ns, std::string("(c): the anchor point is ") + (s == 0 ? "on" : "outside") +
                      " a facet of the cone", s == 0);
         return false;
       }

@@ -521,6 +521,11 @@ class Engine {
     b_bits_[(j * stride_ + k / 64) * kBSlots + slot] |= bit(k);
     b_dirty_[j] = 1;
   }
+  // Whether {j, k} is already reported by that slot (its other wrenches need no evaluation).
+  bool has_b(BSlot slot, std::uint32_t j, std::uint32_t k) const {
+    if (j > k) std::swap(j, k);
+    return (b_bits_[(j * stride_ + k / 64) * kBSlots + slot] >> (k % 64)) & 1;
+  }
   using Frame = EngineFrame<K>;
   using FPoint = typename Frame::Point;
 
@@ -639,7 +644,7 @@ class Engine {
       open_arc(A, p, neg, h, p, !neg, 1 - h, [&](std::size_t pos) {
         const std::size_t r = ang_w_[pos];
         const std::uint32_t m = contact(r);
-        if (m == l || is_pair(i, m) || is_pair(l, m)) return;
+        if (m == l || is_pair(i, m) || is_pair(l, m) || has_b(kB1iSlot, l, m)) return;
         note_decision(k_, Decision::kCaseBRows);
         const FPoint& R = pt(r);
         if (row(Condition::kA2, seed::a2_row(R.cls), l, m, m, [&] { return seed::a2(ord, *line, R); }))
@@ -691,7 +696,7 @@ class Engine {
       auto visit = [&](std::size_t pos) {
         const std::size_t r = ang_w_[pos];
         const std::uint32_t m = contact(r);
-        if (m == k || is_pair(i, m) || is_pair(k, m)) return;
+        if (m == k || is_pair(i, m) || is_pair(k, m) || has_b(kB2iiSlot, k, m)) return;
         note_decision(k_, Decision::kCaseBRows);
         const FPoint& R = pt(r);
         if (row(Condition::kA3, seed::a3_row(PP.cls, R.cls), k, m, m, [&] { return seed::a3(ord, PP, R); }))

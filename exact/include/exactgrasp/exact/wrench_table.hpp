@@ -64,7 +64,7 @@ class WrenchTable {
   // frame_row precomputes n per anchor (w_il, w_ir independent); frame_sign filters n·w_r in
   // doubles with a proved bound (docs/engine.md) and falls back to exact rationals.
   struct FrameRow {
-    Wrench n;     // exact
+    std::array<mpz_class, 3> n;  // exact: the primitive integer multiple of the t′ row
     double d[3];  // n rounded to double (|d_k − n_k| ≤ 2^-52 |n_k| when ok)
     bool ok;      // d finite and usable by the filter
   };
