@@ -141,6 +141,7 @@ int cmd_fuzz(Args& args) {
   if (o.keep_per_family && o.out_dir.empty()) throw UsageError("--keep needs --out DIR");
   o.progress = !args.has("--quiet");
   o.settings = settings;
+  o.tolerance = tol;
   o.stop = &g_stop;
 
   // A signal ends the campaign gracefully: the workers stop, the state is saved.

@@ -33,6 +33,7 @@ struct EnumerationOptions {
   // the cost (anchor_cost) done and in all, triples so far.
   std::function<void(std::uint32_t done, double cost_done, double cost_total, std::uint64_t triples)> progress;
   std::size_t flush_bytes = std::size_t{1} << 20;  // write the one-thread buffer out past this
+  CaseBMode case_b = CaseBMode::rows;               // docs/engine.md step 4
 };
 
 // Sums the counters of per-thread engines (times add up as CPU time).
@@ -53,6 +54,12 @@ inline void add_stats(EngineStats& into, const EngineStats& s) {
   into.seconds_crossings += s.seconds_crossings;
   into.seconds_cones += s.seconds_cones;
   into.seconds_rows += s.seconds_rows;
+  into.b_tested += s.b_tested;
+  into.b_rejected += s.b_rejected;
+  into.b_row_evaluations += s.b_row_evaluations;
+  into.b_arc_row_mismatch += s.b_arc_row_mismatch;
+  into.seconds_case_b += s.seconds_case_b;
+  into.seconds_b_tests += s.seconds_b_tests;
   // pairs, pair_candidates and seconds_pairs come from the first engine alone (the others copy
   // its pairs).
 }
@@ -70,7 +77,7 @@ std::uint64_t enumerate_triples(const std::vector<const K*>& kernels, BufferedSi
   const std::uint32_t last = opt.anchors.end ? std::min(opt.anchors.end, n) : n;
   double cost_total = 0;
   for (std::uint32_t a = first; a < last; ++a) cost_total += anchor_cost(n, a);
-  Engine<K> lead(*kernels.front());
+  Engine<K> lead(*kernels.front(), opt.case_b);
   lead.fc_pairs();
   const auto t0 = std::chrono::steady_clock::now();
   std::uint64_t triples = 0;

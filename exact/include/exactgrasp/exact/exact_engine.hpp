@@ -18,7 +18,7 @@ std::vector<std::array<std::uint32_t, 2>> exact_fc_pairs(const WrenchTable& tabl
 // Every FC triple i < j < k once, in lexicographic order.
 void exact_fc_triples(const WrenchTable& table,
                       const std::function<void(std::uint32_t, std::uint32_t, std::uint32_t)>& out,
-                      EngineStats* stats = nullptr);
+                      EngineStats* stats = nullptr, CaseBMode case_b = CaseBMode::rows);
 
 // The FC triples of opt.anchors on `threads` threads (copies of `table`, one per extra thread),
 // encoded by `sink` and written through `write` in canonical order (enumeration.hpp). Returns the

@@ -17,7 +17,7 @@ std::vector<std::array<std::uint32_t, 2>> fast_fc_pairs(const ContactSet& set, d
                                                         EngineStats* stats = nullptr);
 void fast_fc_triples(const ContactSet& set, double tolerance,
                      const std::function<void(std::uint32_t, std::uint32_t, std::uint32_t)>& out,
-                     EngineStats* stats = nullptr);
+                     EngineStats* stats = nullptr, CaseBMode case_b = CaseBMode::rows);
 // The FC triples of opt.anchors on `threads` threads, as exact_enumerate (exact_engine.hpp).
 std::uint64_t fast_enumerate(const ContactSet& set, double tolerance, unsigned threads, BufferedSink& sink,
                              const std::function<void(std::string_view)>& write, const EnumerationOptions& opt,
