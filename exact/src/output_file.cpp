@@ -163,6 +163,17 @@ FdStreamBuf::int_type FdStreamBuf::overflow(int_type ch) {
 
 int FdStreamBuf::sync() { return flush_all() ? 0 : -1; }
 
+FdStreamBuf::pos_type FdStreamBuf::seekoff(off_type off, std::ios_base::seekdir dir, std::ios_base::openmode) {
+  if (!flush_all()) return pos_type(off_type(-1));
+  const int whence = dir == std::ios_base::beg ? SEEK_SET : dir == std::ios_base::cur ? SEEK_CUR : SEEK_END;
+  const off_t at = ::lseek(fd_, static_cast<off_t>(off), whence);
+  return at < 0 ? pos_type(off_type(-1)) : pos_type(static_cast<off_type>(at));
+}
+
+FdStreamBuf::pos_type FdStreamBuf::seekpos(pos_type pos, std::ios_base::openmode mode) {
+  return seekoff(off_type(pos), std::ios_base::beg, mode);
+}
+
 std::streamsize FdStreamBuf::xsputn(const char* s, std::streamsize n) {
   const auto count = static_cast<std::size_t>(n);
   const auto room = static_cast<std::size_t>(epptr() - pptr());

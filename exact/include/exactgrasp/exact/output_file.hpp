@@ -51,6 +51,9 @@ class FdStreamBuf : public std::streambuf {
   int_type overflow(int_type ch) override;
   int sync() override;
   std::streamsize xsputn(const char* s, std::streamsize n) override;
+  // tellp/seekp (a regular file: enumerate --format npy patches its header): flush, then lseek.
+  pos_type seekoff(off_type off, std::ios_base::seekdir dir, std::ios_base::openmode) override;
+  pos_type seekpos(pos_type pos, std::ios_base::openmode mode) override;
 
  private:
   bool write_out(const char* p, std::size_t n);
