@@ -2,7 +2,7 @@
 # Set up, build, and run the whole test suite through ctest.
 #   scripts/test.sh            Release build in build/
 #   scripts/test.sh sanitize   ASan + UBSan build in build-sanitize/
-#   scripts/test.sh tsan       ThreadSanitizer build in build-tsan/ (exactgrasp, test_reliability)
+#   scripts/test.sh tsan       ThreadSanitizer build in build-tsan/ (the threaded code's tests)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 preset="${1:-default}"
