@@ -18,6 +18,7 @@ int cmd_draw(Args& args) {
   args.expect_positionals(1, 1, "CONTACTS");
   const ContactSet set = read_contact_file(args.positionals()[0]);
   DrawOptions opt;
+  opt.index_base = args.has("--one-based") ? 1 : 0;
   opt.title = args.positionals()[0] + ": " + std::to_string(set.size()) + " contacts";
   std::optional<GraspExplanation> ex;
   if (auto g = args.value("--grasp")) {
@@ -37,11 +38,11 @@ int cmd_draw(Args& args) {
     ReportReader reader(std::string_view(*g), "--grasp", set, f);
     if (!reader.next()) throw UsageError("--grasp needs 2 or 3 contacts, as in --grasp 0,3,4");
     const Grasp grasp(reader.indices(), reader.indices() + fields);
-    ex = explain_grasp(set, grasp);
+    ex = explain_grasp(set, grasp, f.one_based ? 1 : 0);
     opt.grasp = grasp;
     opt.explanation = &*ex;
     std::string t;
-    for (auto c : grasp) t += (t.empty() ? "" : " ") + std::to_string(c);
+    for (auto c : grasp) t += (t.empty() ? "" : " ") + std::to_string(std::uint64_t{c} + opt.index_base);
     opt.title += "; grasp " + t + (ex->fc ? ": force closure" : ": not force closure");
   }
   with_output(args, [&](std::ostream& os) { os << draw_svg(set, opt); });

@@ -10,6 +10,7 @@
 #include "exactgrasp/exact/reader.hpp"
 #include "exactgrasp/fuzz/campaign.hpp"
 #include "exactgrasp/fuzz/engines.hpp"
+#include "exactgrasp/verify/verify.hpp"
 
 namespace exactgrasp::cli {
 namespace {
@@ -48,10 +49,13 @@ void list_families(std::ostream& os) {
 
 }  // namespace
 
+MarginTolerance tolerance_options(const Args& args);  // cmd_verify.cpp
+
 int cmd_fuzz(Args& args) {
-  for (const char* f : {"--fresh", "--no-shrink", "--quiet"}) args.flag(f);
+  for (const char* f : {"--fresh", "--no-shrink", "--quiet", "--tolerate-zero", "--header", "--one-based"}) args.flag(f);
   for (const char* o : {"--family", "--engines", "--against", "--timeout", "--tolerance", "--seed", "--runs", "--seconds",
-                        "--jobs", "--shard", "--out", "--max-n", "--min-n", "--record", "--keep", "--shrink-budget"})
+                        "--jobs", "--shard", "--out", "--max-n", "--min-n", "--record", "--keep", "--shrink-budget",
+                        "--tolerate-margin", "--columns"})
     args.option(o);
   args.parse();
   args.expect_positionals(0, 0, "no positional arguments");
@@ -88,12 +92,45 @@ int cmd_fuzz(Args& args) {
   double timeout = 10;
   if (auto t = args.value("--timeout")) timeout = parse_seconds("--timeout", *t);
   std::string settings = "tolerance=" + tol_text;
+  // The outside command's options: its tolerance band and its output format.
+  const MarginTolerance band = tolerance_options(args);
+  ReportFormat format;
+  format.arity = 3;
+  format.header = args.has("--header");
+  format.one_based = args.has("--one-based");
+  if (auto c = args.value("--columns")) format.columns = parse_column_list(*c);
+  const bool outside_options = band.active() || format.header || format.one_based || !format.columns.empty();
+  if (outside_options && !args.value("--against"))
+    throw UsageError("--tolerate-margin, --tolerate-zero, --header, --columns and --one-based describe the outside "
+                     "command of --against (give --against CMD)");
   if (auto cmd = args.value("--against")) {
     if (cmd->empty()) throw UsageError("--against needs a command, e.g. --against 'mytool {contacts}'");
-    engines.add("cmd", fuzz::command_engine(*cmd, timeout), false);
+    engines.add("cmd", fuzz::command_engine(*cmd, timeout, format), false);
     if (spec.empty()) spec = "cmd:exact";
     else if (spec.find("cmd:") == std::string::npos && spec.find(":cmd") == std::string::npos) spec += ",cmd:exact";
     settings += " command=" + *cmd;
+    // (The settings identify the campaign's state file: the defaults add nothing, so the state
+    // files of earlier campaigns still match.)
+    if (band.band) settings += " tolerate-margin=" + band.band->get_str();
+    if (band.zero) settings += " tolerate-zero";
+    if (format.header) settings += " header";
+    if (!format.columns.empty()) settings += " columns=" + *args.value("--columns");
+    if (format.one_based) settings += " one-based";
+    if (band.active())
+      engines.set_tolerance([band](const ContactSet& set, std::span<const std::uint32_t> g) {
+        return band.tolerates(grasp_margin(set, Grasp(g.begin(), g.end())));
+      });
+    o.expected_output = fuzz::expected_output(format);
+    const unsigned base = format.one_based ? 1 : 0;
+    o.describe = [base](const ContactSet& set, std::span<const std::uint32_t> g) {
+      const GraspExplanation e = explain_grasp(set, Grasp(g.begin(), g.end()), base);
+      return std::vector<std::string>{"reason " + e.key + ": " + e.reason,
+                                      "margin " + e.margin.get_str() + " (~" + to_decimal(e.margin) + ")"};
+    };
+    if (format.one_based) {
+      o.index_base = 1;
+      o.renumber = [](const std::string& text) { return shift_contact_numbers(text, 1); };
+    }
   }
   if (spec.empty()) spec = "exact:brute";
   try {
@@ -171,6 +208,10 @@ int cmd_fuzz(Args& args) {
     std::cout << "pair " << p.label() << (p.strict ? " (must never differ)" : " (differences expected)") << ": differ "
               << c.differ << " of " << c.cases;
     if (c.failed) std::cout << " (failed runs " << c.failed << ")";
+    if (c.tolerated || c.tolerated_grasps)
+      std::cout << ", tolerated " << c.tolerated << " (cases differing only within " << band.describe() << "; "
+                << c.tolerated_grasps << " grasps)";
+    if (c.duplicates) std::cout << ", duplicate " << c.duplicates << " (cases listing a grasp more than once)";
     std::cout << "\n";
     for (const auto& [fam, n] : r.by_family[p.label()])
       if (n) std::cout << "  " << fam << " " << n << " of " << r.family_cases[fam] << "\n";
@@ -178,6 +219,11 @@ int cmd_fuzz(Args& args) {
   if (!o.out_dir.empty())
     std::cout << "corpus " << o.out_dir << ": " << r.recorded << " new case(s), " << r.duplicates
               << " already there\n";
+  if (!r.stopped.empty()) {
+    std::cout << "RESULT: stopped: the outside command's output is not in the expected format\n";
+    std::cerr << "exactgrasp fuzz: stopped: " << r.stopped << "\n";
+    return 2;
+  }
   if (r.strict_failed) std::cout << "RESULT: a must-never-differ pair differed (see stderr and the corpus)\n";
   return r.strict_failed ? 1 : 0;
 }

@@ -26,6 +26,17 @@ std::size_t count_option(const Args& args, const std::string& name, std::size_t 
 
 }  // namespace
 
+MarginTolerance tolerance_options(const Args& args) {
+  MarginTolerance t;
+  if (auto e = args.value("--tolerate-margin")) {
+    const Q q = parse_rational(*e, Where{"<command line>", 0, 0, "--tolerate-margin"});
+    if (sgn(q) < 0) throw UsageError("--tolerate-margin needs EPS >= 0 (a bound on |margin|), got '" + *e + "'");
+    t.band = q;
+  }
+  t.zero = args.has("--tolerate-zero");
+  return t;
+}
+
 // The grasp-list options shared with `draw --grasp`.
 void declare_grasp_format(Args& args) {
   args.flag("--header");
@@ -50,6 +61,11 @@ ReportFormat grasp_format(const Args& args, const ContactSet& set, std::size_t a
 int cmd_verify(Args& args) {
   args.flag("--pairs");
   args.flag("--json");
+  args.flag("--subset");
+  args.flag("--margins");
+  args.flag("--conditions");
+  args.flag("--tolerate-zero");
+  args.option("--tolerate-margin");
   args.option("--max-explained");
   args.option("--certificates");
   args.option("--draw");
@@ -63,6 +79,8 @@ int cmd_verify(Args& args) {
   const ContactSet set = read_contact_file(contacts_path, ReadOptions{args.has("--as-double")});
   const std::size_t arity = args.has("--pairs") ? 2 : 3;
   const ReportFormat format = grasp_format(args, set, arity);
+  const MarginTolerance tolerance = tolerance_options(args);
+  const unsigned base = format.one_based ? 1 : 0;
   std::optional<std::filesystem::path> draw_dir;
   if (auto d = args.value("--draw")) {
     draw_dir = *d;
@@ -73,11 +91,22 @@ int cmd_verify(Args& args) {
 
   // Every input error is found here, before anything is written.
   Verification v(set, arity, max_explained);
+  v.set_subset(args.has("--subset"));
+  // A regular file is read twice if a grasp is listed twice (to name its first line, without
+  // holding a line per grasp); anything else (a pipe, a FIFO, /dev/stdin) once, keeping the lines.
+  std::error_code stat_ec;
+  v.set_one_pass(!std::filesystem::is_regular_file(grasps_path, stat_ec));
+  std::vector<ListedGrasp> listed;
+  const bool margins = args.has("--margins");
   {
     ReportReader reader(grasps_path, set, format);
-    while (reader.next()) v.add(reader.indices(), reader.line());
+    while (reader.next()) {
+      v.add(reader.indices(), reader.line());
+      if (margins) listed.push_back({Grasp(reader.indices(), reader.indices() + arity), reader.line()});
+    }
   }
   v.finish();
+  v.apply_tolerance(tolerance);
   if (v.wants_second_pass()) {
     ReportReader reader(grasps_path, set, format);
     while (reader.next()) v.note_line(reader.indices(), reader.line());
@@ -97,16 +126,24 @@ int cmd_verify(Args& args) {
   opt.max_explained = max_explained;
   opt.contacts_name = contacts_path;
   opt.grasps_name = grasps_path;
+  opt.index_base = base;
+  opt.conditions = args.has("--conditions");
+  if (margins) opt.margins = &listed;
   ExplainedHook hook;
   if (draw_dir) {
     hook = [&](const GraspExplanation& e, bool missing) {
-      std::string name = missing ? "missing" : "extra";
-      for (auto c : e.grasp) name += "-" + std::to_string(c);
+      const bool tolerated = v.tolerated(e.grasp.data());
+      const std::string kind = std::string(tolerated ? "tolerated-" : "") + (missing ? "missing" : "extra");
+      std::string name = kind, shown;
+      for (auto c : e.grasp) {
+        name += "-" + std::to_string(std::uint64_t{c} + base);
+        shown += " " + std::to_string(std::uint64_t{c} + base);
+      }
       DrawOptions d;
       d.grasp = e.grasp;
       d.explanation = &e;
-      d.title = (missing ? "missing" : "extra") + std::string(" ") + format_grasp(e.grasp);
-      if (!d.title.empty() && d.title.back() == '\n') d.title.pop_back();
+      d.index_base = base;
+      d.title = kind + shown;
       d.title += " (" + contacts_path + ")";
       AtomicFile f((*draw_dir / (name + ".svg")).string());
       f.stream() << draw_svg(set, d);
@@ -119,7 +156,7 @@ int cmd_verify(Args& args) {
     write_text_report(std::cout, v, opt, hook);
   std::cout.flush();
   if (!std::cout) throw UsageError("error writing the report to standard output");
-  return v.counts().missing || v.counts().extra ? 1 : 0;
+  return v.counts().missing || v.counts().extra ? 1 : 0;  // tolerated and unlisted do not count
 }
 
 }  // namespace exactgrasp::cli

@@ -32,7 +32,8 @@ const std::vector<Command>& commands() {
        "Exit status: 0 success, 2 bad input or usage.\n",
        cmd_enumerate},
       {"verify", "diff a grasp list from any implementation against the exact truth, explained",
-       "usage: exactgrasp verify [--pairs] [grasp-list options] [--max-explained N] [--json]\n"
+       "usage: exactgrasp verify [--pairs] [grasp-list options] [--tolerate-margin EPS] [--tolerate-zero]\n"
+       "                         [--subset] [--margins] [--conditions] [--max-explained N] [--json]\n"
        "                         [--certificates FILE] [--draw DIR] [--as-double] CONTACTS GRASPS\n\n"
        "Compares GRASPS (one grasp per line, 0-based contact indices; spec/formats.md) with\n"
        "the exact set of force-closure triples (--pairs: FC pairs) of CONTACTS.\n"
@@ -47,8 +48,23 @@ const std::vector<Command>& commands() {
        "  --header            the first line names the columns (skipped)\n"
        "  --columns LIST      the fields holding the contacts, 1-based numbers or header names,\n"
        "                      e.g. --columns 2,3,4 or --columns i,j,k; other fields are ignored\n"
-       "  --one-based         indices count from 1\n"
+       "  --one-based         indices count from 1, in GRASPS and in every output (report, JSON,\n"
+       "                      pictures); certificates stay 0-based (the proof format)\n"
        "  --ids               fields are contact ids (the 'id' of the contact set)\n"
+       "For floating-point and top-k planners (docs/planners.md):\n"
+       "  --tolerate-margin EPS  a difference whose exact margin m has 0 < |m| <= EPS is tolerated:\n"
+       "                      listed as 'tolerated-missing'/'tolerated-extra', counted apart ('tolerated\n"
+       "                      T' on the first line), not in M or E. EPS is exact (1e-9 = 1/10^9) and on\n"
+       "                      the scale of the margin: the normalised margin of docs/formats.md, each\n"
+       "                      wrench divided by |f_x|+|f_y|+|tau|, directions of max-norm 1\n"
+       "  --tolerate-zero     also tolerate margin exactly 0 (grasps exactly on the FC boundary, which a\n"
+       "                      planner counting 0 as FC reports); not tolerated unless asked\n"
+       "  --subset            soundness only (top-k lists): every listed grasp must be FC; FC grasps\n"
+       "                      not listed are counted as 'unlisted U' on the first line, not missing\n"
+       "  --margins           after the report, every listed grasp in list order with its exact margin\n"
+       "                      ('listed i j k  margin ...'), and whether the list is ranked by margin\n"
+       "  --conditions        add the thesis algorithm's case conditions on their boundary (the\n"
+       "                      algorithm author's view; 'exactgrasp explain' shows them all)\n"
        "Reports:\n"
        "  --max-explained N   explain the first N differences (default 1000); all are listed\n"
        "  --json              one JSON document on stdout instead (docs/formats.md)\n"
@@ -58,7 +74,8 @@ const std::vector<Command>& commands() {
        "  --as-double         take the truth of CONTACTS with every number rounded to the nearest\n"
        "                      double (MPFR): if the differences vanish, the other tool's arithmetic\n"
        "                      was right and its input was not what you thought\n\n"
-       "Exit status: 0 iff M = E = 0; 1 if there are differences; 2 bad input or usage.\n",
+       "Exit status: 0 iff M = E = 0; 1 if there are differences; 2 bad input or usage (tolerated\n"
+       "and unlisted grasps are not differences).\n",
        cmd_verify},
       {"draw", "draw a contact set, its friction cones and one grasp with its witness (SVG)",
        "usage: exactgrasp draw [--grasp i,j,k] [--one-based | --ids] [-o FILE.svg] CONTACTS\n\n"

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
+#include <sstream>
 
 #include "cli_support.hpp"
 #include "exactgrasp/exact/oracle.hpp"
@@ -36,6 +37,20 @@ std::set<std::string> difference_lines(const std::string& out) {
   return s;
 }
 
+// The same lines with every contact number one larger: what a --one-based run prints.
+std::set<std::string> one_based(const std::set<std::string>& lines) {
+  std::set<std::string> out;
+  for (const auto& l : lines) {
+    std::istringstream in(l);
+    std::string kind, s;
+    in >> kind;
+    s = kind;
+    for (std::uint64_t x; in >> x;) s += " " + std::to_string(x + 1);
+    out.insert(s);
+  }
+  return out;
+}
+
 }  // namespace
 
 TEST_CASE("verify reads users' CSV: header, columns by number or name, 1-based, ids") {
@@ -48,11 +63,11 @@ TEST_CASE("verify reads users' CSV: header, columns by number or name, 1-based, 
   CHECK(first_line(want) == "missing 1 extra 1 agree 3");
   dir.write("theirs.csv", "rank,quality,i,j,k\n1,0.9,1,2,3\n2,0.8,1,4,5\n3,0.5,3,4,5\n4,0.1,2,3,4\n");
   Result r = expect(dir, {"verify", "--header", "--columns", "3,4,5", "--one-based", "box5.txt", "theirs.csv"}, 1);
-  CHECK(difference_lines(r.out) == difference_lines(want));
+  CHECK(difference_lines(r.out) == one_based(difference_lines(want)));  // 1-based in, 1-based out
   CHECK(first_line(r.out) == first_line(want));
   CHECK(contains(r.out, "  listed on line 5\n"));  // the extra 1 2 3 (2 3 4 1-based) is on line 5
   r = expect(dir, {"verify", "--columns=k,i,j", "--one-based", "box5.txt", "theirs.csv"}, 1);
-  CHECK(difference_lines(r.out) == difference_lines(want));
+  CHECK(difference_lines(r.out) == one_based(difference_lines(want)));
   dir.write("ids.txt", "bottom-left 1 2\n");
   const Result e = expect(dir, {"verify", "--ids", "box5.json", "ids.txt"}, 2);
   CHECK(contains(e.err, "ids.txt:1:13: index 2: no contact has the id '1'"));
@@ -143,7 +158,7 @@ TEST_CASE("verify on a peer's list through the command line: exactly its errors"
   const Result r = run_in(dir, {"verify", "--columns", "i,j,k", "--one-based", "grid.txt", "peer.csv"});
   CLI_REQUIRE_CLEAN(r);
   CHECK(r.status == (want.empty() ? 0 : 1));
-  CHECK(difference_lines(r.out) == want);
+  CHECK(difference_lines(r.out) == one_based(want));
   CHECK(!want.empty());  // the naive hull peer errs on this grid (tests/test_verify_peers.cpp)
 }
 

@@ -37,22 +37,33 @@ bool same_kind(const Difference& a, const Difference& b) {
   return at == bt;
 }
 
-std::string grasp_text(const auto& g) {
+std::string grasp_text(const auto& g, unsigned base = 0) {
   std::string s;
-  for (auto x : g) s += (s.empty() ? "" : " ") + std::to_string(x);
+  for (auto x : g) s += (s.empty() ? "" : " ") + std::to_string(std::uint64_t{x} + base);
   return s;
 }
 
-std::string summary_text(const Difference& d) {
+// A message with its numbers taken out: parse failures that differ only in a line or an index
+// are the same failure.
+std::string without_numbers(const std::string& m) {
+  std::string s;
+  for (char ch : m)
+    if (ch < '0' || ch > '9') s += ch;
+    else if (s.empty() || s.back() != '#') s += '#';
+  return s;
+}
+
+std::string summary_text(const Difference& d, unsigned base) {
   if (d.status != Answer::Status::ok) return std::string(status_name(d.status)) + " (" + d.message + ")";
   std::string s = "missing " + std::to_string(d.missing.size()) + " extra " + std::to_string(d.extra.size());
   if (!d.missing_pairs.empty() || !d.extra_pairs.empty())
     s += ", pairs missing " + std::to_string(d.missing_pairs.size()) + " extra " + std::to_string(d.extra_pairs.size());
   std::size_t shown = 0;
   for (const auto& t : d.missing)
-    if (shown++ < 3) s += "; missing " + grasp_text(t);
+    if (shown++ < 3) s += "; missing " + grasp_text(t, base);
   for (const auto& t : d.extra)
-    if (shown++ < 3) s += "; extra " + grasp_text(t);
+    if (shown++ < 3) s += "; extra " + grasp_text(t, base);
+  if (base) s += " (1-based)";
   return s;
 }
 
@@ -81,14 +92,15 @@ ContactSet shrink_difference(const ContactSet& set, const PairSpec& pair, const 
   return out;
 }
 
-std::vector<std::string> explain_lines(const ContactSet& set, const Difference& d, std::size_t max_triples) {
+std::vector<std::string> explain_lines(const ContactSet& set, const Difference& d, std::size_t max_triples,
+                                       unsigned base) {
   std::vector<std::string> out;
   std::size_t done = 0;
   auto one = [&](const Triple& t, const char* what) {
     if (done++ >= max_triples) return;
     try {
       const Explanation e = explain_triple(set, t[0], t[1], t[2]);
-      out.push_back(std::string("explain ") + what + " " + grasp_text(t) + ": " + (e.fc ? "FC" : "not FC") +
+      out.push_back(std::string("explain ") + what + " " + grasp_text(t, base) + ": " + (e.fc ? "FC" : "not FC") +
                     (e.found ? ", found by a case condition" : ", no case condition holds"));
       std::size_t lines = 0;
       for (const auto& r : e.reasons)
@@ -96,7 +108,7 @@ std::vector<std::string> explain_lines(const ContactSet& set, const Difference& 
       for (const auto& r : e.degenerate)
         if (lines++ < 8) out.push_back("  degenerate " + r);
     } catch (const std::exception& ex) {
-      out.push_back(std::string("explain ") + what + " " + grasp_text(t) + ": (no explanation: " + ex.what() + ")");
+      out.push_back(std::string("explain ") + what + " " + grasp_text(t, base) + ": (no explanation: " + ex.what() + ")");
     }
   };
   for (const auto& t : d.missing) one(t, "missing");
@@ -142,6 +154,10 @@ std::string state_text(const CampaignOptions& o, const State& st) {
   s += "cases " + std::to_string(st.cases) + "\n";
   for (const auto& [p, c] : st.pairs)
     s += "pair " + p + " " + std::to_string(c.cases) + " " + std::to_string(c.differ) + " " + std::to_string(c.failed) + "\n";
+  for (const auto& [p, c] : st.pairs)
+    if (c.tolerated || c.duplicates)
+      s += "tolerated " + p + " " + std::to_string(c.tolerated) + " " + std::to_string(c.tolerated_grasps) + " " +
+           std::to_string(c.duplicates) + "\n";
   for (const auto& [f, n] : st.family_cases) s += "family-cases " + f + " " + std::to_string(n) + "\n";
   for (const auto& [p, m] : st.by_family)
     for (const auto& [f, n] : m) s += "differ " + p + " " + f + " " + std::to_string(n) + "\n";
@@ -169,7 +185,13 @@ bool read_state(const std::string& path, const CampaignOptions& o, State& st) {
       std::string p;
       PairCounts c;
       rest >> p >> c.cases >> c.differ >> c.failed;
-      st.pairs[p] = c;
+      PairCounts& old = st.pairs[p];
+      old.cases = c.cases, old.differ = c.differ, old.failed = c.failed;
+    } else if (key == "tolerated") {
+      std::string p;
+      rest >> p;
+      PairCounts& q = st.pairs[p];
+      rest >> q.tolerated >> q.tolerated_grasps >> q.duplicates;
     } else if (key == "family-cases") {
       std::string f;
       std::uint64_t n = 0;
@@ -217,6 +239,7 @@ CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, st
   std::atomic<std::uint64_t> next_pos{st.next};
   std::atomic<bool> halt{false};
   std::map<std::pair<std::string, std::string>, std::size_t> recorded_per;
+  std::map<std::string, std::size_t> parse_failures;  // unparsable answers by message, numbers aside
   const std::uint64_t limit_pos =
       o.runs == 0 ? UINT64_MAX : (o.runs > o.shard ? (o.runs - o.shard + o.shards - 1) / o.shards : 0);
 
@@ -232,11 +255,20 @@ CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, st
       if (record && !pair.strict) ++n;
     }
     if (!record || (!pp && !corpus)) return;
+    const bool cmd = pair.test == "cmd" || pair.ref == "cmd";
+    // An unparsable answer seen before (same message, numbers aside) is a format problem, not
+    // a new finding: not worth another shrink.
+    bool repeat_failure = false;
+    if (d.status == Answer::Status::unparsable) {
+      std::lock_guard<std::mutex> lock(mu);
+      repeat_failure = parse_failures[without_numbers(d.message)] > 1;
+    }
     std::size_t runs = 0;
-    const ContactSet small =
-        (o.shrink && pp) ? shrink_difference(g.set, pair, engines, o.shrink_budget, &runs) : g.set;
+    const ContactSet small = (o.shrink && pp && !repeat_failure)
+                                 ? shrink_difference(g.set, pair, engines, o.shrink_budget, &runs)
+                                 : g.set;
     std::string scratch;
-    if (pair.test == "cmd" || pair.ref == "cmd") scratch = make_scratch_dir();
+    if (cmd) scratch = make_scratch_dir();
     CaseContext c(small, scratch);
     Finding f;
     f.family = g.family;
@@ -247,10 +279,28 @@ CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, st
     f.shrink_runs = runs;
     if (pp) f.diff = compare(pair, engines, c);
     if (pp && !f.diff.any()) f.diff = d;  // (the shrinker keeps the failure; a flaky command may not)
+    f.index_base = o.index_base;
     f.notes.push_back("condition " + (find_family(g.family) ? find_family(g.family)->condition : std::string("?")));
-    for (auto& line : explain_lines(small, f.diff)) f.notes.push_back(line);
+    for (auto& line : explain_lines(small, f.diff, 3, o.index_base))
+      f.notes.push_back(o.renumber ? o.renumber(line) : line);
     std::vector<std::string> fast_lines;
-    if (engines.find(o.fast_label)) {  // the answer is cached when the pair was fast:exact
+    if (cmd) {
+      // The outside tool's settings (its command, tolerance band, output format), not the fast
+      // engine's: this case is about the outside tool.
+      const std::size_t at = o.settings.find("command=");
+      fast_lines.push_back("outside-command " + (at == std::string::npos ? o.settings : o.settings.substr(at)));
+      // The planner author's view of the first differing grasps: verify's reason and margin.
+      if (o.describe) {
+        std::size_t shown = 0;
+        const auto say = [&](const auto& grasp, const char* what) {
+          if (shown++ >= 3) return;
+          for (const auto& line : o.describe(small, std::span<const std::uint32_t>(grasp.data(), grasp.size())))
+            fast_lines.push_back(std::string(what) + " " + grasp_text(grasp, o.index_base) + ": " + line);
+        };
+        for (const auto& t : f.diff.missing) say(t, "verify missing");
+        for (const auto& t : f.diff.extra) say(t, "verify extra");
+      }
+    } else if (engines.find(o.fast_label)) {  // the answer is cached when the pair was fast:exact
       const Difference fd = compare(PairSpec{o.fast_label, "exact", false}, engines, c);
       fast_lines.push_back("fast-engine " + o.fast_label + " " + o.settings);
       for (const auto& t : fd.missing) fast_lines.push_back("fast missing " + grasp_text(t));
@@ -271,7 +321,7 @@ CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, st
     }
     if (pp && pair.strict) {
       log << "\nfuzz: DIFFERENCE " << pair.label() << " (must never differ) on case " << index << " (family "
-          << g.family << ", seed " << o.seed << "): " << summary_text(f.diff) << "\n";
+          << g.family << ", seed " << o.seed << "): " << summary_text(f.diff, o.index_base) << "\n";
       log << "fuzz: shrunk from " << g.set.size() << " to " << small.size() << " contacts";
       if (corpus) log << (name.empty() ? " (already in the corpus)" : ", written to " + o.out_dir + "/" + name + ".json");
       log << ":\n" << canonical_json(small);
@@ -293,8 +343,22 @@ CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, st
       CaseContext c(g.set, scratch);
       std::vector<std::pair<const PairSpec*, Difference>> found;
       std::vector<bool> differ(o.pairs.size());
+      std::vector<std::size_t> tolerated(o.pairs.size(), 0);
+      std::vector<bool> duplicated(o.pairs.size(), false);
       for (std::size_t k = 0; k < o.pairs.size(); ++k) {
         Difference d = compare(o.pairs[k], engines, c);
+        tolerated[k] = d.tolerated();
+        duplicated[k] = !d.duplicates.empty();
+        if (d.status == Answer::Status::unparsable && o.pairs[k].strict) {
+          std::lock_guard<std::mutex> lock(mu);
+          const std::size_t same = ++parse_failures[without_numbers(d.message)];
+          if (o.max_same_parse_failures && same >= o.max_same_parse_failures && res.stopped.empty()) {
+            res.stopped = std::to_string(same) + " answers of " + o.pairs[k].test +
+                          " could not be read, each with the same error (the last: " + d.message + "). Expected " +
+                          (o.expected_output.empty() ? std::string("a grasp list") : o.expected_output);
+            halt = true;
+          }
+        }
         if (d.any()) found.emplace_back(&o.pairs[k], std::move(d));
         differ[k] = found.size() && found.back().first == &o.pairs[k];
       }
@@ -308,6 +372,9 @@ CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, st
       for (std::size_t k = 0; k < o.pairs.size(); ++k) {
         PairCounts& pc = st.pairs[o.pairs[k].label()];
         ++pc.cases;
+        if (!differ[k] && tolerated[k]) ++pc.tolerated;
+        pc.tolerated_grasps += tolerated[k];
+        if (duplicated[k]) ++pc.duplicates;
         if (differ[k]) {
           ++pc.differ;
           ++st.by_family[o.pairs[k].label()][g.family];

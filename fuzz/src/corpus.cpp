@@ -134,15 +134,21 @@ std::string Corpus::add(const ContactSet& set, const Finding& f, const std::vect
   note += "contacts " + std::to_string(set.size()) + " (shrunk from " + std::to_string(f.original_n) + " in " +
           std::to_string(f.shrink_runs) + " runs)\n";
   if (f.diff.status != Answer::Status::ok) note += "status " + std::string(status_name(f.diff.status)) + ": " + f.diff.message + "\n";
-  auto grasp = [](const auto& g) {
+  if (f.index_base)
+    note += "indexing " + std::to_string(f.index_base) +
+            "-based: every contact number of this note; NAME.triples and NAME.pairs are canonical (0-based)\n";
+  auto grasp = [&](const auto& g) {
     std::string s;
-    for (auto x : g) s += " " + std::to_string(x);
+    for (auto x : g) s += " " + std::to_string(std::uint64_t{x} + f.index_base);
     return s;
   };
   for (const auto& t : f.diff.missing) note += "missing" + grasp(t) + "\n";
   for (const auto& t : f.diff.extra) note += "extra" + grasp(t) + "\n";
   for (const auto& t : f.diff.missing_pairs) note += "missing-pair" + grasp(t) + "\n";
   for (const auto& t : f.diff.extra_pairs) note += "extra-pair" + grasp(t) + "\n";
+  for (const auto& t : f.diff.duplicates) note += "duplicate" + grasp(t) + "\n";
+  for (const auto& t : f.diff.tolerated_missing) note += "tolerated-missing" + grasp(t) + "\n";
+  for (const auto& t : f.diff.tolerated_extra) note += "tolerated-extra" + grasp(t) + "\n";
   for (const auto& line : f.notes) note += line + "\n";
   for (const auto& line : fast_lines) note += line + "\n";
   write_file_atomic(base + ".triples", format_triples(triples));

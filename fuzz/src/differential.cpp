@@ -172,8 +172,33 @@ Difference compare(const PairSpec& pair, const Engines& engines, CaseContext& c)
     d.message = (tf ? pair.test : pair.ref) + ": " + (tf ? t.message : r.message);
     return d;
   }
-  diff_lists(r.triples, t.triples, d.missing, d.extra);
-  if (t.has_pairs && r.has_pairs) diff_lists(r.pairs, t.pairs, d.missing_pairs, d.extra_pairs);
+  // A grasp listed twice is a duplicate, not an extra (verify's vocabulary).
+  std::vector<Triple> tt = t.triples;
+  std::sort(tt.begin(), tt.end());
+  for (std::size_t k = 1; k < tt.size(); ++k)
+    if (tt[k] == tt[k - 1] && (d.duplicates.empty() || d.duplicates.back() != tt[k])) d.duplicates.push_back(tt[k]);
+  tt.erase(std::unique(tt.begin(), tt.end()), tt.end());
+  std::vector<Pair> tp = t.pairs;
+  std::sort(tp.begin(), tp.end());
+  tp.erase(std::unique(tp.begin(), tp.end()), tp.end());
+  diff_lists(r.triples, std::move(tt), d.missing, d.extra);
+  if (t.has_pairs && r.has_pairs) diff_lists(r.pairs, std::move(tp), d.missing_pairs, d.extra_pairs);
+  if (engines.tolerance() && (pair.test == "cmd" || pair.ref == "cmd")) {
+    const auto split = [&](auto& all, auto& tolerated) {
+      auto keep = all.begin();
+      for (auto it = all.begin(); it != all.end(); ++it) {
+        if (engines.tolerance()(c.set(), std::span<const std::uint32_t>(it->data(), it->size())))
+          tolerated.push_back(*it);
+        else
+          *keep++ = *it;
+      }
+      all.erase(keep, all.end());
+    };
+    split(d.missing, d.tolerated_missing);
+    split(d.extra, d.tolerated_extra);
+    split(d.missing_pairs, d.tolerated_missing_pairs);
+    split(d.extra_pairs, d.tolerated_extra_pairs);
+  }
   return d;
 }
 

@@ -167,9 +167,9 @@ std::string draw_svg(const ContactSet& set, const DrawOptions& opt) {
     for (const auto& t : ex->parallel) zero.insert(t.begin(), t.end());
     const std::set<std::size_t> onp(ex->on_plane.begin(), ex->on_plane.end());
     for (std::size_t k : zero)
-      if (!onp.count(k) && k / 2 < g.size()) line_of(g[k / 2], k % 2, "#d98200", wrench_name(g, k), "6 3");
+      if (!onp.count(k) && k / 2 < g.size()) line_of(g[k / 2], k % 2, "#d98200", wrench_name(g, k, opt.index_base), "6 3");
     for (std::size_t k : onp)
-      if (k / 2 < g.size()) line_of(g[k / 2], k % 2, "#c00000", wrench_name(g, k) + " (on the separating plane)", "8 4");
+      if (k / 2 < g.size()) line_of(g[k / 2], k % 2, "#c00000", wrench_name(g, k, opt.index_base) + " (on the separating plane)", "8 4");
   }
   // Contacts and cones.
   for (std::size_t i = 0; i < set.size(); ++i) {
@@ -187,9 +187,9 @@ std::string draw_svg(const ContactSet& set, const DrawOptions& opt) {
            "\" fill-opacity=\"" + (hi ? "0.45" : "0.25") + "\" stroke=\"" + fill + "\"/>\n";
     }
     s += "<circle cx=\"" + num(v.X(x)) + "\" cy=\"" + num(v.Y(y)) + "\" r=\"" + (hi ? "4" : "3") + "\" fill=\"" +
-         (hi ? "#1c3f99" : "#404040") + "\"><title>contact " + std::to_string(i) + " at (" + esc(c.p.x.get_str()) +
+         (hi ? "#1c3f99" : "#404040") + "\"><title>contact " + std::to_string(i + opt.index_base) + " at (" + esc(c.p.x.get_str()) +
          ", " + esc(c.p.y.get_str()) + ")</title></circle>\n";
-    std::string label = std::to_string(i) + (c.id.empty() ? "" : " (" + c.id + ")");
+    std::string label = std::to_string(i + opt.index_base) + (c.id.empty() ? "" : " (" + c.id + ")");
     s += "<text x=\"" + num(v.X(x) - 6 - 7.0 * static_cast<double>(label.size()) * (l.x + r.x > 0 ? 1 : 0)) +
          "\" y=\"" + num(v.Y(y) + (l.y + r.y > 0 ? 16 : -8)) + "\"" + (hi ? " font-weight=\"bold\"" : "") + ">" +
          esc(label) + "</text>\n";

@@ -191,7 +191,11 @@ std::uint32_t ReportReader::field_value(std::string_view f, const std::uint32_t*
                               ? "expected a 1-based contact index (a positive integer such as 1 or 17), got '"
                               : "expected a contact index (a non-negative integer such as 0 or 17), got '";
         msg += quote_excerpt(f) + "'";
-        if (count_ == 0 && !format_.header) msg += "; if this line is a header, use --header";
+        if (!f.empty() && (f.front() == '[' || f.front() == '{'))
+          msg += "; this looks like JSON, and a grasp list is text with one grasp per line (convert it, e.g. "
+                 "jq -r '.[] | join(\" \")' list.json)";
+        else if (count_ == 0 && !format_.header)
+          msg += "; if this line is a header, use --header";
         throw FieldProblem{msg};
       }
       if (!big) {
@@ -213,7 +217,11 @@ std::uint32_t ReportReader::field_value(std::string_view f, const std::uint32_t*
       else
         range = "the contact set has " + std::to_string(n_) +
                 (n_ == 1 ? " contact (index 0)" : " contacts (indices 0 to " + std::to_string(n_ - 1) + ")");
-      throw FieldProblem{"contact index " + quote_excerpt(f) + " is out of range: " + range};
+      std::string hint;
+      if (!format_.one_based && n_ > 0 && f.find_first_not_of('0') != std::string_view::npos &&
+          f.substr(f.find_first_not_of('0')) == std::to_string(n_))
+        hint = "; if the list counts contacts from 1, use --one-based";
+      throw FieldProblem{"contact index " + quote_excerpt(f) + " is out of range: " + range + hint};
     }
     index = static_cast<std::uint32_t>(value - base);
   }

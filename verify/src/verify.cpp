@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
 #include <type_traits>
 #include <stdexcept>
 
@@ -188,8 +189,44 @@ std::vector<std::string> thesis_conditions(const ContactSet& set, const Grasp& g
 
 }  // namespace
 
-std::string wrench_name(const Grasp& grasp, std::size_t position) {
-  return "w_" + std::to_string(grasp[position / 2]) + (position % 2 ? "r" : "l");
+std::string wrench_name(const Grasp& grasp, std::size_t position, unsigned index_base) {
+  return "w_" + std::to_string(std::uint64_t{grasp[position / 2]} + index_base) + (position % 2 ? "r" : "l");
+}
+
+std::string shift_contact_numbers(const std::string& text, unsigned index_base) {
+  if (index_base == 0) return text;
+  // A number is a contact number when it follows "w_", "anchor ", "contact " or "contacts ", or
+  // continues such a list (", 4", " and 4"); numbers inside rationals ("1/2", "0.5") never are.
+  std::string out;
+  out.reserve(text.size() + 8);
+  bool in_list = false;
+  const auto ends_with = [&](std::string_view w) {
+    return out.size() >= w.size() && std::string_view(out).substr(out.size() - w.size()) == w;
+  };
+  const auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  for (std::size_t i = 0; i < text.size();) {
+    const char c = text[i];
+    if (!digit(c)) {
+      if (c != ',' && c != ' ' && c != 'a' && c != 'n' && c != 'd') in_list = false;
+      out += c;
+      ++i;
+      continue;
+    }
+    std::size_t j = i;
+    while (j < text.size() && digit(text[j])) ++j;
+    const bool after_word = ends_with("w_") || ends_with("anchor ") || ends_with("contact ") || ends_with("contacts ");
+    const bool listed = in_list && (ends_with(", ") || ends_with(" and "));
+    const bool whole = (j == text.size() || (text[j] != '/' && text[j] != '.')) && j - i < 10;
+    if ((after_word || listed) && whole) {
+      out += std::to_string(std::stoull(text.substr(i, j - i)) + index_base);
+      in_list = true;
+    } else {
+      out.append(text, i, j - i);
+      in_list = false;
+    }
+    i = j;
+  }
+  return out;
 }
 
 namespace {
@@ -306,7 +343,7 @@ Q grasp_margin(const ContactSet& set, const Grasp& grasp, Wrench* direction) {
   return margin_of(w, direction);
 }
 
-GraspExplanation explain_grasp(const ContactSet& set, const Grasp& grasp) {
+GraspExplanation explain_grasp(const ContactSet& set, const Grasp& grasp, unsigned index_base) {
   GraspExplanation e;
   e.grasp = grasp;
   const std::vector<Wrench> w = grasp_wrenches(set, grasp);
@@ -316,9 +353,10 @@ GraspExplanation explain_grasp(const ContactSet& set, const Grasp& grasp) {
   e.fc = positively_spans(w);
   const Certificate cert = e.fc ? Certificate{} : certify_wrenches(w);
   e.margin = margin_of(w, &e.direction);
-  const auto name = [&](std::size_t k) { return wrench_name(grasp, k); };
+  const auto name = [&](std::size_t k) { return wrench_name(grasp, k, index_base); };
+  const auto contact = [&](std::size_t k) { return std::to_string(std::uint64_t{grasp[k]} + index_base); };
   const auto edge = [&](std::size_t k) {
-    return std::string(k % 2 ? "right" : "left") + " edge of contact " + std::to_string(grasp[k / 2]);
+    return std::string(k % 2 ? "right" : "left") + " edge of contact " + contact(k / 2);
   };
   const auto frictionless = [&](std::size_t k) { return is_zero(cross(w[2 * (k / 2)], w[2 * (k / 2) + 1])); };
 
@@ -395,9 +433,9 @@ GraspExplanation explain_grasp(const ContactSet& set, const Grasp& grasp) {
     std::string s = "exact zero: det[" + name(a) + ", " + name(b) + ", " + name(c) + "] = 0: ";
     // Two wrenches of one contact with friction span the wrenches through its point.
     if (a / 2 == b / 2 && !frictionless(a))
-      s += "the line of the " + edge(c) + " passes exactly through contact " + std::to_string(grasp[a / 2]);
+      s += "the line of the " + edge(c) + " passes exactly through contact " + contact(a / 2);
     else if (b / 2 == c / 2 && !frictionless(b))
-      s += "the line of the " + edge(a) + " passes exactly through contact " + std::to_string(grasp[b / 2]);
+      s += "the line of the " + edge(a) + " passes exactly through contact " + contact(b / 2);
     else
       s += "the lines of the " + edge(a) + ", the " + edge(b) + " and the " + edge(c) +
            " meet in one point (or are parallel)";
@@ -485,15 +523,17 @@ GraspExplanation explain_grasp(const ContactSet& set, const Grasp& grasp) {
   // The thesis conditions sit on their boundaries only through exact zeros.
   if (!e.zero_dets.empty() || !e.parallel.empty() || sgn(e.margin) == 0 || !rank3)
     e.conditions = thesis_conditions(set, grasp);
+  for (auto& c : e.conditions) c = shift_contact_numbers(c, index_base);
   return e;
 }
 
-std::vector<std::string> explanation_lines(const GraspExplanation& e) {
+std::vector<std::string> explanation_lines(const GraspExplanation& e, bool conditions) {
   std::vector<std::string> out;
   out.push_back("reason " + e.key + ": " + e.reason);
   out.push_back("margin " + e.margin.get_str() + " (~" + to_decimal(e.margin) + ")");
   for (const auto& d : e.details) out.push_back(d);
-  for (const auto& c : e.conditions) out.push_back("condition " + c);
+  if (conditions)
+    for (const auto& c : e.conditions) out.push_back("condition " + c);
   return out;
 }
 
@@ -502,6 +542,21 @@ std::vector<std::string> explain_not_fc(const ContactSet& set, const Grasp& gras
 }
 std::vector<std::string> explain_fc(const ContactSet& set, const Grasp& grasp) {
   return explanation_lines(explain_grasp(set, grasp));
+}
+
+// =============================================================================================
+// Tolerance band
+// =============================================================================================
+
+bool MarginTolerance::tolerates(const Q& margin) const {
+  if (sgn(margin) == 0) return zero;
+  return band && abs_q(margin) <= *band;
+}
+
+std::string MarginTolerance::describe() const {
+  if (!band) return zero ? "margin exactly 0 (--tolerate-zero)" : "nothing";
+  return "0 < |margin| <= " + band->get_str() + " (--tolerate-margin)" +
+         (zero ? ", and margin exactly 0 (--tolerate-zero)" : "");
 }
 
 // =============================================================================================
@@ -524,6 +579,7 @@ void Verification::add(const std::uint32_t* g, std::uint64_t line) {
   const std::uint64_t bit = std::uint64_t{1} << (s % 64);
   if (!(word & bit)) {
     word |= bit;
+    if (one_pass_) first_lines_.emplace_back(s, line);
     return;
   }
   ++counts_.duplicate_lines;
@@ -545,6 +601,11 @@ void Verification::add(const std::uint32_t* g, std::uint64_t line) {
       }
     }
   }
+  if (one_pass_) {
+    // The repeats are noted as they come; the first listing is looked up in finish().
+    const auto dl = dup_lines_.find(k);
+    if (dl != dup_lines_.end() && dl->second.size() + 1 < kDuplicateLines) dl->second.push_back(line);
+  }
 }
 
 void Verification::finish() {
@@ -565,7 +626,43 @@ void Verification::finish() {
   std::uint64_t agree = 0;
   for (std::uint64_t word : seen_) agree += static_cast<std::uint64_t>(__builtin_popcountll(word));
   counts_.agree = agree;
-  counts_.missing = truth_.size() - agree;
+  counts_.missing = subset_ ? 0 : truth_.size() - agree;
+  counts_.unlisted = subset_ ? truth_.size() - agree : 0;
+  if (one_pass_ && !dup_lines_.empty()) {
+    std::sort(first_lines_.begin(), first_lines_.end());
+    for (auto& [k, lines] : dup_lines_) {
+      std::uint32_t g[3];
+      truth_.unkey(k, g);
+      const std::uint64_t slot = truth_.find(g);
+      const auto it = std::lower_bound(first_lines_.begin(), first_lines_.end(), std::make_pair(slot, std::uint64_t{0}));
+      if (it != first_lines_.end() && it->first == slot) lines.insert(lines.begin(), it->second);
+    }
+  }
+  std::vector<std::pair<std::uint64_t, std::uint64_t>>().swap(first_lines_);
+}
+
+void Verification::apply_tolerance(const MarginTolerance& tolerance) {
+  tolerance_ = tolerance;
+  if (!tolerance.active()) return;
+  std::vector<std::uint64_t> keys;
+  for_each_difference([&](const std::uint32_t* g, bool missing, std::uint64_t) {
+    if (!tolerance.tolerates(grasp_margin(*set_, Grasp(g, g + arity_)))) return;
+    keys.push_back(truth_.key(g));
+    if (missing) {
+      --counts_.missing;
+      ++counts_.tolerated_missing;
+    } else {
+      --counts_.extra;
+      ++counts_.tolerated_extra;
+    }
+  });
+  tolerated_.insert(tolerated_.end(), keys.begin(), keys.end());
+  std::sort(tolerated_.begin(), tolerated_.end());
+  tolerated_.erase(std::unique(tolerated_.begin(), tolerated_.end()), tolerated_.end());
+}
+
+bool Verification::tolerated(const std::uint32_t* g) const {
+  return !tolerated_.empty() && std::binary_search(tolerated_.begin(), tolerated_.end(), truth_.key(g));
 }
 
 void Verification::note_line(const std::uint32_t* g, std::uint64_t line) {

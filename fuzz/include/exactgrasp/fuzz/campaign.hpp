@@ -13,8 +13,10 @@
 #pragma once
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <ostream>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -42,10 +44,26 @@ struct CampaignOptions {
   bool progress = true;
   std::string settings;     // what else identifies the campaign (tolerance, command), for the state
   const std::atomic<bool>* stop = nullptr;  // set asynchronously to end the campaign early
+  // How grasps are numbered in the notes and the log (fuzz --one-based: 1). The .triples and
+  // .pairs files stay canonical (0-based).
+  unsigned index_base = 0;
+  // After this many unparsable answers of the outside command with the same message (numbers
+  // aside) the campaign stops (CampaignResult::stopped): its output format is wrong, not its
+  // geometry. Only the first of them is shrunk. 0: never stop.
+  std::size_t max_same_parse_failures = 3;
+  std::string expected_output;  // what the outside command must print, for that message
+  // Renumbers contact numbers in the explanation texts of the notes (index_base 1), if set.
+  std::function<std::string(const std::string&)> renumber;
+  // For outside-command cases: lines describing one differing grasp in the planner author's terms
+  // (verify's reason and exact margin), written into the note as "verify missing i j k: LINE".
+  std::function<std::vector<std::string>(const ContactSet&, std::span<const std::uint32_t>)> describe;
 };
 
 struct PairCounts {
   std::uint64_t cases = 0, differ = 0, failed = 0;  // failed: crash, timeout, unparsable
+  // Cases whose only differences were within the tolerance band, and those grasps; cases where the
+  // test engine listed a grasp more than once (not differences).
+  std::uint64_t tolerated = 0, tolerated_grasps = 0, duplicates = 0;
 };
 
 struct CampaignResult {
@@ -59,6 +77,7 @@ struct CampaignResult {
   std::uint64_t recorded = 0, duplicates = 0;
   bool strict_failed = false;  // a strict pair differed
   bool interrupted = false;
+  std::string stopped;  // why the campaign stopped early by itself ("" if it did not)
   std::vector<std::string> recorded_names;
 };
 
@@ -81,6 +100,7 @@ Generated campaign_case(const std::vector<const Family*>& families, std::uint64_
 // first differing triples, from exact/explain.hpp). Used by the campaign and the tests.
 ContactSet shrink_difference(const ContactSet& set, const PairSpec& pair, const Engines& engines,
                              std::size_t budget, std::size_t* runs = nullptr);
-std::vector<std::string> explain_lines(const ContactSet& set, const Difference& d, std::size_t max_triples = 3);
+std::vector<std::string> explain_lines(const ContactSet& set, const Difference& d, std::size_t max_triples = 3,
+                                       unsigned index_base = 0);
 
 }  // namespace exactgrasp::fuzz

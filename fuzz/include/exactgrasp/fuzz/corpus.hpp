@@ -43,6 +43,7 @@ struct Finding {
   std::size_t shrink_runs = 0;
   Difference diff;          // on the shrunk set
   std::vector<std::string> notes;  // extra lines for the note ("condition …", "explain …")
+  unsigned index_base = 0;  // how the note numbers contacts (fuzz --one-based: 1)
 };
 
 class Corpus {

@@ -16,6 +16,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -57,6 +58,9 @@ class CaseContext {
 };
 
 using EngineFn = std::function<Answer(CaseContext&)>;
+// Whether a difference on one grasp (ascending indices) of the case's contact set is within the
+// outside tool's tolerance band (fuzz --tolerate-margin: the exact margin, verify/verify.hpp).
+using ToleranceFn = std::function<bool(const ContactSet&, std::span<const std::uint32_t>)>;
 struct EngineDef {
   std::string name;
   EngineFn run;
@@ -72,9 +76,13 @@ class Engines {
   // The answer of engine `name` on the case (computed once per context). Exceptions thrown by the
   // engine become Status::failed.
   const Answer& run(std::string_view name, CaseContext& c) const;
+  // Differences of pairs with the outside command ("cmd") that `fn` accepts are tolerated.
+  void set_tolerance(ToleranceFn fn) { tolerance_ = std::move(fn); }
+  const ToleranceFn& tolerance() const { return tolerance_; }
 
  private:
   std::vector<EngineDef> defs_;
+  ToleranceFn tolerance_;
 };
 
 struct PairSpec {
@@ -92,6 +100,15 @@ struct Difference {
   std::string message;
   std::vector<Triple> missing, extra;  // triples of ref not in test, and of test not in ref
   std::vector<Pair> missing_pairs, extra_pairs;
+  // Not differences (any() ignores them): grasps the test engine listed more than once (as
+  // verify's "duplicate"), and differences within the tolerance band (Engines::set_tolerance).
+  std::vector<Triple> duplicates;
+  std::vector<Triple> tolerated_missing, tolerated_extra;
+  std::vector<Pair> tolerated_missing_pairs, tolerated_extra_pairs;
+  std::size_t tolerated() const {
+    return tolerated_missing.size() + tolerated_extra.size() + tolerated_missing_pairs.size() +
+           tolerated_extra_pairs.size();
+  }
   bool any() const {
     return status != Answer::Status::ok || !missing.empty() || !extra.empty() || !missing_pairs.empty() ||
            !extra_pairs.empty();

@@ -4,12 +4,14 @@
 // harness).
 #pragma once
 #include <algorithm>
+#include <cstdio>
 #include <string>
 
 #include "exactgrasp/fast/double_brute.hpp"
 #include "exactgrasp/fast/fast_engine.hpp"
 #include "exactgrasp/fuzz/differential.hpp"
 #include "exactgrasp/verify/grasp_list.hpp"
+#include "exactgrasp/verify/report_reader.hpp"
 
 namespace exactgrasp::fuzz {
 
@@ -37,10 +39,34 @@ inline EngineFn double_brute_engine(double tolerance) {
   };
 }
 
-// An outside command (run_command): its stdout must be a grasp list of triples (spec/formats.md).
-// A nonzero exit status, a timeout or output read_grasp_list rejects is an Answer that failed.
-inline EngineFn command_engine(std::string command, double timeout_seconds) {
-  return [command, timeout_seconds](CaseContext& c) {
+// Seconds as a person writes them: "10", "2.5", "0.001".
+inline std::string seconds_text(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", s);
+  return buf;
+}
+
+// What an outside command must print, for messages: the grasp-list format `format` describes.
+inline std::string expected_output(const ReportFormat& format) {
+  std::string s = "one FC triple per line, ";
+  if (format.columns.empty())
+    s += "3 contact indices";
+  else {
+    s += "the contact indices in columns";
+    for (const auto& c : format.columns) s += " " + c;
+    s += " (--columns)";
+  }
+  s += format.one_based ? ", counted from 1 (--one-based)" : ", counted from 0 (--one-based for 1-based)";
+  s += format.header ? ", after one header line (--header)" : " (--header if the first line names the columns)";
+  return s;
+}
+
+// An outside command (run_command): its stdout must be a grasp list of triples (spec/formats.md),
+// read as ReportReader reads verify's GRASPS with `format` (--header, --columns, --one-based).
+// A nonzero exit status, a timeout or output the reader rejects is an Answer that failed.
+inline EngineFn command_engine(std::string command, double timeout_seconds, ReportFormat format = {}) {
+  format.arity = 3;
+  return [command, timeout_seconds, format](CaseContext& c) {
     Answer a;
     const CommandResult r = run_command(command, c.set(), c.scratch_dir().empty() ? "/tmp" : c.scratch_dir(),
                                         timeout_seconds);
@@ -54,18 +80,18 @@ inline EngineFn command_engine(std::string command, double timeout_seconds) {
       a.message = "could not start /bin/sh";
     } else if (r.timed_out) {
       a.status = Answer::Status::timeout;
-      a.message = "no answer within " + std::to_string(timeout_seconds) + " s";
+      a.message = "no answer within " + seconds_text(timeout_seconds) + " s (--timeout)";
     } else if (r.exit_status != 0) {
       a.status = Answer::Status::failed;
       a.message = "exit status " + std::to_string(r.exit_status) + err_tail();
     } else {
       try {
-        const GraspList list = read_grasp_list(r.out, "<stdout>", 3, c.set().size());
-        for (const auto& g : list.grasps) a.triples.push_back({g.indices[0], g.indices[1], g.indices[2]});
+        ReportReader reader(std::string_view(r.out), "<stdout>", c.set(), format);
+        while (reader.next()) a.triples.push_back({reader.indices()[0], reader.indices()[1], reader.indices()[2]});
         std::sort(a.triples.begin(), a.triples.end());
       } catch (const InputError& e) {
         a.status = Answer::Status::unparsable;
-        a.message = "line " + std::to_string(e.where().line) + ": " + e.message();
+        a.message = e.what();
       }
     }
     return a;

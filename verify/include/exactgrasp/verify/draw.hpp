@@ -15,6 +15,7 @@ struct DrawOptions {
   std::optional<Grasp> grasp;                // highlighted
   const GraspExplanation* explanation = nullptr;  // its witness (explain_grasp of the same grasp)
   std::string title;                         // first line of the caption
+  unsigned index_base = 0;                   // contact labels: index + index_base (--one-based: 1)
 };
 
 // A complete SVG document (UTF-8, no external references).

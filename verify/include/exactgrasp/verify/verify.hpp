@@ -97,22 +97,47 @@ inline const Q& near_boundary_margin() {
   return q;
 }
 
-GraspExplanation explain_grasp(const ContactSet& set, const Grasp& grasp);
+// `index_base` (0 or 1) is how contacts are numbered in the texts (reason, details, conditions:
+// "w_3l", "contact 3"); the grasp and the witness positions stay 0-based indices.
+GraspExplanation explain_grasp(const ContactSet& set, const Grasp& grasp, unsigned index_base = 0);
 Q grasp_margin(const ContactSet& set, const Grasp& grasp, Wrench* direction = nullptr);
 
-// Wrench names in the theory's notation: position 2k is w_{g_k l}, 2k+1 is w_{g_k r}.
-std::string wrench_name(const Grasp& grasp, std::size_t position);
+// Wrench names in the theory's notation: position 2k is w_{g_k l}, 2k+1 is w_{g_k r} (contact
+// numbers shifted by index_base).
+std::string wrench_name(const Grasp& grasp, std::size_t position, unsigned index_base = 0);
+// Contact numbers in a text written with 0-based indices ("w_3l", "anchor 3", "contact 3",
+// "contacts 3 and 4"), shifted by index_base: for the thesis-condition notes of exact/explain.hpp.
+std::string shift_contact_numbers(const std::string& text, unsigned index_base);
+
+// ---- Tolerance band ------------------------------------------------------------------------
+
+// Which differences a floating-point implementation is allowed (verify --tolerate-margin EPS,
+// --tolerate-zero): a difference whose exact margin m has 0 < |m| <= band is tolerated; m = 0
+// exactly only if `zero`. Exact comparison (band is a rational).
+struct MarginTolerance {
+  std::optional<Q> band;
+  bool zero = false;
+  bool active() const { return band.has_value() || zero; }
+  bool tolerates(const Q& margin) const;
+  // "|margin| <= 1/1000000000 (--tolerate-margin), 0 excluded" etc., for reports.
+  std::string describe() const;
+};
 
 // Kept for callers of the first version: the explanation lines of a grasp that is not / is FC.
 std::vector<std::string> explain_not_fc(const ContactSet& set, const Grasp& grasp);
 std::vector<std::string> explain_fc(const ContactSet& set, const Grasp& grasp);
-// The explanation as indented lines (without the indent): "reason KEY: TEXT", "margin ...", ...
-std::vector<std::string> explanation_lines(const GraspExplanation& e);
+// The explanation as indented lines (without the indent): "reason KEY: TEXT", "margin ...", the
+// details, then (if `conditions`) "condition ..." lines.
+std::vector<std::string> explanation_lines(const GraspExplanation& e, bool conditions = true);
 
 // ---- Streaming verification ---------------------------------------------------------------
 
 struct VerifyCounts {
+  // missing and extra exclude tolerated differences; with subset mode missing is 0 and the FC
+  // grasps not listed are `unlisted`.
   std::uint64_t missing = 0, extra = 0, agree = 0;
+  std::uint64_t tolerated_missing = 0, tolerated_extra = 0;
+  std::uint64_t unlisted = 0;
   std::uint64_t reported = 0;          // grasp lines read
   std::uint64_t duplicate_lines = 0;   // lines repeating a grasp listed before
   std::uint64_t duplicate_grasps = 0;  // distinct grasps listed more than once
@@ -128,15 +153,32 @@ class Verification {
   std::size_t arity() const { return arity_; }
   const TruthSet& truth() const { return truth_; }
 
+  // Before the first add(): soundness only (a top-k list): FC grasps not listed are counted as
+  // `unlisted`, not as differences.
+  void set_subset(bool subset) { subset_ = subset; }
+  bool subset() const { return subset_; }
+  // Before the first add(): keep the line of every first listing of an FC grasp while reading
+  // (16 bytes per such line), so the lines of duplicates are known after one pass (a stream that
+  // cannot be read twice). Without it, duplicates need the second pass below.
+  void set_one_pass(bool one_pass) { one_pass_ = one_pass; }
+
   // One reported grasp: `arity` ascending indices < set().size(), and its line.
   void add(const std::uint32_t* g, std::uint64_t line);
   // After the last add(): sorts the extras and counts.
   void finish();
   const VerifyCounts& counts() const { return counts_; }
 
+  // After finish(): the exact margin of every difference is compared with the band; tolerated
+  // ones leave counts().missing/extra for tolerated_missing/extra. Exact (grasp_margin).
+  void apply_tolerance(const MarginTolerance& tolerance);
+  const MarginTolerance& tolerance() const { return tolerance_; }
+  // Whether a difference (ascending indices) was tolerated.
+  bool tolerated(const std::uint32_t* g) const;
+
   // Duplicates of FC grasps are found when repeated, but their first line is not kept: a second
-  // pass calling note_line() for every grasp fills it in (needed only if this returns true).
-  bool wants_second_pass() const { return !dup_lines_.empty(); }
+  // pass calling note_line() for every grasp fills it in (needed only if this returns true; never
+  // in one-pass mode).
+  bool wants_second_pass() const { return !one_pass_ && !dup_lines_.empty(); }
   void note_line(const std::uint32_t* g, std::uint64_t line);
 
   struct Duplicate {
@@ -149,7 +191,8 @@ class Verification {
   std::vector<Duplicate> duplicates() const;
 
   // Every difference in grasp order: f(grasp, missing, line) (line: where an extra was first
-  // listed; 0 for a missing grasp).
+  // listed; 0 for a missing grasp). Subset mode: extras only. Tolerated ones included (ask
+  // tolerated()).
   template <class F>
   void for_each_difference(F&& f) const;
   // Every grasp of truth ∪ reported in grasp order: f(grasp) (for certificates).
@@ -171,6 +214,10 @@ class Verification {
   std::unordered_map<std::uint64_t, std::uint64_t> dup_times_;
   VerifyCounts counts_;
   bool finished_ = false;
+  bool subset_ = false, one_pass_ = false;
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> first_lines_;  // one-pass: (slot, line)
+  MarginTolerance tolerance_;
+  std::vector<std::uint64_t> tolerated_;  // keys of tolerated differences, ascending
 };
 
 // ---- The first version's in-memory API (used by the demo and small callers) -----------------
@@ -235,11 +282,12 @@ void Verification::for_each_difference(F&& f) const {
       while (e < extras_.size() && extras_[e].key == k) ++e;
     }
   };
-  truth_.for_each([&](const std::uint32_t* g, std::uint64_t slot) {
-    if (seen_[slot / 64] >> (slot % 64) & 1) return;
-    flush_extras_below(truth_.key(g));
-    f(g, true, std::uint64_t{0});
-  });
+  if (!subset_)
+    truth_.for_each([&](const std::uint32_t* g, std::uint64_t slot) {
+      if (seen_[slot / 64] >> (slot % 64) & 1) return;
+      flush_extras_below(truth_.key(g));
+      f(g, true, std::uint64_t{0});
+    });
   flush_extras_below(~std::uint64_t{0});
 }
 
