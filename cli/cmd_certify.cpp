@@ -1,4 +1,5 @@
 // exactgrasp certify
+#include "grasp_options.hpp"
 #include "io.hpp"
 #include "exactgrasp/exact/oracle.hpp"
 #include "exactgrasp/exact/reader.hpp"
@@ -9,14 +10,19 @@ namespace exactgrasp::cli {
 int cmd_certify(Args& args) {
   args.flag("--pairs");
   args.option("-o");
+  declare_grasp_format(args);
   args.parse();
   args.expect_positionals(1, 2, "CONTACTS [GRASPS]");
   const ContactSet set = read_contact_file(args.positionals()[0]);
   const std::size_t arity = args.has("--pairs") ? 2 : 3;
+  const ReportFormat format = grasp_format(args, set, arity);
   std::vector<Grasp> grasps;
   if (args.positionals().size() == 2) {
-    for (auto& g : load_grasps(args.positionals()[1], arity, set.size())) grasps.push_back(g.grasp);
+    ReportReader reader(args.positionals()[1], set, format);
+    while (reader.next()) grasps.emplace_back(reader.indices(), reader.indices() + arity);
   } else {
+    if (format.header || format.one_based || format.ids || !format.columns.empty())
+      throw UsageError("--header, --columns, --one-based and --ids describe GRASPS, which is not given");
     const auto n = static_cast<std::uint32_t>(set.size());
     for (std::uint32_t i = 0; i < n; ++i)
       for (std::uint32_t j = i + 1; j < n; ++j) {

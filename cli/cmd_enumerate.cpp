@@ -9,6 +9,7 @@
 #include "exactgrasp/fast/double_brute.hpp"
 #include "exactgrasp/fast/fast_engine.hpp"
 #include "exactgrasp/fast/shadow.hpp"
+#include "exactgrasp/verify/verify.hpp"
 
 namespace exactgrasp::cli {
 namespace {
@@ -51,6 +52,7 @@ int cmd_enumerate(Args& args) {
   args.option("--tolerance");
   args.option("-o");
   args.flag("--as-double");
+  args.flag("--margins");
   args.parse();
   args.expect_positionals(1, 1, "CONTACTS");
   const std::string engine = args.value("--engine").value_or("exact");
@@ -92,6 +94,11 @@ int cmd_enumerate(Args& args) {
   if (engine == "exact" || engine == "brute") table.emplace(set);
   with_output(args, [&](std::ostream& os) {
     GraspOut out(os);
+    if (args.has("--margins"))  // each line "i j k MARGIN DECIMAL": verify reads it with --columns 1,2,3
+      out.annotate = [&](const std::uint32_t* g, std::size_t size) {
+        const Q m = grasp_margin(set, Grasp(g, g + size));
+        return " " + m.get_str() + " " + to_decimal(m);
+      };
     auto triple = [&](std::uint32_t i, std::uint32_t j, std::uint32_t k) { out.put({i, j, k}); };
     if (engine == "exact") {
       esp = &es;

@@ -7,6 +7,7 @@
 #include <sys/resource.h>
 
 #include "cli.hpp"
+#include "grasp_options.hpp"
 #include "exactgrasp/exact/reader.hpp"
 #include "exactgrasp/fuzz/campaign.hpp"
 #include "exactgrasp/fuzz/engines.hpp"
@@ -48,8 +49,6 @@ void list_families(std::ostream& os) {
 }
 
 }  // namespace
-
-MarginTolerance tolerance_options(const Args& args);  // cmd_verify.cpp
 
 int cmd_fuzz(Args& args) {
   for (const char* f : {"--fresh", "--no-shrink", "--quiet", "--tolerate-zero", "--header", "--one-based"}) args.flag(f);

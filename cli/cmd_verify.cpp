@@ -4,6 +4,7 @@
 #include <optional>
 #include <system_error>
 
+#include "grasp_options.hpp"
 #include "io.hpp"
 #include "exactgrasp/exact/reader.hpp"
 #include "exactgrasp/verify/draw.hpp"

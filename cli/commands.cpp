@@ -7,7 +7,7 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"enumerate", "print every force-closure triple (or pair) of a contact set",
        "usage: exactgrasp enumerate [--engine exact|fast|brute|double-brute] [--tolerance T] [--pairs]\n"
-       "                           [--stats] [--shadow [--json]] [--as-double] [-o FILE] CONTACTS\n\n"
+       "                           [--stats] [--shadow [--json]] [--as-double] [--margins] [-o FILE] CONTACTS\n\n"
        "Prints the canonical grasp list (spec/formats.md) of all force-closure triples of\n"
        "CONTACTS (.json, or .txt/.csv plain text), or with --pairs of all FC pairs.\n\n"
        "  --engine exact         the output-sensitive engine, every decision exact (default)\n"
@@ -26,6 +26,8 @@ const std::vector<Command>& commands() {
        "  --as-double            round every input number to the nearest double first (MPFR, correctly\n"
        "                         rounded): tells \"my input was not what I thought\" from \"my\n"
        "                         arithmetic was wrong\"\n"
+       "  --margins              each line 'i j k MARGIN DECIMAL': the grasp's exact margin (docs/formats.md)\n"
+       "                         and its decimal (read it back with verify --columns 1,2,3)\n"
        "  -o FILE                write FILE atomically instead of stdout\n\n"
        "The exact and brute engines print the same list; fast and double-brute may differ from it\n"
        "on degenerate input (see 'exactgrasp verify').\n\n"
@@ -127,12 +129,26 @@ const std::vector<Command>& commands() {
        "not decide and exact GMP arithmetic ran (stderr).\n\n"
        "Exit status: 0 success, 2 bad input or usage.\n",
        cmd_explain},
+      {"margin", "the exact margin of a grasp, or of every grasp of a list (a planner's ranking)",
+       "usage: exactgrasp margin [--one-based | --ids] [--json] CONTACTS i j [k]\n"
+       "       exactgrasp margin [--pairs] [grasp-list options] [--json] --grasps FILE CONTACTS\n\n"
+       "Prints the exact margin of the grasp {i, j, k} (or the pair {i, j}): the normalised margin of\n"
+       "docs/formats.md, > 0 iff force closure, 0 exactly on the boundary, < 0 strictly separated,\n"
+       "with the direction v attaining it. With --grasps FILE, every grasp of the list in its order,\n"
+       "'listed i j k  margin EXACT (~DECIMAL) line N', then 'ranking descending: ...' or\n"
+       "'ranking not-descending: ...' (whether the list is sorted best first by margin).\n"
+       "FILE is read as verify reads GRASPS (--header, --columns LIST, --one-based, --ids); with\n"
+       "--one-based the output is 1-based too.\n\n"
+       "Exit status: 0 success, 2 bad input or usage.\n",
+       cmd_margin},
       {"certify", "write a certificate (proof of FC or not FC) for each grasp",
-       "usage: exactgrasp certify [--pairs] [-o CERTS] CONTACTS [GRASPS]\n\n"
+       "usage: exactgrasp certify [--pairs] [grasp-list options] [-o CERTS] CONTACTS [GRASPS]\n\n"
        "Writes one JSON-lines certificate (spec/formats.md) per grasp of GRASPS, or for every\n"
        "triple (--pairs: every pair) of CONTACTS if GRASPS is omitted: for an FC grasp strictly\n"
        "positive lambdas with sum lambda*w = 0 and three independent basis wrenches; for a\n"
-       "non-FC grasp a normal v with v.w >= 0 for all its wrenches. -o writes atomically.\n\n"
+       "non-FC grasp a normal v with v.w >= 0 for all its wrenches. -o writes atomically.\n"
+       "GRASPS is read as verify reads it: --header, --columns LIST, --one-based, --ids (the\n"
+       "certificates' grasp arrays stay 0-based: the proof format that 'check' reads).\n\n"
        "Exit status: 0 success, 2 bad input or usage.\n",
        cmd_certify},
       {"check", "re-check certificates with nothing but exact arithmetic",

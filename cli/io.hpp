@@ -2,6 +2,7 @@
 #pragma once
 #include <charconv>
 #include <cstdint>
+#include <functional>
 #include <initializer_list>
 #include <iostream>
 #include <string>
@@ -27,8 +28,11 @@ class GraspOut {
       auto r = std::to_chars(tmp, tmp + sizeof tmp, c);
       buf_.append(tmp, r.ptr);
     }
+    if (annotate) buf_ += annotate(g.begin(), g.size());
     buf_.push_back('\n');
   }
+  // If set, appended to each line (enumerate --margins: " MARGIN DECIMAL").
+  std::function<std::string(const std::uint32_t*, std::size_t)> annotate;
   void flush() {
     os_.write(buf_.data(), static_cast<std::streamsize>(buf_.size()));
     buf_.clear();
