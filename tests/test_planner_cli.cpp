@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <sstream>
 #include <thread>
 
 #include "cli_support.hpp"
@@ -344,4 +345,42 @@ TEST_CASE("fuzz --against: identical parse failures stop the campaign; duplicate
   CHECK(contains(r.err, "no answer within 0.2 s (--timeout)"));
   // The planner options need --against.
   CHECK(contains(expect(dir, {"fuzz", "--tolerate-margin", "1e-9", "--runs", "1"}, 2).err, "--against"));
+}
+
+TEST_CASE("contact CSV with a header row: read by column name; duplicate ids are an error") {
+  TempDir dir;
+  dir.copy("cli/box5.txt", "box5.txt");
+  const std::string want = expect(dir, {"enumerate", "box5.txt"}, 0).out;
+  // box5 (x y nx ny mu lines) with a header in another column order, and with ids.
+  std::string shuffled = "mu,ny,nx,y,x\n", with_ids = "id,x,y,nx,ny,mu\n";
+  int k = 0;
+  for (const auto& l : lines_of(slurp(data("cli/box5.txt")))) {
+    std::istringstream in(l);
+    std::vector<std::string> f;
+    for (std::string x; in >> x;) f.push_back(x);
+    if (f.size() != 5 || f[0][0] == '#') continue;
+    shuffled += f[4] + "," + f[3] + "," + f[2] + "," + f[1] + "," + f[0] + "\n";
+    with_ids += "c" + std::to_string(k++) + "," + f[0] + "," + f[1] + "," + f[2] + "," + f[3] + "," + f[4] + "\n";
+  }
+  REQUIRE(k == 5);
+  dir.write("shuffled.csv", shuffled);
+  dir.write("ids.csv", with_ids);
+  CHECK(expect(dir, {"enumerate", "shuffled.csv"}, 0).out == want);
+  CHECK(expect(dir, {"enumerate", "ids.csv"}, 0).out == want);
+  dir.write("ids.txt", "c1 c3 c4\n");  // 1 3 4 by id
+  CHECK(first_line(expect(dir, {"verify", "--ids", "--subset", "ids.csv", "ids.txt"}, 0).out) ==
+        "missing 0 extra 0 agree 1 unlisted 3");
+  dir.write("normals.csv", "mu,x,y,nx,ny\n1/2,0,0,1,0\n1/2,1,0,-1,0\n1/2,1/2,1,0,-1\n");
+  CHECK(expect(dir, {"enumerate", "normals.csv"}, 0).out == "0 1 2\n");
+  dir.write("typo.csv", "x,y,nx,ny,mu,quality\n0,0,1,0,1/2,3\n");
+  CHECK(contains(expect(dir, {"enumerate", "typo.csv"}, 2).err, "typo.csv:1:14: header: unknown column 'quality'"));
+  dir.write("short.csv", "x,y,nx,ny,mu\n0,0,1,0\n");
+  CHECK(contains(expect(dir, {"enumerate", "short.csv"}, 2).err, "the header names 5 columns, this line has 4 fields"));
+  dir.write("bad.csv", "x,y,nx,ny,mu\n0,0,1,0,-1\n");
+  CHECK(contains(expect(dir, {"enumerate", "bad.csv"}, 2).err, "bad.csv:2:9: field 5 (mu): the friction coefficient"));
+  dir.write("dup.csv", "x,y,nx,ny,mu,id\n0,0,1,0,1/2,a\n1,0,-1,0,1/2,a\n");
+  CHECK(contains(expect(dir, {"enumerate", "dup.csv"}, 2).err, "dup.csv:3:1: id: the id 'a' is already the id of contact 0"));
+  dir.write("dup.json", R"({"contacts": [{"p": [0, 0], "n": [1, 0], "mu": 0, "id": "t"},
+                {"p": [1, 0], "n": [-1, 0], "mu": 0, "id": "t"}]})");
+  CHECK(contains(expect(dir, {"enumerate", "dup.json"}, 2).err, "contacts[1].id: the id 't' is already the id of contact 0"));
 }

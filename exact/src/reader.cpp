@@ -20,6 +20,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <system_error>
+#include <unordered_map>
 #include <utility>
 
 #include <nlohmann/json.hpp>
@@ -286,7 +287,21 @@ ContactSet read_contacts(std::string_view text, const std::string& name, const R
     if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
     json = c == ext[k];
   }
-  return json ? read_contacts_json(text, name, options) : read_contacts_text(text, name, options);
+  ContactSet set = json ? read_contacts_json(text, name, options) : read_contacts_text(text, name, options);
+  // Ids name contacts (verify --ids, draw labels): two contacts with one id are an error.
+  std::unordered_map<std::string_view, std::size_t> ids;
+  for (std::size_t k = 0; k < set.size(); ++k) {
+    const Contact& c = set.contacts[k];
+    if (c.id.empty()) continue;
+    const auto [it, fresh] = ids.emplace(c.id, k);
+    if (!fresh) {
+      Where w = c.where;
+      w.field = w.field.empty() ? "id" : w.field + ".id";
+      throw InputError(w, "the id '" + quote_excerpt(c.id) + "' is already the id of contact " +
+                              std::to_string(it->second) + ": ids name contacts and must be unique");
+    }
+  }
+  return set;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -357,9 +372,77 @@ ContactSet read_contacts_text(std::string_view text, const std::string& name, co
       "a contact line has 5 fields (x y nx ny mu) or 6 fields (x y lx ly rx ry)";
   ContactSet set;
   set.source = name;
-  for_each_text_line(text, name, [&](const TextLine& tl) {
+  // An optional header line (its first field is a column name, e.g. "x") names the columns:
+  // x, y and either nx, ny, mu or lx, ly, rx, ry, optionally id, in any order. Each line is then
+  // read by column name; `order[i]` is the position of the i-th canonical field, `id_at` of id.
+  std::vector<std::size_t> order;
+  std::vector<std::string> header;
+  std::size_t id_at = SIZE_MAX;
+  bool first = true;
+  const auto unquote = [](std::string_view f) {
+    return f.size() >= 2 && f.front() == '"' && f.back() == '"' ? f.substr(1, f.size() - 2) : f;
+  };
+  const auto header_line = [&](const TextLine& tl) {
+    for (const auto& f : tl.fields) header.emplace_back(unquote(f.text));
+    const auto find = [&](std::string_view n) {
+      std::size_t at = SIZE_MAX;
+      for (std::size_t i = 0; i < header.size(); ++i)
+        if (header[i] == n) {
+          if (at != SIZE_MAX)
+            throw InputError(Where{name, tl.line, tl.fields[i].column, "header"},
+                             "the column '" + std::string(n) + "' is named twice");
+          at = i;
+        }
+      return at;
+    };
+    const bool normals = find("nx") != SIZE_MAX || find("mu") != SIZE_MAX;
+    const char* const* names = normals ? kNames5 : kNames6;
+    const std::size_t count = normals ? 5 : 6;
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::size_t at = find(names[i]);
+      if (at == SIZE_MAX)
+        throw InputError(Where{name, tl.line, tl.fields[0].column, "header"},
+                         std::string("no column named '") + names[i] +
+                             "': a header names the columns x, y and either nx, ny, mu or lx, ly, rx, ry (and "
+                             "optionally id), in any order");
+      order.push_back(at);
+    }
+    id_at = find("id");
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (std::find(order.begin(), order.end(), i) == order.end() && i != id_at)
+        throw InputError(Where{name, tl.line, tl.fields[i].column, "header"},
+                         "unknown column '" + quote_excerpt(header[i]) + "' (the columns are x, y, " +
+                             (normals ? "nx, ny, mu" : "lx, ly, rx, ry") + " and optionally id)");
+  };
+  for_each_text_line(text, name, [&](const TextLine& line) {
+    if (first) {
+      first = false;
+      const std::string_view f0 = line.fields.empty() ? std::string_view() : unquote(line.fields[0].text);
+      bool named = f0 == "id";
+      for (std::size_t i = 0; i < 6; ++i) named = named || f0 == kNames6[i] || (i < 5 && f0 == kNames5[i]);
+      if (named) {
+        header_line(line);
+        return;
+      }
+    }
+    // With a header: the fields in the canonical order, each still at its own column.
+    TextLine reordered;
+    if (!header.empty()) {
+      if (line.fields.size() != header.size())
+        throw InputError(Where{name, line.line, line.fields.size() < header.size() ? line.end_column
+                                                                                   : line.fields[header.size()].column,
+                               "field " + std::to_string(std::min(line.fields.size(), header.size()) + 1)},
+                         "the header names " + std::to_string(header.size()) + " columns, this line has " +
+                             plural(line.fields.size(), "field", "fields"));
+      reordered.line = line.line;
+      reordered.end_column = line.end_column;
+      for (std::size_t i : order) reordered.fields.push_back(line.fields[i]);
+    }
+    const TextLine& tl = header.empty() ? line : reordered;
     const std::size_t k = tl.fields.size();
     const auto label = [&](std::size_t i) {  // i is 0-based
+      if (!header.empty() && i < order.size())
+        return "field " + std::to_string(order[i] + 1) + " (" + header[order[i]] + ")";
       std::string s = "field " + std::to_string(i + 1);
       if (k == 5 && i < 5) s += std::string(" (") + kNames5[i] + ")";
       if (k == 6 && i < 6) s += std::string(" (") + kNames6[i] + ")";
@@ -408,6 +491,7 @@ ContactSet read_contacts_text(std::string_view text, const std::string& name, co
       }
     }
     c.where = Where{name, tl.line, tl.fields[0].column, ""};
+    if (id_at != SIZE_MAX) c.id = std::string(unquote(line.fields[id_at].text));
     set.contacts.push_back(std::move(c));
   });
   return set;
