@@ -328,3 +328,32 @@ TEST_CASE("draw: an SVG with every contact, the grasp and its witness") {
   CHECK(plain.find("<polygon") != std::string::npos);
   CHECK(plain.find("pivot") == std::string::npos);
 }
+
+TEST_CASE("shift_contact_numbers renumbers contacts and wrenches, never numbers of rationals") {
+  using exactgrasp::shift_contact_numbers;
+  CHECK(shift_contact_numbers("(a) (alpha), anchor 0 with w_2l w_13r: d = 1/2, 0.5 and 3", 1) ==
+        "(a) (alpha), anchor 1 with w_3l w_14r: d = 1/2, 0.5 and 3");
+  CHECK(shift_contact_numbers("contacts 0, 4 and 7 on one line; contact 9/2", 1) ==
+        "contacts 1, 5 and 8 on one line; contact 9/2");
+  CHECK(shift_contact_numbers("anchor 3", 0) == "anchor 3");
+}
+
+TEST_CASE("MarginTolerance: the band's edge is included, 0 only with zero") {
+  exactgrasp::MarginTolerance t;
+  CHECK_FALSE(t.active());
+  t.band = exactgrasp::Q(1, 1000000000);
+  exactgrasp::Q tiny(1);
+  for (int k = 0; k < 60; ++k) tiny /= 2;
+  CHECK(t.tolerates(*t.band));
+  CHECK(t.tolerates(-*t.band));
+  CHECK(t.tolerates(*t.band - tiny));
+  CHECK_FALSE(t.tolerates(*t.band + tiny));
+  CHECK_FALSE(t.tolerates(-*t.band - tiny));
+  CHECK_FALSE(t.tolerates(exactgrasp::Q(0)));
+  t.zero = true;
+  CHECK(t.tolerates(exactgrasp::Q(0)));
+  exactgrasp::MarginTolerance z;
+  z.zero = true;
+  CHECK(z.tolerates(exactgrasp::Q(0)));
+  CHECK_FALSE(z.tolerates(tiny));
+}
