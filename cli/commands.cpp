@@ -7,8 +7,9 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"enumerate", "print every force-closure triple (or pair) of a contact set",
        "usage: exactgrasp enumerate [--engine exact|fast|brute|double-brute] [--tolerance T] [--pairs]\n"
-       "                           [--stats] [--shadow [--json]] [--as-double] [--margins] [-o FILE] CONTACTS\n\n"
-       "Prints the canonical grasp list (spec/formats.md) of all force-closure triples of\n"
+       "                           [--stats] [--shadow [--json]] [--as-double] [--margins] [-o FILE]\n"
+       "                           CONTACTS\n\n"
+       "Prints the canonical grasp list (docs/formats.md) of all force-closure triples of\n"
        "CONTACTS (.json, or .txt/.csv plain text), or with --pairs of all FC pairs.\n\n"
        "  --engine exact         the output-sensitive engine, every decision exact (default)\n"
        "  --engine brute         the exact brute-force oracle: every triple tested, O(n^3)\n"
@@ -26,8 +27,8 @@ const std::vector<Command>& commands() {
        "  --as-double            round every input number to the nearest double first (MPFR, correctly\n"
        "                         rounded): tells \"my input was not what I thought\" from \"my\n"
        "                         arithmetic was wrong\"\n"
-       "  --margins              each line 'i j k MARGIN DECIMAL': the grasp's exact margin (docs/formats.md)\n"
-       "                         and its decimal (read it back with verify --columns 1,2,3)\n"
+       "  --margins              each line 'i j k MARGIN DECIMAL': the grasp's exact margin\n"
+       "                         (docs/formats.md) and its decimal (verify --columns 1,2,3 reads it)\n"
        "  -o FILE                write FILE atomically instead of stdout\n\n"
        "The exact and brute engines print the same list; fast and double-brute may differ from it\n"
        "on degenerate input (see 'exactgrasp verify').\n\n"
@@ -37,7 +38,7 @@ const std::vector<Command>& commands() {
        "usage: exactgrasp verify [--pairs] [grasp-list options] [--tolerate-margin EPS] [--tolerate-zero]\n"
        "                         [--subset] [--margins] [--conditions] [--max-explained N] [--json]\n"
        "                         [--certificates FILE] [--draw DIR] [--as-double] CONTACTS GRASPS\n\n"
-       "Compares GRASPS (one grasp per line, 0-based contact indices; spec/formats.md) with\n"
+       "Compares GRASPS (one grasp per line, 0-based contact indices; docs/formats.md) with\n"
        "the exact set of force-closure triples (--pairs: FC pairs) of CONTACTS.\n"
        "Output (grammar: docs/formats.md): 'missing M extra E agree A', then one line per\n"
        "difference in grasp order, 'missing i j k' or 'extra i j k', each followed by indented\n"
@@ -70,7 +71,7 @@ const std::vector<Command>& commands() {
        "Reports:\n"
        "  --max-explained N   explain the first N differences (default 1000); all are listed\n"
        "  --json              one JSON document on stdout instead (docs/formats.md)\n"
-       "  --certificates FILE a certificate (spec/formats.md) for every reported and every\n"
+       "  --certificates FILE a certificate (docs/formats.md) for every reported and every\n"
        "                      missing grasp, written atomically; re-check with 'exactgrasp check'\n"
        "  --draw DIR          an SVG picture per explained difference, DIR/missing-i-j-k.svg\n"
        "  --as-double         take the truth of CONTACTS with every number rounded to the nearest\n"
@@ -93,7 +94,9 @@ const std::vector<Command>& commands() {
        "usage: exactgrasp fuzz [--family F[,F...]|list] [--engines T:R[,T:R...]] [--against CMD]\n"
        "                       [--seed S] (--runs N | --seconds T) [--jobs J] [--shard k/N] [--out DIR]\n"
        "                       [--max-n N] [--min-n N] [--tolerance T] [--timeout T] [--record N] [--keep N]\n"
-       "                       [--no-shrink] [--shrink-budget N] [--fresh] [--quiet]\n\n"
+       "                       [--no-shrink] [--shrink-budget N] [--fresh] [--quiet]\n"
+       "                       [--tolerate-margin EPS] [--tolerate-zero]\n"
+       "                       [--header] [--columns LIST] [--one-based]\n\n"
        "Generates contact sets that hit the algorithm's case conditions exactly (and near-degenerate\n"
        "copies), runs engine pairs on each and compares their FC triples and pairs (docs/fuzzing.md).\n\n"
        "  --family F       generator families, comma-separated (default all; 'list' prints them)\n"
@@ -102,6 +105,12 @@ const std::vector<Command>& commands() {
        "  --against CMD    also test an outside command against exact: {contacts} is replaced by the\n"
        "                   path of a JSON contact set ({contacts.txt}: plain text), stdout must be a\n"
        "                   grasp list; a crash, nonzero exit, timeout or unparsable output is a finding\n"
+       "  --tolerate-margin EPS, --tolerate-zero   the outside command's tolerance band, as for verify:\n"
+       "                   a difference whose exact normalised margin m has 0 < |m| <= EPS (m = 0 with\n"
+       "                   --tolerate-zero) is counted as tolerated, not as a difference\n"
+       "  --header, --columns LIST, --one-based    the command's output format, as verify's GRASPS\n"
+       "                   (--one-based also numbers the notes and the log from 1); three unreadable\n"
+       "                   answers with the same error stop the campaign (exit 2)\n"
        "  --timeout T      seconds per outside run (default 10)\n"
        "  --tolerance T    for fast and double-brute (default 0)\n"
        "  --seed S         campaign seed (default 1); case i is the same on every machine\n"
@@ -117,7 +126,8 @@ const std::vector<Command>& commands() {
        "  --no-shrink      record cases as generated; --shrink-budget N engine runs per shrink\n"
        "  --quiet          no progress line on stderr\n\n"
        "Exit status: 0 no must-never-differ pair differed (exact:brute, cmd:exact); 1 one did\n"
-       "(each such case is printed on stderr); 2 bad input or usage.\n",
+       "(each such case is printed on stderr); 2 bad input or usage, or the outside command's output\n"
+       "is not in the expected format.\n",
        cmd_fuzz},
       {"explain", "which case condition of the thesis algorithm makes a triple FC, per anchor",
        "usage: exactgrasp explain [--json] [--stats] CONTACTS i j k\n\n"
@@ -143,7 +153,7 @@ const std::vector<Command>& commands() {
        cmd_margin},
       {"certify", "write a certificate (proof of FC or not FC) for each grasp",
        "usage: exactgrasp certify [--pairs] [grasp-list options] [-o CERTS] CONTACTS [GRASPS]\n\n"
-       "Writes one JSON-lines certificate (spec/formats.md) per grasp of GRASPS, or for every\n"
+       "Writes one JSON-lines certificate (docs/formats.md) per grasp of GRASPS, or for every\n"
        "triple (--pairs: every pair) of CONTACTS if GRASPS is omitted: for an FC grasp strictly\n"
        "positive lambdas with sum lambda*w = 0 and three independent basis wrenches; for a\n"
        "non-FC grasp a normal v with v.w >= 0 for all its wrenches. -o writes atomically.\n"

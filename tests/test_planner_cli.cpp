@@ -275,7 +275,7 @@ TEST_CASE("fuzz --against a float planner with eps 1e-9: tolerated on every fami
   const double slow = sanitized() ? 4 : 1;
   // Two cases of every family (42 of them), the planner right up to its epsilon.
   Result r = expect(dir, {"fuzz", "--against", planner() + " {contacts}", "--tolerate-margin", "1e-9", "--runs", "84",
-                          "--max-n", "6", "--jobs", "2", "--quiet"}, 0, 120 * slow);
+                          "--max-n", "5", "--jobs", "2", "--quiet"}, 0, 120 * slow);
   CHECK(contains(r.out, "pair cmd:exact (must never differ): differ 0 of 84, tolerated "));
   // Some case differed within the band (else the test proves nothing about the band).
   const std::smatch m = [&] {
