@@ -384,3 +384,11 @@ TEST_CASE("contact CSV with a header row: read by column name; duplicate ids are
                 {"p": [1, 0], "n": [-1, 0], "mu": 0, "id": "t"}]})");
   CHECK(contains(expect(dir, {"enumerate", "dup.json"}, 2).err, "contacts[1].id: the id 't' is already the id of contact 0"));
 }
+
+TEST_CASE("enumerate --margins with --one-based, and not with a binary format") {
+  TempDir dir;
+  dir.copy("cli/box5.txt", "box5.txt");
+  CHECK(expect(dir, {"enumerate", "--margins", "--one-based", "box5.txt"}, 0).out ==
+        "1 2 3 2/21 0.095238\n1 4 5 1/12 0.083333\n2 4 5 1/12 0.083333\n3 4 5 1/12 0.083333\n");
+  CHECK(contains(expect(dir, {"enumerate", "--margins", "--format", "bin", "box5.txt"}, 2).err, "--margins"));
+}
