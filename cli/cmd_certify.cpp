@@ -1,4 +1,5 @@
 // exactgrasp certify
+#include "grasp_options.hpp"
 #include "io.hpp"
 #include "exactgrasp/exact/reader.hpp"
 #include "exactgrasp/verify/prover.hpp"
@@ -11,6 +12,7 @@ int cmd_certify(Args& args) {
   args.flag("--canonical");
   args.option("--contacts-out");
   args.option("-o");
+  declare_grasp_format(args);
   args.parse();
   args.expect_positionals(1, 2, "CONTACTS [GRASPS]");
   const ContactSet set = read_contact_file(args.positionals()[0]);
@@ -18,9 +20,14 @@ int cmd_certify(Args& args) {
   const bool canonical = args.has("--canonical");
   if (args.has("--complete") && args.positionals().size() == 2)
     throw UsageError("--complete proves every grasp of CONTACTS: give no GRASPS");
+  const ReportFormat format = grasp_format(args, set, arity);
   std::vector<Grasp> grasps;
-  if (args.positionals().size() == 2)
-    for (auto& g : load_grasps(args.positionals()[1], arity, set.size())) grasps.push_back(g.grasp);
+  if (args.positionals().size() == 2) {
+    ReportReader reader(args.positionals()[1], set, format);
+    while (reader.next()) grasps.emplace_back(reader.indices(), reader.indices() + arity);
+  } else if (format.header || format.one_based || format.ids || !format.columns.empty()) {
+    throw UsageError("--header, --columns, --one-based and --ids describe GRASPS, which is not given");
+  }
   if (auto path = args.value("--contacts-out")) {
     AtomicFile f(*path);
     f.stream() << Prover::canonical_contacts(set);

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <sstream>
 #include <span>
 #include <thread>
 
@@ -19,6 +20,7 @@
 #include "exactgrasp/fast/fast_engine.hpp"
 #include "exactgrasp/fast/shadow.hpp"
 #include "exactgrasp/verify/grasp_writer.hpp"
+#include "exactgrasp/verify/verify.hpp"
 
 namespace exactgrasp::cli {
 namespace {
@@ -89,6 +91,22 @@ class ProgressMeter {
   double after_ = 2, last_ = -1e9;
   Clock::time_point start_ = Clock::now();
 };
+
+// enumerate --margins: each canonical text line "i j k" (indices from `base`) followed by the
+// grasp's exact margin and its decimal, "i j k MARGIN DECIMAL" (verify --columns 1,2,3 reads it).
+void append_margins(const std::string& list, const ContactSet& set, std::uint32_t base, std::ostream& out) {
+  std::string buf;
+  std::istringstream lines(list);
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream fields(line);
+    Grasp g;
+    for (std::uint64_t x; fields >> x;) g.push_back(static_cast<std::uint32_t>(x - base));
+    const Q m = grasp_margin(set, g);
+    buf += line + " " + m.get_str() + " " + to_decimal(m) + "\n";
+    if (buf.size() > (1u << 16)) out << buf, buf.clear();
+  }
+  out << buf;
+}
 
 // enumerate's output options: format, indexing, threads, shard, progress.
 struct EnumerateOutput {
@@ -205,6 +223,7 @@ int cmd_enumerate(Args& args) {
   args.option("--threads");
   args.option("--shard");
   args.option("--max-memory");
+  args.flag("--margins");
   args.parse();
   args.expect_positionals(1, 1, "CONTACTS");
   const std::string engine = args.value("--engine").value_or("exact");
@@ -257,7 +276,10 @@ int cmd_enumerate(Args& args) {
   std::optional<WrenchTable> table;
   if (engine == "exact" || engine == "brute") table.emplace(set);
   const auto n = static_cast<std::uint32_t>(set.size());
-  with_output(args, [&](std::ostream& os) {
+  const bool margins = args.has("--margins");
+  if (margins && o.format != GraspFormat::kText)
+    throw UsageError("--margins writes text lines: it takes no --count or --format");
+  const auto body = [&](std::ostream& os) {
     auto write = [&](std::string_view b) { os.write(b.data(), static_cast<std::streamsize>(b.size())); };
     if (pairs) {
       std::vector<std::array<std::uint32_t, 2>> all;
@@ -321,6 +343,12 @@ int cmd_enumerate(Args& args) {
     }
     if (o.header) write(grasp_header(o.format, 3, n, 0));
     run(*sink, write, true);
+  };
+  with_output(args, [&](std::ostream& out) {
+    if (!margins) return body(out);
+    std::ostringstream list;  // the grasp list, then each line with its margin
+    body(list);
+    append_margins(list.str(), set, o.base, out);
   });
   if (args.has("--stats"))
     print_stats(engine, esp, table ? (engine == "exact" ? &fs : &table->stats) : nullptr,

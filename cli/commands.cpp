@@ -9,8 +9,8 @@ const std::vector<Command>& commands() {
        "usage: exactgrasp enumerate [--engine exact|fast|brute|double-brute] [--tolerance T] [--pairs]\n"
        "                           [--stats] [--shadow [--json]] [--as-double] [--count | --format F]\n"
        "                           [--one-based] [--threads N] [--shard K/N] [--progress] [--max-memory S]\n"
-       "                           [-o FILE] CONTACTS\n\n"
-       "Prints the canonical grasp list (spec/formats.md) of all force-closure triples of\n"
+       "                           [--margins] [-o FILE] CONTACTS\n\n"
+       "Prints the canonical grasp list (docs/formats.md) of all force-closure triples of\n"
        "CONTACTS (.json, or .txt/.csv plain text), or with --pairs of all FC pairs.\n\n"
        "  --engine exact         the output-sensitive engine, every decision exact (default)\n"
        "  --engine brute         the exact brute-force oracle: every triple tested, O(n^3)\n"
@@ -43,16 +43,20 @@ const std::vector<Command>& commands() {
        "                         on by default when stderr is a terminal (--no-progress turns it off)\n"
        "  --max-memory S         refuse input whose engine bitmaps (n^2/2 bytes per thread) would exceed S\n"
        "                         (e.g. 512M, 24G; default: physical memory), at once, with exit 2\n"
+       "  --margins              each line 'i j k MARGIN DECIMAL': the grasp's exact margin\n"
+       "                         (docs/formats.md) and its decimal (verify --columns 1,2,3 reads it);\n"
+       "                         text format only\n"
        "  -o FILE                write FILE atomically instead of stdout\n\n"
        "The exact and brute engines print the same list; fast and double-brute may differ from it\n"
        "on degenerate input (see 'exactgrasp verify').\n\n"
        "Exit status: 0 success, 2 bad input or usage.\n",
        cmd_enumerate},
       {"verify", "diff a grasp list from any implementation against the exact truth, explained",
-       "usage: exactgrasp verify [--pairs] [grasp-list options] [--max-explained N] [--json]\n"
+       "usage: exactgrasp verify [--pairs] [grasp-list options] [--tolerate-margin EPS] [--tolerate-zero]\n"
+       "                         [--subset] [--margins] [--conditions] [--max-explained N] [--json]\n"
        "                         [--certificates FILE] [--draw DIR] [--html FILE] [--as-double]\n"
        "                         CONTACTS GRASPS\n\n"
-       "Compares GRASPS (one grasp per line, 0-based contact indices; spec/formats.md) with\n"
+       "Compares GRASPS (one grasp per line, 0-based contact indices; docs/formats.md) with\n"
        "the exact set of force-closure triples (--pairs: FC pairs) of CONTACTS.\n"
        "Output (grammar: docs/formats.md): 'missing M extra E agree A', then one line per\n"
        "difference in grasp order, 'missing i j k' or 'extra i j k', each followed by indented\n"
@@ -65,12 +69,27 @@ const std::vector<Command>& commands() {
        "  --header            the first line names the columns (skipped)\n"
        "  --columns LIST      the fields holding the contacts, 1-based numbers or header names,\n"
        "                      e.g. --columns 2,3,4 or --columns i,j,k; other fields are ignored\n"
-       "  --one-based         indices count from 1\n"
+       "  --one-based         indices count from 1, in GRASPS and in every output (report, JSON,\n"
+       "                      pictures); certificates stay 0-based (the proof format)\n"
        "  --ids               fields are contact ids (the 'id' of the contact set)\n"
+       "For floating-point and top-k planners (docs/planners.md):\n"
+       "  --tolerate-margin EPS  a difference whose exact margin m has 0 < |m| <= EPS is tolerated:\n"
+       "                      listed as 'tolerated-missing'/'tolerated-extra', counted apart ('tolerated\n"
+       "                      T' on the first line), not in M or E. EPS is exact (1e-9 = 1/10^9) and on\n"
+       "                      the scale of the margin: the normalised margin of docs/formats.md, each\n"
+       "                      wrench divided by |f_x|+|f_y|+|tau|, directions of max-norm 1\n"
+       "  --tolerate-zero     also tolerate margin exactly 0 (grasps exactly on the FC boundary, which a\n"
+       "                      planner counting 0 as FC reports); not tolerated unless asked\n"
+       "  --subset            soundness only (top-k lists): every listed grasp must be FC; FC grasps\n"
+       "                      not listed are counted as 'unlisted U' on the first line, not missing\n"
+       "  --margins           after the report, every listed grasp in list order with its exact margin\n"
+       "                      ('listed i j k  margin ...'), and whether the list is ranked by margin\n"
+       "  --conditions        add the thesis algorithm's case conditions on their boundary (the\n"
+       "                      algorithm author's view; 'exactgrasp explain' shows them all)\n"
        "Reports:\n"
        "  --max-explained N   explain the first N differences (default 1000); all are listed\n"
        "  --json              one JSON document on stdout instead (docs/formats.md)\n"
-       "  --certificates FILE a certificate (spec/formats.md) for every reported and every\n"
+       "  --certificates FILE a certificate (docs/formats.md) for every reported and every\n"
        "                      missing grasp, written atomically; re-check with 'exactgrasp check'\n"
        "  --draw DIR          an SVG picture per explained difference, DIR/missing-i-j-k.svg\n"
        "  --html FILE         one self-contained HTML page (written atomically): the summary by\n"
@@ -79,7 +98,8 @@ const std::vector<Command>& commands() {
        "  --as-double         take the truth of CONTACTS with every number rounded to the nearest\n"
        "                      double (MPFR): if the differences vanish, the other tool's arithmetic\n"
        "                      was right and its input was not what you thought\n\n"
-       "Exit status: 0 iff M = E = 0; 1 if there are differences; 2 bad input or usage.\n",
+       "Exit status: 0 iff M = E = 0; 1 if there are differences; 2 bad input or usage (tolerated\n"
+       "and unlisted grasps are not differences).\n",
        cmd_verify},
       {"draw", "draw a contact set, its friction cones and one grasp with its witness (SVG)",
        "usage: exactgrasp draw [--grasp i,j,k] [--one-based | --ids] [-o FILE.svg] CONTACTS\n\n"
@@ -95,7 +115,9 @@ const std::vector<Command>& commands() {
        "usage: exactgrasp fuzz [--family F[,F...]|list] [--engines T:R[,T:R...]] [--against CMD]\n"
        "                       [--seed S] (--runs N | --seconds T) [--jobs J] [--shard k/N] [--out DIR]\n"
        "                       [--max-n N] [--min-n N] [--tolerance T] [--timeout T] [--record N] [--keep N]\n"
-       "                       [--no-shrink] [--shrink-budget N] [--fresh] [--quiet]\n\n"
+       "                       [--no-shrink] [--shrink-budget N] [--fresh] [--quiet]\n"
+       "                       [--tolerate-margin EPS] [--tolerate-zero]\n"
+       "                       [--header] [--columns LIST] [--one-based]\n\n"
        "Generates contact sets that hit the algorithm's case conditions exactly (and near-degenerate\n"
        "copies), runs engine pairs on each and compares their FC triples and pairs (docs/fuzzing.md).\n\n"
        "  --family F       generator families, comma-separated (default all; 'list' prints them)\n"
@@ -104,6 +126,12 @@ const std::vector<Command>& commands() {
        "  --against CMD    also test an outside command against exact: {contacts} is replaced by the\n"
        "                   path of a JSON contact set ({contacts.txt}: plain text), stdout must be a\n"
        "                   grasp list; a crash, nonzero exit, timeout or unparsable output is a finding\n"
+       "  --tolerate-margin EPS, --tolerate-zero   the outside command's tolerance band, as for verify:\n"
+       "                   a difference whose exact normalised margin m has 0 < |m| <= EPS (m = 0 with\n"
+       "                   --tolerate-zero) is counted as tolerated, not as a difference\n"
+       "  --header, --columns LIST, --one-based    the command's output format, as verify's GRASPS\n"
+       "                   (--one-based also numbers the notes and the log from 1); three unreadable\n"
+       "                   answers with the same error stop the campaign (exit 2)\n"
        "  --timeout T      seconds per outside run (default 10)\n"
        "  --tolerance T    for fast and double-brute (default 0)\n"
        "  --seed S         campaign seed (default 1); case i is the same on every machine\n"
@@ -119,9 +147,10 @@ const std::vector<Command>& commands() {
        "  --no-shrink      record cases as generated; --shrink-budget N engine runs per shrink\n"
        "  --quiet          no progress line on stderr\n\n"
        "Exit status: 0 no must-never-differ pair differed (exact:brute, cmd:exact); 1 one did\n"
-       "(each such case is printed on stderr); 2 bad input or usage, or a corpus/state write\n"
-       "failed (workers stopped, state kept); 128+N interrupted by signal N (130 Ctrl-C, 143\n"
-       "SIGTERM: state saved, --resume continues).\n",
+       "(each such case is printed on stderr); 2 bad input or usage, the outside command's output\n"
+       "is not in the expected format, or a corpus/state write failed (workers stopped, state\n"
+       "kept); 128+N interrupted by signal N (130 Ctrl-C, 143 SIGTERM: state saved, --resume\n"
+       "continues).\n",
        cmd_fuzz},
       {"explain", "which case condition of the thesis algorithm makes a triple FC, per anchor",
        "usage: exactgrasp explain [--json] [--stats] CONTACTS i j k\n\n"
@@ -133,9 +162,21 @@ const std::vector<Command>& commands() {
        "not decide and exact GMP arithmetic ran (stderr).\n\n"
        "Exit status: 0 success, 2 bad input or usage.\n",
        cmd_explain},
+      {"margin", "the exact margin of a grasp, or of every grasp of a list (a planner's ranking)",
+       "usage: exactgrasp margin [--one-based | --ids] [--json] CONTACTS i j [k]\n"
+       "       exactgrasp margin [--pairs] [grasp-list options] [--json] --grasps FILE CONTACTS\n\n"
+       "Prints the exact margin of the grasp {i, j, k} (or the pair {i, j}): the normalised margin of\n"
+       "docs/formats.md, > 0 iff force closure, 0 exactly on the boundary, < 0 strictly separated,\n"
+       "with the direction v attaining it. With --grasps FILE, every grasp of the list in its order,\n"
+       "'listed i j k  margin EXACT (~DECIMAL) line N', then 'ranking descending: ...' or\n"
+       "'ranking not-descending: ...' (whether the list is sorted best first by margin).\n"
+       "FILE is read as verify reads GRASPS (--header, --columns LIST, --one-based, --ids); with\n"
+       "--one-based the output is 1-based too.\n\n"
+       "Exit status: 0 success, 2 bad input or usage.\n",
+       cmd_margin},
       {"certify", "write a certificate (proof of FC or not FC) for each grasp",
-       "usage: exactgrasp certify [--pairs] [--complete] [--canonical] [--contacts-out FILE]\n"
-       "                         [-o CERTS] CONTACTS [GRASPS]\n\n"
+       "usage: exactgrasp certify [--pairs] [grasp-list options] [--complete] [--canonical]\n"
+       "                         [--contacts-out FILE] [-o CERTS] CONTACTS [GRASPS]\n\n"
        "Writes one JSON-lines certificate (docs/formats.md) per grasp of GRASPS, or for every\n"
        "triple (--pairs: every pair) of CONTACTS if GRASPS is omitted: for an FC grasp strictly\n"
        "positive lambdas with sum lambda*w = 0 and three independent basis wrenches; for a\n"
@@ -144,7 +185,9 @@ const std::vector<Command>& commands() {
        "others by planes ({\"contacts\": [...], \"fc\": false, \"normal\": v}); re-check it with\n"
        "'exactgrasp check --complete' or the standalone 'exactgrasp-check' (docs/verify.md).\n"
        "--canonical: write the canonical text form that exactgrasp-check reads.\n"
-       "--contacts-out FILE: also write CONTACTS in canonical text form (x y lx ly rx ry).\n\n"
+       "--contacts-out FILE: also write CONTACTS in canonical text form (x y lx ly rx ry).\n"
+       "GRASPS is read as verify reads it: --header, --columns LIST, --one-based, --ids (the\n"
+       "certificates' grasp arrays stay 0-based: the proof format that 'check' reads).\n\n"
        "Exit status: 0 success, 2 bad input or usage.\n",
        cmd_certify},
       {"check", "re-check certificates with nothing but exact arithmetic",

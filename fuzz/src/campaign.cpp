@@ -39,22 +39,33 @@ bool same_kind(const Difference& a, const Difference& b) {
   return at == bt;
 }
 
-std::string grasp_text(const auto& g) {
+std::string grasp_text(const auto& g, unsigned base = 0) {
   std::string s;
-  for (auto x : g) s += (s.empty() ? "" : " ") + std::to_string(x);
+  for (auto x : g) s += (s.empty() ? "" : " ") + std::to_string(std::uint64_t{x} + base);
   return s;
 }
 
-std::string summary_text(const Difference& d) {
+// A message with its numbers taken out: parse failures that differ only in a line or an index
+// are the same failure.
+std::string without_numbers(const std::string& m) {
+  std::string s;
+  for (char ch : m)
+    if (ch < '0' || ch > '9') s += ch;
+    else if (s.empty() || s.back() != '#') s += '#';
+  return s;
+}
+
+std::string summary_text(const Difference& d, unsigned base) {
   if (d.status != Answer::Status::ok) return std::string(status_name(d.status)) + " (" + d.message + ")";
   std::string s = "missing " + std::to_string(d.missing.size()) + " extra " + std::to_string(d.extra.size());
   if (!d.missing_pairs.empty() || !d.extra_pairs.empty())
     s += ", pairs missing " + std::to_string(d.missing_pairs.size()) + " extra " + std::to_string(d.extra_pairs.size());
   std::size_t shown = 0;
   for (const auto& t : d.missing)
-    if (shown++ < 3) s += "; missing " + grasp_text(t);
+    if (shown++ < 3) s += "; missing " + grasp_text(t, base);
   for (const auto& t : d.extra)
-    if (shown++ < 3) s += "; extra " + grasp_text(t);
+    if (shown++ < 3) s += "; extra " + grasp_text(t, base);
+  if (base) s += " (1-based)";
   return s;
 }
 
@@ -87,14 +98,15 @@ ContactSet shrink_difference(const ContactSet& set, const PairSpec& pair, const 
   return out;
 }
 
-std::vector<std::string> explain_lines(const ContactSet& set, const Difference& d, std::size_t max_triples) {
+std::vector<std::string> explain_lines(const ContactSet& set, const Difference& d, std::size_t max_triples,
+                                       unsigned base) {
   std::vector<std::string> out;
   std::size_t done = 0;
   auto one = [&](const Triple& t, const char* what) {
     if (done++ >= max_triples) return;
     try {
       const Explanation e = explain_triple(set, t[0], t[1], t[2]);
-      out.push_back(std::string("explain ") + what + " " + grasp_text(t) + ": " + (e.fc ? "FC" : "not FC") +
+      out.push_back(std::string("explain ") + what + " " + grasp_text(t, base) + ": " + (e.fc ? "FC" : "not FC") +
                     (e.found ? ", found by a case condition" : ", no case condition holds"));
       std::size_t lines = 0;
       for (const auto& r : e.reasons)
@@ -102,7 +114,7 @@ std::vector<std::string> explain_lines(const ContactSet& set, const Difference& 
       for (const auto& r : e.degenerate)
         if (lines++ < 8) out.push_back("  degenerate " + r);
     } catch (const std::exception& ex) {
-      out.push_back(std::string("explain ") + what + " " + grasp_text(t) + ": (no explanation: " + ex.what() + ")");
+      out.push_back(std::string("explain ") + what + " " + grasp_text(t, base) + ": (no explanation: " + ex.what() + ")");
     }
   };
   for (const auto& t : d.missing) one(t, "missing");
@@ -135,7 +147,8 @@ struct State {
 // What one completed case adds to the counts; folded into State in shard order.
 struct Contribution {
   std::string family;
-  std::vector<bool> differ, failed;  // per pair of the campaign
+  std::vector<bool> differ, failed, duplicated;  // per pair of the campaign
+  std::vector<std::size_t> tolerated;             // tolerated differences (grasps), per pair
   std::vector<std::pair<std::string, std::string>> recorded;
 };
 
@@ -156,6 +169,10 @@ std::string state_text(const CampaignOptions& o, const State& st) {
   s += "cases " + std::to_string(st.cases) + "\n";
   for (const auto& [p, c] : st.pairs)
     s += "pair " + p + " " + std::to_string(c.cases) + " " + std::to_string(c.differ) + " " + std::to_string(c.failed) + "\n";
+  for (const auto& [p, c] : st.pairs)
+    if (c.tolerated || c.duplicates)
+      s += "tolerated " + p + " " + std::to_string(c.tolerated) + " " + std::to_string(c.tolerated_grasps) + " " +
+           std::to_string(c.duplicates) + "\n";
   for (const auto& [f, n] : st.family_cases) s += "family-cases " + f + " " + std::to_string(n) + "\n";
   for (const auto& [p, m] : st.by_family)
     for (const auto& [f, n] : m) s += "differ " + p + " " + f + " " + std::to_string(n) + "\n";
@@ -188,7 +205,13 @@ bool read_state(const std::string& path, const CampaignOptions& o, State& st) {
       std::string p;
       PairCounts c;
       rest >> p >> c.cases >> c.differ >> c.failed;
-      st.pairs[p] = c;
+      PairCounts& old = st.pairs[p];
+      old.cases = c.cases, old.differ = c.differ, old.failed = c.failed;
+    } else if (key == "tolerated") {
+      std::string p;
+      rest >> p;
+      PairCounts& q = st.pairs[p];
+      rest >> q.tolerated >> q.tolerated_grasps >> q.duplicates;
     } else if (key == "family-cases") {
       std::string f;
       std::uint64_t n = 0;
@@ -247,6 +270,7 @@ CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, st
   std::atomic<bool> halt{false};
   std::exception_ptr error;  // the first failure of a worker or of a state write
   std::map<std::pair<std::string, std::string>, std::uint64_t> recorded_per = st.recorded;  // live, this run
+  std::map<std::string, std::size_t> parse_failures;  // unparsable answers by message, numbers aside
   const std::uint64_t limit_pos =
       o.runs == 0 ? UINT64_MAX : (o.runs > o.shard ? (o.runs - o.shard + o.shards - 1) / o.shards : 0);
 
@@ -271,6 +295,9 @@ CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, st
         ++pc.cases;
         if (k.differ[q]) ++pc.differ, ++st.by_family[o.pairs[q].label()][k.family];
         if (k.failed[q]) ++pc.failed;
+        if (!k.differ[q] && k.tolerated[q]) ++pc.tolerated;
+        pc.tolerated_grasps += k.tolerated[q];
+        if (k.duplicated[q]) ++pc.duplicates;
       }
       for (const auto& r : k.recorded) ++st.recorded[r];
       pending.erase(pending.begin());
@@ -290,12 +317,21 @@ CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, st
       if (record && !pair.strict) ++n;
     }
     if (!record || (!pp && !corpus)) return record && !pair.strict;
+    const bool cmd = pair.test == "cmd" || pair.ref == "cmd";
+    // An unparsable answer seen before (same message, numbers aside) is a format problem, not
+    // a new finding: not worth another shrink.
+    bool repeat_failure = false;
+    if (d.status == Answer::Status::unparsable) {
+      std::lock_guard<std::mutex> lock(mu);
+      repeat_failure = parse_failures[without_numbers(d.message)] > 1;
+    }
     std::size_t runs = 0;
-    const ContactSet small =
-        (o.shrink && pp) ? shrink_difference(g.set, pair, engines, o.shrink_budget, &runs, checkpoint) : g.set;
+    const ContactSet small = (o.shrink && pp && !repeat_failure)
+                                 ? shrink_difference(g.set, pair, engines, o.shrink_budget, &runs, checkpoint)
+                                 : g.set;
     checkpoint();
     std::string scratch;
-    if (pair.test == "cmd" || pair.ref == "cmd") scratch = make_scratch_dir();
+    if (cmd) scratch = make_scratch_dir();
     struct Cleanup {
       std::string& dir;
       ~Cleanup() { remove_tree(dir); }
@@ -310,10 +346,28 @@ CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, st
     f.shrink_runs = runs;
     if (pp) f.diff = compare(pair, engines, c);
     if (pp && !f.diff.any()) f.diff = d;  // (the shrinker keeps the failure; a flaky command may not)
+    f.index_base = o.index_base;
     f.notes.push_back("condition " + (find_family(g.family) ? find_family(g.family)->condition : std::string("?")));
-    for (auto& line : explain_lines(small, f.diff)) f.notes.push_back(line);
+    for (auto& line : explain_lines(small, f.diff, 3, o.index_base))
+      f.notes.push_back(o.renumber ? o.renumber(line) : line);
     std::vector<std::string> fast_lines;
-    if (engines.find(o.fast_label)) {  // the answer is cached when the pair was fast:exact
+    if (cmd) {
+      // The outside tool's settings (its command, tolerance band, output format), not the fast
+      // engine's: this case is about the outside tool.
+      const std::size_t at = o.settings.find("command=");
+      fast_lines.push_back("outside-command " + (at == std::string::npos ? o.settings : o.settings.substr(at)));
+      // The planner author's view of the first differing grasps: verify's reason and margin.
+      if (o.describe) {
+        std::size_t shown = 0;
+        const auto say = [&](const auto& grasp, const char* what) {
+          if (shown++ >= 3) return;
+          for (const auto& line : o.describe(small, std::span<const std::uint32_t>(grasp.data(), grasp.size())))
+            fast_lines.push_back(std::string(what) + " " + grasp_text(grasp, o.index_base) + ": " + line);
+        };
+        for (const auto& t : f.diff.missing) say(t, "verify missing");
+        for (const auto& t : f.diff.extra) say(t, "verify extra");
+      }
+    } else if (engines.find(o.fast_label)) {  // the answer is cached when the pair was fast:exact
       const Difference fd = compare(PairSpec{o.fast_label, "exact", false}, engines, c);
       fast_lines.push_back("fast-engine " + o.fast_label + " " + o.settings);
       for (const auto& t : fd.missing) fast_lines.push_back("fast missing " + grasp_text(t));
@@ -334,7 +388,7 @@ CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, st
     }
     if (pp && pair.strict) {
       log << "\nfuzz: DIFFERENCE " << pair.label() << " (must never differ) on case " << index << " (family "
-          << g.family << ", seed " << o.seed << "): " << summary_text(f.diff) << "\n";
+          << g.family << ", seed " << o.seed << "): " << summary_text(f.diff, o.index_base) << "\n";
       log << "fuzz: shrunk from " << g.set.size() << " to " << small.size() << " contacts";
       if (corpus) log << (name.empty() ? " (already in the corpus)" : ", written to " + o.out_dir + "/" + name + ".json");
       log << ":\n" << canonical_json(small);
@@ -355,6 +409,8 @@ CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, st
     contrib.family = g.family;
     contrib.differ.assign(o.pairs.size(), false);
     contrib.failed.assign(o.pairs.size(), false);
+    contrib.duplicated.assign(o.pairs.size(), false);
+    contrib.tolerated.assign(o.pairs.size(), 0);
     {
       struct Cleanup {
         std::string& dir;
@@ -364,6 +420,18 @@ CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, st
       for (std::size_t k = 0; k < o.pairs.size(); ++k) {
         checkpoint();
         Difference d = compare(o.pairs[k], engines, c);
+        contrib.tolerated[k] = d.tolerated();
+        contrib.duplicated[k] = !d.duplicates.empty();
+        if (d.status == Answer::Status::unparsable && o.pairs[k].strict) {
+          std::lock_guard<std::mutex> lock(mu);
+          const std::size_t same = ++parse_failures[without_numbers(d.message)];
+          if (o.max_same_parse_failures && same >= o.max_same_parse_failures && res.stopped.empty()) {
+            res.stopped = std::to_string(same) + " answers of " + o.pairs[k].test +
+                          " could not be read, each with the same error (the last: " + d.message + "). Expected " +
+                          (o.expected_output.empty() ? std::string("a grasp list") : o.expected_output);
+            halt = true;
+          }
+        }
         if (!d.any()) continue;
         contrib.differ[k] = true;
         contrib.failed[k] = d.status != Answer::Status::ok;
