@@ -280,7 +280,10 @@ int cmd_enumerate(Args& args) {
   if (margins && o.format != GraspFormat::kText)
     throw UsageError("--margins writes text lines: it takes no --count or --format");
   const auto body = [&](std::ostream& os) {
-    auto write = [&](std::string_view b) { os.write(b.data(), static_cast<std::streamsize>(b.size())); };
+    auto write = [&](std::string_view b) {  // stops the run at the first failed write
+      os.write(b.data(), static_cast<std::streamsize>(b.size()));
+      check_stream(os);
+    };
     if (pairs) {
       std::vector<std::array<std::uint32_t, 2>> all;
       if (engine == "exact") all = exact_fc_pairs(*table, &es), esp = &es;
