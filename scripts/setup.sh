@@ -4,7 +4,8 @@ set -euo pipefail
 packages=(cmake ninja-build g++ pkg-config libcgal-dev libgmp-dev libmpfr-dev libboost-dev
           libeigen3-dev doctest-dev nlohmann-json3-dev
           chromium  # the suite opens verify --html's page in it (tests/test_html_report.cpp)
-          python3 python3-dev python3-numpy python3-pytest pybind11-dev)  # the Python module
+          python3 python3-dev python3-numpy python3-pytest pybind11-dev  # the Python module
+          ccache)  # scripts/test.sh compiles through it
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,4 +1,4 @@
-// Golden tests of the exactgrasp command (spec/formats.md "Command line"): every command, every
+// Golden tests of the exactgrasp command (docs/formats.md "Command line"): every command, every
 // exit status, exact stdout. Each run happens in a fresh temporary directory, with a timeout.
 //
 // The goldens live in tests/data/golden/. They were produced once by the tool and then checked:
@@ -732,7 +732,7 @@ TEST_CASE("demo: exit 0, and its numbers are what the other commands say about i
 
 // ---- the spec's own example -------------------------------------------------------------------
 
-TEST_CASE("the contact set printed in spec/formats.md is accepted") {
+TEST_CASE("the contact set printed in docs/formats.md is accepted") {
   // Its "thumb" lists the edges [-1,1], [-1,-1]: the cone between them is the quarter-plane
   // around -x; the two contacts touch along c1's cone edge (the segment from (1,0) to (0,1/2) has
   // slope -1/2, and c0's cone is +-atan(1/2) around +x): exactly on the boundary, not FC.

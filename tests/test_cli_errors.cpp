@@ -1,4 +1,4 @@
-// Bad input to the exactgrasp command (spec/formats.md): every case exits with status exactly 2,
+// Bad input to the exactgrasp command (docs/formats.md): every case exits with status exactly 2,
 // prints one message on stderr naming the file and the place (line, column, field where the
 // formats ask for them), prints nothing on stdout, and leaves no output file (nor FILE.tmp-*)
 // behind when -o FILE was given. Every run is in a fresh directory, with a timeout: a hang or a

@@ -1,4 +1,4 @@
-// Readers for contact sets (spec/formats.md "Numbers", "Contact set").
+// Readers for contact sets (docs/formats.md "Numbers", "Contact set").
 //
 // JSON is parsed by nlohmann's SAX parser, which validates the syntax (strings, escapes, UTF-8,
 // structure, trailing garbage). Two things are done around it:

@@ -9,7 +9,7 @@ tolerates.
 
     float_planner.py [--eps EPS] [--one-based] [--csv] [--top K] [--bug skip-last|accept-boundary] CONTACTS
 
-CONTACTS is a contact set as JSON (spec/formats.md: "p" with "n"/"mu" or "edges") or plain text
+CONTACTS is a contact set as JSON (docs/formats.md: "p" with "n"/"mu" or "edges") or plain text
 ("x y nx ny mu" or "x y lx ly rx ry" per line). Output on stdout: one FC triple per line, indices
 ascending, 0-based (--one-based: 1-based); --csv writes a header "rank,i,j,k,margin" and one CSV
 row per triple; --top K keeps the K triples of largest margin, best first (a top-k planner).
@@ -24,7 +24,7 @@ from fractions import Fraction
 
 
 def number(text):
-    # spec/formats.md numbers: integers, decimals with exponents, fractions; as doubles.
+    # docs/formats.md numbers: integers, decimals with exponents, fractions; as doubles.
     return float(Fraction(str(text)))
 
 

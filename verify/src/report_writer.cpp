@@ -31,7 +31,7 @@ std::string kind_word(bool missing, bool tolerated) {
   return std::string(tolerated ? "tolerated-" : "") + (missing ? "missing" : "extra");
 }
 
-// The counts line: spec/formats.md's "missing M extra E agree A", then " unlisted U" (--subset)
+// The counts line: docs/formats.md's "missing M extra E agree A", then " unlisted U" (--subset)
 // and " tolerated T" (a tolerance band) when those modes are on.
 std::string counts_line(const Verification& v) {
   const VerifyCounts& c = v.counts();

@@ -1,4 +1,4 @@
-// Certificates (spec/formats.md): a proof that a grasp is, or is not, force closure.
+// Certificates (docs/formats.md): a proof that a grasp is, or is not, force closure.
 // A plain data type: the oracle builds them, verify/ checks them without trusting the oracle.
 #pragma once
 #include <array>
@@ -12,7 +12,7 @@ namespace exactgrasp {
 // A grasp: contact indices in ascending order (2 for a pair, 3 for a triple).
 using Grasp = std::vector<std::uint32_t>;
 
-// A certificate (spec/formats.md): proof of FC or of not FC for one grasp.
+// A certificate (docs/formats.md): proof of FC or of not FC for one grasp.
 struct Certificate {
   Grasp grasp;
   bool fc = false;

@@ -1,4 +1,4 @@
-// JSON whose numbers keep their written text, so that 0.1 is read as 1/10 (spec/formats.md).
+// JSON whose numbers keep their written text, so that 0.1 is read as 1/10 (docs/formats.md).
 #pragma once
 #include <string_view>
 

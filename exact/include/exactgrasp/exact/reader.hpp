@@ -1,4 +1,4 @@
-// Readers for the formats of spec/formats.md. Every error is an InputError naming file, line, column, field.
+// Readers for the formats of docs/formats.md. Every error is an InputError naming file, line, column, field.
 //
 // Positions: lines and columns are 1-based. A column counts characters (UTF-8 code points; a tab
 // is one column) from the start of the line, not counting a UTF-8 byte-order mark at the start of

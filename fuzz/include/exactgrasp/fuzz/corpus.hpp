@@ -1,5 +1,5 @@
 // The corpus of shrunk findings (docs/fuzzing.md "Corpus"): per case NAME = FAMILY-HASH,
-//   NAME.json     the contact set (spec/formats.md, explicit edges, canonical text)
+//   NAME.json     the contact set (docs/formats.md, explicit edges, canonical text)
 //   NAME.triples  its exact FC triples, canonical grasp list (written by the tool)
 //   NAME.pairs    its exact FC pairs, canonical
 //   NAME.note     what was found: engine pair, missing/extra grasps, the conditions at fault, and

@@ -61,7 +61,7 @@ inline std::string expected_output(const ReportFormat& format) {
   return s;
 }
 
-// An outside command (run_command): its stdout must be a grasp list of triples (spec/formats.md),
+// An outside command (run_command): its stdout must be a grasp list of triples (docs/formats.md),
 // read as ReportReader reads verify's GRASPS with `format` (--header, --columns, --one-based).
 // A nonzero exit status, a timeout or output the reader rejects is an Answer that failed.
 inline EngineFn command_engine(std::string command, double timeout_seconds, ReportFormat format = {}) {

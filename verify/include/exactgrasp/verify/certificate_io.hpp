@@ -1,4 +1,4 @@
-// Certificates as JSON lines (spec/formats.md), written and read exactly.
+// Certificates as JSON lines (docs/formats.md), written and read exactly.
 #pragma once
 #include <string>
 #include <string_view>

@@ -1,4 +1,4 @@
-// Grasp lists (spec/formats.md "Grasp list"): reading, duplicate detection, canonical writing.
+// Grasp lists (docs/formats.md "Grasp list"): reading, duplicate detection, canonical writing.
 #pragma once
 #include <cstddef>
 #include <cstdint>

@@ -1,4 +1,4 @@
-// Streaming reader of the grasp lists other tools write: the plain grasp list of spec/formats.md,
+// Streaming reader of the grasp lists other tools write: the plain grasp list of docs/formats.md,
 // and the CSV variants users have (a header line, 1-based indices, extra columns, contact ids).
 //
 // The reader holds one buffer (1 MiB, grown only for a longer line) and yields one grasp at a

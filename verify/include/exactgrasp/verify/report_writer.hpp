@@ -48,7 +48,7 @@ using ExplainedHook = std::function<void(const GraspExplanation&, bool missing)>
 void for_each_reported_difference(const Verification& v,
                                   const std::function<void(const std::uint32_t*, bool, std::uint64_t, bool)>& f);
 
-// Text report (spec/formats.md "verify" plus docs/formats.md): the counts line, each difference
+// Text report (docs/formats.md "verify" plus docs/formats.md): the counts line, each difference
 // with its indented explanation, the duplicates, the summary. Returns the summary.
 ReasonSummary write_text_report(std::ostream& os, const Verification& v, const ReportOptions& opt,
                                 const ExplainedHook& hook = {});
@@ -57,7 +57,7 @@ ReasonSummary write_json_report(std::ostream& os, const Verification& v, const R
                                 const ExplainedHook& hook = {});
 // The "ranking" sentence of --margins: whether the listed margins never increase down the list.
 std::string ranking_text(const std::vector<Q>& margins, const std::vector<ListedGrasp>& listed);
-// One certificate line (spec/formats.md) per grasp of truth ∪ reported, in grasp order.
+// One certificate line (docs/formats.md) per grasp of truth ∪ reported, in grasp order.
 std::uint64_t write_certificates(std::ostream& os, const Verification& v);
 
 }  // namespace exactgrasp
