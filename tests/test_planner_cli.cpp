@@ -168,11 +168,12 @@ TEST_CASE("--one-based holds for every output: report, JSON, duplicates, explana
   // Pictures: file names and labels.
   REQUIRE(dir.exists("pics/extra-2-3-4.svg"));
   REQUIRE(dir.exists("pics/missing-2-4-5.svg"));
+  // The picture frames the grasp (contacts 1, 2, 3 counted from 0): their labels, shifted by one.
   const std::string svg = dir.read("pics/extra-2-3-4.svg");
-  CHECK(contains(svg, ">5</text>"));
+  CHECK(contains(svg, ">4</text>"));
   CHECK_FALSE(contains(svg, ">0</text>"));
   const std::string drawn = expect(dir, {"draw", "--one-based", "--grasp", "2,3,4", "box5.txt"}, 0).out;
-  CHECK(contains(drawn, ">5</text>"));
+  CHECK(contains(drawn, ">4</text>"));
   CHECK_FALSE(contains(drawn, ">0</text>"));
   CHECK(contains(drawn, "w_3l"));
   // --conditions: the thesis case conditions only when asked (JSON always has them).

@@ -444,7 +444,8 @@ TEST_SUITE("fuzz campaigns") {
       return files;
     };
     std::mt19937 rng(1234);
-    std::uniform_int_distribution<int> delay(30, 1600);
+    // Early enough that the first rounds land inside a run (1500 cases take under a second here).
+    std::uniform_int_distribution<int> delay(20, 400);
     for (const char* jobs : {"1", "2"}) {
       const std::string ref = std::string("ref") + jobs, run = std::string("run") + jobs;
       CLI_CHECK_STATUS(run_in(d, args(ref, jobs), 120), 0);
