@@ -1,3 +1,4 @@
+#include <charconv>
 #include <algorithm>
 #include <cstdlib>
 
@@ -54,6 +55,23 @@ void Args::expect_positionals(std::size_t min, std::size_t max, const std::strin
   if (positionals_.size() < min || positionals_.size() > max)
     throw UsageError("expected " + what + ", got " + std::to_string(positionals_.size()) +
                      " argument(s)");
+}
+
+std::uint64_t parse_size(const std::string& text, const std::string& option) {
+  std::uint64_t unit = 1, v = 0;
+  std::string digits = text;
+  if (!digits.empty()) {
+    const char u = digits.back();
+    if (u == 'K' || u == 'k') unit = std::uint64_t{1} << 10;
+    if (u == 'M' || u == 'm') unit = std::uint64_t{1} << 20;
+    if (u == 'G' || u == 'g') unit = std::uint64_t{1} << 30;
+    if (unit != 1) digits.pop_back();
+  }
+  const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+  if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos || r.ec != std::errc() ||
+      r.ptr != digits.data() + digits.size() || v == 0 || v > ~std::uint64_t{0} / unit)
+    throw UsageError(option + " expects a positive size in bytes (e.g. 4096, 64M, 2G), got '" + text + "'");
+  return v * unit;
 }
 
 }  // namespace exactgrasp::cli

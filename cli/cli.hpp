@@ -1,5 +1,6 @@
 // Shared pieces of the exactgrasp command: argument parsing, atomic output, command table.
 #pragma once
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -43,6 +44,10 @@ class Args {
   std::vector<std::pair<std::string, std::string>> values_;
   std::vector<std::string> positionals_;
 };
+
+// A size in bytes for an option such as --max-input or --max-memory: digits with an optional K, M
+// or G suffix (powers of 1024), positive and within 64 bits; else a UsageError naming `option`.
+std::uint64_t parse_size(const std::string& text, const std::string& option);
 
 // An output file that appears only complete, written safely (exact/output_file.hpp,
 // docs/reliability.md): write through to devices and FIFOs, follow symbolic links, keep the mode.

@@ -163,32 +163,13 @@ EnumerateOutput output_options(const Args& args, std::size_t contacts) {
   return o;
 }
 
-// "123", "64K", "512M", "24G" (powers of 1024) for --max-memory.
-std::uint64_t parse_bytes(const std::string& text) {
-  std::uint64_t v = 0, unit = 1;
-  std::string digits = text;
-  if (!digits.empty()) {
-    const char u = digits.back();
-    if (u == 'K' || u == 'k') unit = 1ull << 10;
-    if (u == 'M' || u == 'm') unit = 1ull << 20;
-    if (u == 'G' || u == 'g') unit = 1ull << 30;
-    if (u == 'T' || u == 't') unit = 1ull << 40;
-    if (unit != 1) digits.pop_back();
-  }
-  const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), v);
-  if (digits.empty() || r.ec != std::errc() || r.ptr != digits.data() + digits.size() || v == 0 ||
-      v > (~std::uint64_t{0}) / unit)
-    throw UsageError("--max-memory: expected a positive size such as 512M or 24G, got '" + text + "'");
-  return v * unit;
-}
-
 // The output-sensitive engines keep n × n bitmaps: the FC pairs (n²/8 bytes) and, per thread,
 // the candidates (3n²/8 bytes) and a copy of the pairs. Refuse at once what would not fit in
 // --max-memory (default: the machine's physical memory), naming the numbers, instead of failing
 // hours later.
 void check_memory(const Args& args, std::size_t n, unsigned threads, bool pairs) {
   std::uint64_t limit = 0;
-  if (auto m = args.value("--max-memory")) limit = parse_bytes(*m);
+  if (auto m = args.value("--max-memory")) limit = parse_size(*m, "--max-memory");
   else limit = static_cast<std::uint64_t>(::sysconf(_SC_PHYS_PAGES)) * static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
   const long double nn = static_cast<long double>(n) * static_cast<long double>(n);
   const long double need = pairs ? nn / 8 : threads == 1 ? nn / 2 : nn / 8 + static_cast<long double>(threads) * nn / 2;

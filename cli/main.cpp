@@ -43,20 +43,7 @@ void take_max_input(std::vector<std::string>& args) {
     } else {
       continue;
     }
-    std::uint64_t scale = 1;
-    std::string digits = value;
-    if (!digits.empty()) {
-      const char s = digits.back();
-      if (s == 'K' || s == 'k') scale = 1ULL << 10;
-      if (s == 'M' || s == 'm') scale = 1ULL << 20;
-      if (s == 'G' || s == 'g') scale = 1ULL << 30;
-      if (scale != 1) digits.pop_back();
-    }
-    if (digits.empty() || digits.size() > 12 || digits.find_first_not_of("0123456789") != std::string::npos ||
-        std::stoull(digits) == 0)
-      throw exactgrasp::cli::UsageError("--max-input expects a positive size in bytes (e.g. 4096, 64M, 2G), got '" +
-                                        value + "'");
-    exactgrasp::set_max_input_bytes(static_cast<std::size_t>(std::stoull(digits) * scale));
+    exactgrasp::set_max_input_bytes(static_cast<std::size_t>(exactgrasp::cli::parse_size(value, "--max-input")));
     args.erase(args.begin() + static_cast<std::ptrdiff_t>(k), args.begin() + static_cast<std::ptrdiff_t>(k + used));
     --k;
   }

@@ -202,6 +202,6 @@ TEST_CASE("enumerate --max-memory: input whose bitmaps would not fit is refused 
   expect(dir, {"enumerate", "--pairs", "--max-memory", "2K", "line.txt"}, 0);
   // The brute force keeps no bitmaps.
   expect(dir, {"enumerate", "--engine", "brute", "--max-memory", "1K", "--count", "line.txt"}, 0);
-  for (const std::string bad : {"0", "-5", "12X", "G", "99999999999999999999T"})
+  for (const std::string bad : {"0", "-5", "12X", "G", "1T", "99999999999G"})
     CHECK(contains(expect(dir, {"enumerate", "--max-memory", bad, "line.txt"}, 2).err, "--max-memory"));
 }
