@@ -274,7 +274,7 @@ int cmd_enumerate(Args& args) {
       // A shard's pairs: those whose first index is in the shard's anchors.
       auto lo = std::lower_bound(all.begin(), all.end(), std::array<std::uint32_t, 2>{o.anchors.begin, 0});
       auto hi = std::lower_bound(all.begin(), all.end(), std::array<std::uint32_t, 2>{o.anchors.end, 0});
-      const std::span<const std::array<std::uint32_t, 2>> mine(&*lo, static_cast<std::size_t>(hi - lo));
+      const std::span<const std::array<std::uint32_t, 2>> mine(all.data() + (lo - all.begin()), static_cast<std::size_t>(hi - lo));
       if (o.format == GraspFormat::kCount) {
         os << mine.size() << "\n";
         return;
