@@ -14,6 +14,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <mpfr.h>
+
 #include "exactgrasp/exact/explain.hpp"
 #include "exactgrasp/fuzz/corpus.hpp"
 #include "exactgrasp/fuzz/shrink.hpp"
@@ -449,6 +451,11 @@ CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, st
   };
 
   auto worker = [&]() {
+    // MPFR keeps per-thread caches and an mpz pool (decimal margins in notes use it): free them
+    // before the thread ends, or they leak with its thread-local storage.
+    struct FreeMpfrCaches {
+      ~FreeMpfrCaches() { mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE); }
+    } free_caches;
     try {
       for (;;) {
         if (must_stop()) return;
