@@ -1,13 +1,16 @@
 #include "exactgrasp/exact/triple_sink.hpp"
 
-#include <cmath>
+#include <bit>
 
 namespace exactgrasp {
 
+// Only exact integer inputs and correctly rounded + − × ÷ (no libm): every machine computes the
+// same costs, so shards cut on different machines still meet exactly.
 double anchor_cost(std::uint32_t n, std::uint32_t i) {
   if (i + 1 >= n) return 0;
-  const double m = static_cast<double>(n - 1 - i);
-  return m * m + 16 * m * std::log2(m + 1);
+  const std::uint32_t mi = n - 1 - i;
+  const double m = static_cast<double>(mi);
+  return m * m + 16 * m * static_cast<double>(std::bit_width(std::uint64_t{mi} + 1));
 }
 
 AnchorRange shard_anchors(std::uint32_t n, std::uint32_t k, std::uint32_t N) {
