@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -129,6 +130,12 @@ unsigned parse_count(const std::string& text, const char* option, unsigned lo, u
   return v;
 }
 
+// --threads N (default: every core).
+unsigned output_threads(const Args& args) {
+  if (auto t = args.value("--threads")) return parse_count(*t, "--threads", 1, 1024);
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
 EnumerateOutput output_options(const Args& args, std::size_t contacts) {
   EnumerateOutput o;
   const auto n = static_cast<std::uint32_t>(contacts);
@@ -140,9 +147,7 @@ EnumerateOutput output_options(const Args& args, std::size_t contacts) {
     o.format = GraspFormat::kCount;
   }
   if (args.has("--one-based")) o.base = 1;
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  o.threads = cores;
-  if (auto t = args.value("--threads")) o.threads = parse_count(*t, "--threads", 1, 1024);
+  o.threads = output_threads(args);
   o.anchors = AnchorRange{0, n};
   if (auto sh = args.value("--shard")) {
     const auto slash = sh->find('/');
@@ -164,24 +169,43 @@ EnumerateOutput output_options(const Args& args, std::size_t contacts) {
 }
 
 // The output-sensitive engines keep n × n bitmaps: the FC pairs (n²/8 bytes) and, per thread,
-// the candidates (3n²/8 bytes) and a copy of the pairs. Refuse at once what would not fit in
-// --max-memory (default: the machine's physical memory), naming the numbers, instead of failing
-// hours later.
-void check_memory(const Args& args, std::size_t n, unsigned threads, bool pairs) {
-  std::uint64_t limit = 0;
-  if (auto m = args.value("--max-memory")) limit = parse_size(*m, "--max-memory");
-  else limit = static_cast<std::uint64_t>(::sysconf(_SC_PHYS_PAGES)) * static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
-  const long double nn = static_cast<long double>(n) * static_cast<long double>(n);
-  const long double need = pairs ? nn / 8 : threads == 1 ? nn / 2 : nn / 8 + static_cast<long double>(threads) * nn / 2;
-  if (limit == 0 || need <= static_cast<long double>(limit)) return;
+// the candidates (3n²/8 bytes) and a copy of the pairs. What would not fit in --max-memory
+// (default: the machine's physical memory) is refused by the reader at the first contact too
+// many (file and line, exit 2), naming the numbers — not after the whole file is parsed, and
+// not hours later.
+struct MemoryBound {
+  std::uint64_t limit = 0;  // bytes; 0: unknown (no bound)
+  long double per_n2 = 0;   // bytes per n²
+  std::size_t max_contacts() const {
+    if (limit == 0) return kMaxContacts;
+    const auto n = static_cast<std::size_t>(std::sqrt(static_cast<long double>(limit) / per_n2));
+    std::size_t m = n;  // the largest m with per_n2·m² <= limit (sqrt's rounding mended)
+    while (m > 0 && per_n2 * static_cast<long double>(m) * static_cast<long double>(m) > static_cast<long double>(limit)) --m;
+    while (per_n2 * static_cast<long double>(m + 1) * static_cast<long double>(m + 1) <= static_cast<long double>(limit) &&
+           m < kMaxContacts)
+      ++m;
+    return std::min(m, kMaxContacts);
+  }
+};
+
+MemoryBound memory_bound(const Args& args, unsigned threads, bool pairs) {
+  MemoryBound b;
+  if (auto m = args.value("--max-memory")) b.limit = parse_size(*m, "--max-memory");
+  else b.limit = static_cast<std::uint64_t>(::sysconf(_SC_PHYS_PAGES)) * static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
+  b.per_n2 = pairs ? 0.125L : threads == 1 ? 0.5L : 0.125L + static_cast<long double>(threads) * 0.5L;
+  return b;
+}
+
+std::string memory_reason(const Args& args, const MemoryBound& b, bool pairs) {
   char msg[400];
+  const auto m = static_cast<long double>(b.max_contacts() + 1);
   std::snprintf(msg, sizeof msg,
-                "%zu contacts need about %.0Lf bytes for the engine's bitmaps (n^2/8 for the FC pairs%s), more "
-                "than the %s of %llu bytes; use fewer --threads, --engine brute (no bitmaps, O(n^3) time), or "
-                "raise --max-memory",
-                n, need, pairs ? "" : ", n^2/2 per thread", args.value("--max-memory") ? "--max-memory" : "physical memory",
-                static_cast<unsigned long long>(limit));
-  throw UsageError(msg);
+                "%zu contacts would need about %.0Lf bytes for the engine's bitmaps (n^2/8 for the FC pairs%s), "
+                "more than the %s of %llu bytes; use fewer --threads, --engine brute (no bitmaps, O(n^3) time), "
+                "or raise --max-memory",
+                b.max_contacts() + 1, b.per_n2 * m * m, pairs ? "" : ", n^2/2 per thread",
+                args.value("--max-memory") ? "--max-memory" : "physical memory", static_cast<unsigned long long>(b.limit));
+  return msg;
 }
 
 }  // namespace
@@ -226,10 +250,18 @@ int cmd_enumerate(Args& args) {
     if (engine != "exact" && engine != "fast") throw UsageError("--case-b applies to the engines exact and fast");
     if (args.has("--shadow")) throw UsageError("--shadow runs the rows (--case-b rows)");
   }
-  const ContactSet set = read_contact_file(args.positionals()[0], ReadOptions{args.has("--as-double")});
+  const bool pairs = args.has("--pairs");
+  ReadOptions read_options{args.has("--as-double")};
+  if (engine == "exact" || engine == "fast") {
+    const MemoryBound bound = memory_bound(args, output_threads(args), pairs);
+    if (bound.max_contacts() < kMaxContacts) {
+      read_options.max_contacts = bound.max_contacts();
+      read_options.max_contacts_reason = memory_reason(args, bound, pairs);
+    }
+  }
+  const ContactSet set = read_contact_file(args.positionals()[0], read_options);
   if (engine == "fast" || engine == "double-brute")  // never a garbage answer with exit 0
     if (const auto problem = fast::double_range_problem(set)) throw InputError(problem->where, problem->message);
-  const bool pairs = args.has("--pairs");
   if (args.has("--json") && !args.has("--shadow")) throw UsageError("--json goes with --shadow");
   if (args.has("--shadow")) {
     if (engine != "fast") throw UsageError("--shadow runs with --engine fast");
@@ -250,7 +282,6 @@ int cmd_enumerate(Args& args) {
   }
   const auto t0 = std::chrono::steady_clock::now();
   const EnumerateOutput o = output_options(args, set.size());
-  if (engine == "exact" || engine == "fast") check_memory(args, set.size(), o.threads, pairs);
   EngineStats es;
   FilterStats fs;
   const EngineStats* esp = nullptr;

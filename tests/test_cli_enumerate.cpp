@@ -194,11 +194,21 @@ TEST_CASE("enumerate --max-memory: input whose bitmaps would not fit is refused 
   dir.write("line.txt", s);
   Result r = expect(dir, {"enumerate", "--threads", "1", "--max-memory", "4K", "line.txt"}, 2);
   CHECK(r.out.empty());
-  CHECK(contains(r.err, "100 contacts need about 5000 bytes"));
+  // 90^2/2 = 4050 <= 4096 < 91^2/2: the reader stops at contact 91 (line 91), naming the numbers.
+  CHECK_MESSAGE(contains(r.err, "line.txt:91"), r.err);
+  CHECK(contains(r.err, "more than 90 contacts"));
+  CHECK(contains(r.err, "91 contacts would need about 4140 bytes"));
   CHECK(contains(r.err, "--max-memory"));
+  // At once: the rest of the file is never parsed (a bad line after the cap is not the error).
+  dir.write("line-bad-tail.txt", s + "this is not a contact\n");
+  Result t = expect(dir, {"enumerate", "--threads", "1", "--max-memory", "4K", "line-bad-tail.txt"}, 2);
+  CHECK_MESSAGE(contains(t.err, "more than 90 contacts"), t.err);
+  CHECK(!contains(t.err, "this is not"));
   CHECK(expect(dir, {"enumerate", "--threads", "1", "--max-memory", "5K", "--count", "line.txt"}, 0).out == "0\n");
   // Two threads need n^2/8 + 2 n^2/2 = 11250 bytes; pairs n^2/8 = 1250.
-  CHECK(contains(expect(dir, {"enumerate", "--threads", "2", "--max-memory", "10K", "line.txt"}, 2).err, "11250"));
+  // (96^2 · 9/8 = 10368 > 10240 >= 95^2 · 9/8).
+  CHECK(contains(expect(dir, {"enumerate", "--threads", "2", "--max-memory", "10K", "line.txt"}, 2).err,
+                 "96 contacts would need about 10368 bytes"));
   expect(dir, {"enumerate", "--pairs", "--max-memory", "2K", "line.txt"}, 0);
   // The brute force keeps no bitmaps.
   expect(dir, {"enumerate", "--engine", "brute", "--max-memory", "1K", "--count", "line.txt"}, 0);

@@ -707,3 +707,23 @@ TEST_CASE("files: read_contact_file picks the format by name") {
   const std::string bad = dir.write("bad.csv", std::string("0 0 1 0 1\n\0", 11));
   CHECK_INPUT_ERROR(read_contact_file(bad), bad, 2, 1, "", "NUL byte");
 }
+
+TEST_CASE("max_contacts: the first contact too many is an error at its line, text and JSON") {
+  ReadOptions o;
+  o.max_contacts = 3;
+  const std::string text = "# four\n0 0 1 0 1\n1 0 1 0 1\n2 0 1 0 1\n  3 0 1 0 1\n";
+  // Exactly at the bound is fine; one more is refused at that contact.
+  CHECK(read_contacts_text("0 0 1 0 1\n1 0 1 0 1\n2 0 1 0 1\n", "t.txt", o).size() == 3);
+  CHECK_INPUT_ERROR(read_contacts_text(text, "t.txt", o), "t.txt", 5, 3, "",
+                    "more than 3 contacts: contact sets of 2^21 (2097152) contacts or more are not supported");
+  o.max_contacts_reason = "the bitmaps would not fit";
+  CHECK_INPUT_ERROR(read_contacts_text(text, "t.txt", o), "t.txt", 5, 3, "", "more than 3 contacts: the bitmaps would not fit");
+  const std::string c = R"({"p": [0, 0], "n": [1, 0], "mu": 1})";
+  const std::string three = "{\"contacts\": [" + c + ", " + c + ", " + c + "]}";
+  const std::string four = "{\"contacts\": [" + c + ", " + c + ", " + c + ",\n " + c + "]}";
+  CHECK(read_contacts_json(three, "c.json", o).size() == 3);
+  CHECK_INPUT_ERROR(read_contacts_json(four, "c.json", o), "c.json", 2, 2, "contacts[3]", "more than 3 contacts");
+  // The default bound is 2^21 - 1, every command's limit.
+  CHECK(ReadOptions{}.max_contacts == kMaxContacts);
+  CHECK(kMaxContacts == 2097151);
+}

@@ -294,6 +294,17 @@ Q take(Q q, const ReadOptions& options, const Where& where) {
   if (overflow) throw InputError(where, "beyond the range of a double (--as-double)");
   return d;
 }
+
+// Called before contact number `count` (0-based) is added: refuse the first contact too many.
+void check_contact_count(std::size_t count, const ReadOptions& options, const Where& where) {
+  if (count < options.max_contacts) return;
+  std::string msg = "more than " + std::to_string(options.max_contacts) + " contacts";
+  if (options.max_contacts_reason.empty())
+    msg += ": contact sets of 2^21 (2097152) contacts or more are not supported";
+  else
+    msg += ": " + options.max_contacts_reason;
+  throw InputError(where, msg);
+}
 }  // namespace
 
 ContactSet read_contacts(std::string_view text, const std::string& name, const ReadOptions& options) {
@@ -513,6 +524,7 @@ ContactSet read_contacts_text(std::string_view text, const std::string& name, co
       }
     }
     c.where = Where{name, tl.line, tl.fields[0].column, ""};
+    check_contact_count(set.contacts.size(), options, c.where);
     if (id_at != SIZE_MAX) c.id = std::string(unquote(line.fields[id_at].text));
     set.contacts.push_back(std::move(c));
   });
@@ -862,6 +874,8 @@ class Validator {
         throw InputError(at(value, "contacts"),
                          "expected an array of contacts, got " + describe(value));
       }
+      if (value.items.size() > options_.max_contacts)
+        check_contact_count(value.items.size(), options_, at(value.items[options_.max_contacts], index_path("contacts", options_.max_contacts)));
       set.contacts.reserve(value.items.size());
       for (std::size_t i = 0; i < value.items.size(); ++i) {
         set.contacts.push_back(contact(value.items[i], index_path("contacts", i)));

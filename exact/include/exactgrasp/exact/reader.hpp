@@ -39,8 +39,20 @@ inline constexpr std::size_t kMaxNumberLength = 100000;
 // How numbers are taken. `as_double`: every number is rounded to the nearest binary64 (correctly,
 // through MPFR, subnormals included) as it is read, before anything is computed from it — what a
 // double-based tool sees; a number beyond the double range is an InputError. (--as-double)
+// The most contacts any command accepts: grasp indices, the verifier's triple ranks and every
+// format assume n < 2^21 (n(n-1)(n-2) fits in 63 bits).
+inline constexpr std::size_t kMaxContacts = (std::size_t{1} << 21) - 1;
+
 struct ReadOptions {
+  ReadOptions() = default;
+  explicit ReadOptions(bool as_double_numbers) : as_double(as_double_numbers) {}
   bool as_double = false;
+  // A set with more contacts is an InputError at the first contact too many (its file and line),
+  // raised as soon as that contact is read — not after the whole file has been parsed. A command
+  // that needs a smaller bound (enumerate's bitmaps in --max-memory) lowers it and says why in
+  // `max_contacts_reason` (appended to the message).
+  std::size_t max_contacts = kMaxContacts;
+  std::string max_contacts_reason;
 };
 
 // A contact set from a file: .json, or plain text (.txt, .csv, anything else) per formats.md.
