@@ -160,6 +160,8 @@ TEST_CASE("Case (b) by rows equals the brute force and the wholesale source on e
       CHECK(engine(g.set, &sw, CaseBMode::wholesale) == want);
       CHECK(sr.b_arc_row_mismatch == 0);  // exact signs: every wrench of an arc satisfies its row
       CHECK(sr.b_tested <= sw.b_tested);
+      // Rows: the (b) source tests nothing (anchors without a frame keep the wholesale proposals).
+      if (sr.anchors_without_frame == 0) CHECK(sr.b_tested == 0);
       for (unsigned src : {EngineStats::kB1i, EngineStats::kB1ii, EngineStats::kB2ii, EngineStats::kB2iii})
         by_rows += sr.found[src];
     }
@@ -168,7 +170,7 @@ TEST_CASE("Case (b) by rows equals the brute force and the wholesale source on e
   CHECK(by_rows > 0);
 }
 
-TEST_CASE("Case (b) on grid-sampled rectangles: the rows find what the wholesale source tested, with far fewer tests") {
+TEST_CASE("Case (b) on grid-sampled rectangles: the rows find what the wholesale source tested, with no test") {
   for (const Q& mu : {Q(1), Q(1, 2)}) {
     const ContactSet s = fuzz::grid_rectangle(3, 2, 3, mu);
     CAPTURE(mu.get_str());
@@ -179,24 +181,31 @@ TEST_CASE("Case (b) on grid-sampled rectangles: the rows find what the wholesale
     CHECK(sr.b_row_evaluations > 0);
     CHECK(sr.found[EngineStats::kOnPlane] + sr.found[EngineStats::kB1i] + sr.found[EngineStats::kB2ii] > 0);
     // The wholesale source's tests were mostly refused; the rows' remainder is a small fraction.
-    CHECK(sw.b_rejected > 10 * (sr.b_tested + 1));
-    CHECK(sr.b_tested * 20 < sw.b_tested);
+    CHECK(sw.b_rejected > 10);
+    CHECK(sr.b_tested == 0);  // no wasted exact test: every (b) row and rule is exact
   }
 }
 
-TEST_CASE("the tested remainder of (b) is needed: FC only through -w_ir inside F_j + F_k (pinned)") {
-  // Found by the random run below with the remainder switched off: anchor 0's left edge is a
-  // positive multiple of w_2r (a ∈ span(F_2), no A.1), A.3 sits on its boundary, and the triple
-  // is FC only because −w_0r ∈ int(F_1 + F_2) — the beta (c) this engine does not run.
+TEST_CASE("a on F_l's boundary beyond A.3 and A.4: FC only through -w_ir inside F_j + F_k, decided by the rule (pinned, C8)") {
+  // Found by the random run below with the former tested remainder switched off: anchor 0's left
+  // edge is a positive multiple of w_2r (a ∈ span(F_2), no A.1), A.3 sits on its boundary, and
+  // the triple is FC only because −w_0r ∈ int(F_1 + F_2) — the beta (c) this engine does not
+  // run. The projections along a of w_2l, w_0r, w_1l, w_1r positively span the plane (the rule
+  // of docs/engine.md, lemma 2): reported with no exact test.
   ContactSet s;
   s.contacts = {edge(2, 1, 1, 2, 0, -2), edge(1, -2, 0, 2, 2, 0), edge(1, -1, Q(1, 2), -1, Q(-1, 2), -1)};
   EngineStats st;
   const Triples got = engine(s, &st);
   REQUIRE(got == brute(s));
   REQUIRE(got.size() == 1);
-  CHECK(st.only[EngineStats::kSpan] == 1);
-  CHECK(st.b_tested == 1);
-  CHECK(st.b_rejected == 0);
+  CHECK(st.only[EngineStats::kEdge] == 1);
+  CHECK(st.found[EngineStats::kB2ii] == 0);
+  CHECK(st.b_tested == 0);
+  CHECK(st.tested == 0);
+  EngineStats sw;
+  CHECK(engine(s, &sw, CaseBMode::wholesale) == got);
+  CHECK(sw.only[EngineStats::kSpan] == 1);
+  CHECK(sw.b_tested == 1);
 }
 
 TEST_CASE("--stats: per-source counts agree with an independent count of the (a) condition and the pairs") {

@@ -76,10 +76,15 @@ inline constexpr const char* kDecisionNames[static_cast<unsigned>(Decision::kCou
 // Rows are those of seed::a1_row … a4_row; the engine's own (b) rules have row 1: "on the plane"
 // (a wrench of j on Π_i inside −F_i: b1-i with F_i as the fan), "coplanar" (A.1 with F_k ⊂ Π_i,
 // seed-errata C2); (a) is one query, (c) one arc or one visited wrench.
-enum class Condition : unsigned { kA1, kA2, kA3, kA4, kOnPlane, kCoplanar, kCaseA, kCaseC, kCount };
+// "(b) a on F_l's boundary" is the engine's exact rule for a contact l with a ∈ span(F_l) where
+// A.1 fails and a is a positive multiple of a boundary wrench p of F_l (or F_l a ray along a):
+// the projections along a of p′, w_ir, w_ml, w_mr positively span the plane (docs/engine.md,
+// "Case (b) by rows"); its rows: 1 p′ off Π_i, 2 p′ on Π_i, 3 F_l a ray.
+enum class Condition : unsigned { kA1, kA2, kA3, kA4, kOnPlane, kCoplanar, kCaseA, kCaseC, kEdge, kCount };
 inline constexpr const char* kConditionNames[static_cast<unsigned>(Condition::kCount)] = {
-    "A.1", "A.2", "A.3", "A.4", "(b) on the anchor plane", "(b) coplanar A.1 (C2)", "(a)", "(c)"};
-inline constexpr unsigned kConditionRows[static_cast<unsigned>(Condition::kCount)] = {6, 6, 8, 6, 1, 1, 1, 1};
+    "A.1", "A.2", "A.3", "A.4", "(b) on the anchor plane", "(b) coplanar A.1 (C2)", "(a)", "(c)",
+    "(b) a on F_l's boundary (projections along a)"};
+inline constexpr unsigned kConditionRows[static_cast<unsigned>(Condition::kCount)] = {6, 6, 8, 6, 1, 1, 1, 1, 3};
 
 template <class K>
 void note_condition(const K& k, Condition c, unsigned row, std::uint32_t anchor, std::uint32_t c1,
@@ -112,12 +117,12 @@ void note_decision(const K& k, Decision d) {
 
 // Where each FC triple came from, for --stats.
 struct EngineStats {
-  enum Source : unsigned { kCrossing = 0, kOnPlane, kSpan, kCone, kB1i, kB1ii, kB2ii, kB2iii, kPair, kSources };
+  enum Source : unsigned { kCrossing = 0, kOnPlane, kSpan, kCone, kB1i, kB1ii, kB2ii, kB2iii, kEdge, kPair, kSources };
   static constexpr const char* kSourceNames[kSources] = {
       "(a) fan crossing", "(b) wrench on the anchor plane inside -F_i",
       "(b) anchor edge in the plane of a fan (tested)", "(c) -w_il inside F_j + F_k",
       "(b) b1-i: A.1 and A.2 (and C2)", "(b) b1-ii: A.1, A.2 on a mixed fan", "(b) b2-ii: A.3",
-      "(b) b2-iii: A.4", "FC pair + any third"};
+      "(b) b2-iii: A.4", "(b) a on F_l's boundary: projections along a", "FC pair + any third"};
   // Proposals by each source, none with an FC pair: (a) and (c) count repeats (a pair proposed by
   // several wrench pairs); the (b) sources count, per anchor and contact they mark, its partners.
   std::uint64_t proposed[kSources] = {};
@@ -131,7 +136,7 @@ struct EngineStats {
   std::uint64_t anchors_without_frame = 0;  // dependent w_il, w_ir (frictionless anchor)
   std::uint64_t wedge_scanned = 0;          // wrenches looked at by the (c) sweeps (FC-pair ones skipped)
   // Case (b): the exact tests of candidates only (b) proposed (wholesale: every (b) candidate;
-  // rows: the tested remainder, docs/engine.md) and how many of those the test refused; the row
+  // rows: only anchors without a frame, docs/engine.md) and how many of those the test refused; the row
   // evaluations of A.1–A.4; rows refusing a wrench the arc proposed (exact kernels: never).
   std::uint64_t b_tested = 0, b_rejected = 0, b_row_evaluations = 0, b_arc_row_mismatch = 0;
   double seconds_case_b = 0;   // the (b) source (rows: classes, rows, arcs; wholesale: the marking)
@@ -463,11 +468,10 @@ class Engine {
           std::uint64_t* bw = &b_bits_[(j * stride_ + w) * kBSlots];
           for (std::size_t t = 0; t < kBSlots; ++t) {
             bs[t] = bw[t] & free, bw[t] = 0;
-            if (t < kCertainBSlots) brows |= bs[t];
+            brows |= bs[t];
           }
         }
         plane |= bs[kOnPlaneSlot];
-        span |= bs[kRemainderSlot];
         std::uint64_t cand = cross | cone | span | plane | brows;
         if (cand == 0 && pairs == 0) continue;
         stats.candidates += popcount64(cand);
@@ -518,14 +522,16 @@ class Engine {
   // Triples, and found / only per source, for 64 verified candidates at once (a bit set per source).
   void count_sources(std::uint64_t cross, std::uint64_t plane, std::uint64_t span, std::uint64_t cone,
                      const std::uint64_t* bs) {
-    const std::uint64_t by[8] = {cross, plane, span, cone, bs[kB1iSlot], bs[kB1iiSlot], bs[kB2iiSlot], bs[kB2iiiSlot]};
+    const std::uint64_t by[9] = {cross,          plane,           span,           cone,         bs[kB1iSlot],
+                                 bs[kB1iiSlot],  bs[kB2iiSlot],   bs[kB2iiiSlot], bs[kEdgeSlot]};
     static_assert(EngineStats::kCrossing == 0 && EngineStats::kOnPlane == 1 && EngineStats::kSpan == 2 &&
-                  EngineStats::kCone == 3 && EngineStats::kB1i == 4 && EngineStats::kB2iii == 7);
+                  EngineStats::kCone == 3 && EngineStats::kB1i == 4 && EngineStats::kB2iii == 7 &&
+                  EngineStats::kEdge == 8);
     std::uint64_t all = 0, multi = 0;  // multi: proposed by two sources or more
-    for (unsigned s = 0; s < 8; ++s) multi |= all & by[s], all |= by[s];
+    for (unsigned s = 0; s < 9; ++s) multi |= all & by[s], all |= by[s];
     if (all == 0) return;
     stats.triples += popcount64(all);
-    for (unsigned s = 0; s < 8; ++s)
+    for (unsigned s = 0; s < 9; ++s)
       if (by[s]) {
         stats.found[s] += popcount64(by[s] & all);
         stats.only[s] += popcount64(by[s] & ~multi);
@@ -533,10 +539,10 @@ class Engine {
   }
 
   // ---- Case (b): the seed's A.1–A.4 on the anchor's own data (docs/engine.md step 4) ----
-  // Every pair a row certifies is FC (the row holds strictly), so it is reported with no test,
-  // one slot per condition for --stats.
-  enum BSlot : std::size_t { kOnPlaneSlot = 0, kB1iSlot, kB1iiSlot, kB2iiSlot, kB2iiiSlot, kRemainderSlot, kBSlots };
-  static constexpr std::size_t kCertainBSlots = kRemainderSlot;  // the slots before it need no test
+  // Every pair a row certifies is FC (the row holds strictly, or the rule is an exact
+  // necessary-and-sufficient condition), so it is reported with no test, one slot per condition
+  // for --stats.
+  enum BSlot : std::size_t { kOnPlaneSlot = 0, kB1iSlot, kB1iiSlot, kB2iiSlot, kB2iiiSlot, kEdgeSlot, kBSlots };
   void propose_b(BSlot slot, std::uint32_t j, std::uint32_t k) {
     if (j > k) std::swap(j, k);
     b_bits_[(j * stride_ + k / 64) * kBSlots + slot] |= bit(k);
@@ -654,7 +660,7 @@ class Engine {
         }
       }
       if (!line) {
-        remainder(A, l, proposed[kRemainderSlot]);  // tested
+        edge_.push_back(l);  // a on F_l's boundary or outside F_l: decided below
         continue;
       }
       // A.2's r: the open half-space beyond the plane of F_l (which contains a) away from w_ir,
@@ -746,6 +752,58 @@ class Engine {
             report(kB2iiiSlot, k, j);
         }
     }
+    // a ∈ span(F_l) without A.1 (nor C2). If a ≡ p ∈ F_l (a positive multiple of a boundary
+    // wrench, C3) or F_l is a ray along a, F_i ∪ F_l contain the whole line of a, so {i, l, m} is
+    // FC iff the projections along a of p′, w_ir, w_ml, w_mr positively span the plane (lemma 2
+    // of docs/engine.md): an exact rule, no test. Otherwise (a outside F_l, or F_l a ray along
+    // −a) the triple is FC only if (a), the rule on the plane, (c) for m or m's own (b) finds it
+    // (lemma 3): nothing to do here. Partners: F_m must have a wrench strictly on the other side of
+    // H = span(F_l) from w_ir (A.2's arc), or on both sides of Π_i when w_ir ∈ H (F_l ⊂ Π_i) or
+    // F_l is a ray; and the six wrenches must have some strictly on both sides of Π_i.
+    for (std::uint32_t l : edge_) {
+      const std::size_t ll = 2 * std::size_t{l}, lr = ll + 1;
+      const bool ray = fan_is_ray(l);
+      std::size_t p = W;  // the wrench of F_l at A (a positive multiple of a)
+      note_decision(k_, Decision::kCaseBRows);
+      if (half_index_[ll] < 0 && ord.at_anchor(pt(ll))) p = ll;
+      else if (!ray && half_index_[lr] < 0 && ord.at_anchor(pt(lr))) p = lr;
+      if (p == W) continue;
+      const std::size_t pp = p ^ 1u;
+      // X: the wrenches whose projections along a must positively span (those ∥ a project to 0).
+      std::size_t X[4];
+      unsigned nx = 0;
+      if (!ray) X[nx++] = pp;
+      X[nx++] = A.ir;
+      const unsigned fixed = nx;
+      const unsigned row_no = ray ? 3 : (raw_side_[pp] == 0 ? 2 : 1);
+      auto decide = [&](std::uint32_t m) {
+        if (m == l || is_pair(i, m) || is_pair(l, m) || has_b(kEdgeSlot, l, m) || has_b(kB2iiSlot, l, m) ||
+            has_b(kB2iiiSlot, l, m))
+          return;
+        const int s0 = raw_side_[2 * m], s1 = raw_side_[2 * m + 1];
+        const bool l_up = raw_side_[ll] > 0 || raw_side_[lr] > 0, l_down = raw_side_[ll] < 0 || raw_side_[lr] < 0;
+        if (!((l_up || s0 > 0 || s1 > 0) && (l_down || s0 < 0 || s1 < 0))) return;  // Π_i
+        nx = fixed;
+        for (std::size_t w : {2 * std::size_t{m}, 2 * std::size_t{m} + 1})
+          if (half_index_[w] >= 0) X[nx++] = w;
+        if (row(Condition::kEdge, row_no, l, m, m, [&] { return projections_span(A, X, nx); })) report(kEdgeSlot, l, m);
+      };
+      note_decision(k_, Decision::kCaseBArc);
+      if (ray || k_.orient(ll, lr, A.ir) == 0) {  // both sides of Π_i
+        sides();
+        for (std::uint32_t m : both_) decide(m);
+        continue;
+      }
+      // A.2's arc: beyond H = span(a, p′) from w_ir (pp lies in the angular order, on H's trace).
+      const bool neg = turn(pp, A.ir, false, A.il) > 0;
+      const int h = half_of(pp, neg, A);
+      std::uint32_t last = n_;
+      open_arc(A, pp, neg, h, pp, !neg, 1 - h, [&](std::size_t pos) {
+        const std::uint32_t m = contact(ang_w_[pos]);
+        if (m != last) decide(m), last = m;
+      });
+    }
+    edge_.clear();
     stats.b_row_evaluations += evals;
     stats.b_arc_row_mismatch += mismatch;
     stats.proposed[EngineStats::kOnPlane] += proposed[kOnPlaneSlot];
@@ -753,45 +811,24 @@ class Engine {
     stats.proposed[EngineStats::kB1ii] += proposed[kB1iiSlot];
     stats.proposed[EngineStats::kB2ii] += proposed[kB2iiSlot];
     stats.proposed[EngineStats::kB2iii] += proposed[kB2iiiSlot];
-    stats.proposed[EngineStats::kSpan] += proposed[kRemainderSlot];
+    stats.proposed[EngineStats::kEdge] += proposed[kEdgeSlot];
   }
 
-  // The tested remainder of (b): a ∈ span(F_l) without A.1 (a on F_l's boundary or outside it:
-  // the b2 situations, where A.3 / A.4 are sufficient but not necessary, and −w_ir ∈ int C is
-  // not a source of this engine). Its partners m are restricted by two necessary conditions of
-  // FC, both exact: the six wrenches have some strictly on both sides of H = span(F_l) (F_l and
-  // w_il lie in H, so F_m must supply the side w_ir does not: A.2's arc, or both sides when
-  // w_ir ∈ H) and of Π_i (F_i lies in it). The survivors are settled by the exact test.
-  void remainder(const Anchor& A, std::uint32_t l, std::uint64_t& proposed) {
-    const std::uint32_t i = A.i;
-    const std::size_t ll = 2 * std::size_t{l}, lr = ll + 1;
-    if (fan_is_ray(l)) {  // F_l along ±a: no plane
-      mark_span(i, l);
-      return;
-    }
-    const int l_up = (raw_side_[ll] > 0 || raw_side_[lr] > 0), l_down = (raw_side_[ll] < 0 || raw_side_[lr] < 0);
-    auto add = [&](std::uint32_t m) {
-      if (m == l || is_pair(i, m) || is_pair(l, m)) return;
-      const int s0 = raw_side_[2 * m], s1 = raw_side_[2 * m + 1];
-      if (!((l_up || s0 > 0 || s1 > 0) && (l_down || s0 < 0 || s1 < 0))) return;  // Π_i
-      propose_b(kRemainderSlot, l, m);
-      ++proposed;
-    };
-    note_decision(k_, Decision::kCaseBArc);
-    const int sigma = k_.orient(ll, lr, A.ir);
-    if (sigma == 0) {  // w_ir ∈ H: F_m needs both sides of H = Π_i
-      for (std::uint32_t m = i + 1; m < n_; ++m)
-        if ((raw_side_[2 * m] > 0 || raw_side_[2 * m + 1] > 0) && (raw_side_[2 * m] < 0 || raw_side_[2 * m + 1] < 0)) add(m);
-      return;
-    }
-    const std::size_t p = k_.parallel(ll, A.il) ? lr : ll;  // in the angular order, on H's trace
-    const bool neg = turn(p, A.ir, false, A.il) > 0;
-    const int h = half_of(p, neg, A);
-    std::uint32_t last = n_;
-    open_arc(A, p, neg, h, p, !neg, 1 - h, [&](std::size_t pos) {
-      const std::uint32_t m = contact(ang_w_[pos]);
-      if (m != last) add(m), last = m;
-    });
+  // Whether the projections along a of the wrenches x[0 … n) (none of them ∥ a) positively span
+  // the plane: no closed half-plane holds them all, i.e. every one has another strictly on
+  // either side of its line (a half-plane holding them can be turned until its boundary passes
+  // through one of them). det₂(P x, P y) has the sign of det[x, y, a] = −orient(x, y, il).
+  bool projections_span(const Anchor& A, const std::size_t* x, unsigned n) const {
+    unsigned pos[4] = {}, neg[4] = {};
+    for (unsigned u = 0; u < n; ++u)
+      for (unsigned v = u + 1; v < n; ++v) {
+        const int t = -k_.orient(x[u], x[v], A.il);
+        if (t > 0) pos[u] |= 1, neg[v] |= 1;
+        if (t < 0) neg[u] |= 1, pos[v] |= 1;
+      }
+    for (unsigned u = 0; u < n; ++u)
+      if (!pos[u] || !neg[u]) return false;
+    return n >= 3;
   }
 
   // b1-ii on one pair of opposite runs of the angular order.
@@ -1036,7 +1073,7 @@ class Engine {
   std::vector<char> b_dirty_;                    // row j of b_bits_ has a bit set
   std::vector<FPoint> pts_;                      // (b) classes of the anchor's frame, on demand
   std::vector<char> pts_ok_;
-  std::vector<std::uint32_t> above_, below_, both_, fa_, fb_, s0_, s1_;
+  std::vector<std::uint32_t> above_, below_, both_, fa_, fb_, s0_, s1_, edge_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> runs_;  // runs of equal direction in ang_
   std::vector<std::uint64_t> span_bits_, plane_bits_;  // the same as one bitmap row
   std::vector<Ang> ang_;
