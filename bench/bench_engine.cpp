@@ -37,6 +37,10 @@ void case_b_line(const char* mode, const EngineStats& st, double te) {
               static_cast<unsigned long long>(st.found[EngineStats::kB1i] + st.found[EngineStats::kB1ii] +
                                               st.found[EngineStats::kB2ii] + st.found[EngineStats::kB2iii] +
                                               (st.b_row_evaluations ? st.found[EngineStats::kOnPlane] : 0)));
+  std::printf("             row evaluations by condition:");
+  for (unsigned c = 0; c < static_cast<unsigned>(Condition::kCount); ++c)
+    if (st.b_evaluations[c]) std::printf(" [%s] %llu", kConditionNames[c], static_cast<unsigned long long>(st.b_evaluations[c]));
+  std::printf("\n");
   std::printf("             phases: pairs %.3f s, order %.3f (of which (b) source %.3f) + (a) %.3f + (c) %.3f + rows %.3f s;"
               " candidates %llu, tested %llu\n",
               st.seconds_pairs, st.seconds_order, st.seconds_case_b, st.seconds_crossings, st.seconds_cones, st.seconds_rows,

@@ -139,6 +139,7 @@ struct EngineStats {
   // rows: only anchors without a frame, docs/engine.md) and how many of those the test refused; the row
   // evaluations of A.1–A.4; rows refusing a wrench the arc proposed (exact kernels: never).
   std::uint64_t b_tested = 0, b_rejected = 0, b_row_evaluations = 0, b_arc_row_mismatch = 0;
+  std::uint64_t b_evaluations[static_cast<unsigned>(Condition::kCount)] = {};  // the row evaluations per condition
   double seconds_case_b = 0;   // the (b) source (rows: classes, rows, arcs; wholesale: the marking)
   double seconds_b_tests = 0;  // the exact tests of (b)-only candidates (inside seconds_rows)
   double seconds_pairs = 0, seconds_triples = 0;
@@ -324,7 +325,7 @@ class Engine {
         a_span_[l] = 1;
         if (wholesale) mark_span(i, l);
       }
-    if (wholesale) stats.seconds_case_b += seconds_since(tw);
+    stats.seconds_case_b += seconds_since(tw);  // both modes: the incidences a ∈ span(F_l)
     // The wrenches of the later contacts, off the line of a, in angular order around a.
     ang_.clear();
     note_decision(k_, Decision::kSide);
@@ -582,6 +583,7 @@ class Engine {
     std::optional<Frame> frame;
     pts_.resize(W);
     pts_ok_.assign(W, 0);
+    s_row_.assign(W, -1);
     auto pt = [&](std::size_t w) -> const FPoint& {
       if (!frame) frame.emplace(k_, A.il, A.ir);
       if (!pts_ok_[w]) {
@@ -593,8 +595,10 @@ class Engine {
     };
     const seed::Ord<Frame> ord{Version::alpha};
     std::uint64_t evals = 0, mismatch = 0, proposed[kBSlots] = {};
+    std::uint64_t by_condition[static_cast<unsigned>(Condition::kCount)] = {};
     auto row = [&](Condition c, unsigned r, std::uint32_t c1, std::uint32_t c2, std::uint32_t c3, auto&& eval) {
       ++evals;
+      ++by_condition[static_cast<unsigned>(c)];
       note_condition(k_, c, r, i, c1, c2, c3);
       const bool ok = eval();
       note_condition_end(k_);
@@ -685,25 +689,23 @@ class Engine {
     // interior: P(p), P(q) opposite, so p and q lie in opposite runs of equal direction of the
     // angular order. S: the wrenches whose pairing wrench satisfies A.2 for the line through
     // A and p (the A.1 line); the pairs of S in opposite runs that satisfy A.1 are reported.
+    // One merge of the two halves of the angular order (half 1 negated is in half 0's order):
+    // the first entries that meet are the starts of their runs, which are then extended; runs
+    // that meet no opposite run are never delimited. O(n) orientations per anchor.
     note_decision(k_, Decision::kCaseBArc);
-    runs_.clear();
-    for (std::size_t s0 = 0; s0 < ang_.size();) {
-      std::size_t e0 = s0 + 1;
-      while (e0 < ang_.size() && ang_[e0].half == ang_[s0].half &&
-             k_.orient(ang_[s0].pa, A.il, ang_[s0].w, ang_[e0].w) == 0)
-        ++e0;
-      runs_.push_back({static_cast<std::uint32_t>(s0), static_cast<std::uint32_t>(e0)});
-      s0 = e0;
-    }
-    std::size_t r1 = 0;
-    while (r1 < runs_.size() && ang_[runs_[r1].first].half == 0) ++r1;
-    for (std::size_t r0 = 0, r0_end = r1; r0 < r0_end && r1 < runs_.size();) {
-      const std::size_t w0 = ang_[runs_[r0].first].w, w1 = ang_[runs_[r1].first].w;
-      const int t = turn(w0, w1, true, A.il);  // > 0: −P(w1) ccw from P(w0)
-      if (t > 0) { ++r0; continue; }
-      if (t < 0) { ++r1; continue; }
-      mixed_fans(A, runs_[r0], runs_[r1], pt, ord, row, report);
-      ++r0, ++r1;
+    std::size_t h1 = 0;
+    while (h1 < ang_.size() && ang_[h1].half == 0) ++h1;
+    for (std::size_t p0 = 0, p1 = h1; p0 < h1 && p1 < ang_.size();) {
+      const Ang& e0 = ang_[p0];
+      const int t = k_.orient(e0.pa, A.il, e0.w, ang_[p1].w);  // turn(w0, −w1) > 0: −P(w1) ccw from P(w0)
+      if (t > 0) { ++p0; continue; }
+      if (t < 0) { ++p1; continue; }
+      std::size_t q0 = p0 + 1, q1 = p1 + 1;
+      while (q0 < h1 && k_.orient(e0.pa, A.il, e0.w, ang_[q0].w) == 0) ++q0;
+      while (q1 < ang_.size() && k_.orient(ang_[p1].pa, A.il, ang_[p1].w, ang_[q1].w) == 0) ++q1;
+      mixed_fans(A, {static_cast<std::uint32_t>(p0), static_cast<std::uint32_t>(q0)},
+                 {static_cast<std::uint32_t>(p1), static_cast<std::uint32_t>(q1)}, pt, ord, row, report, mismatch);
+      p0 = q0, p1 = q1;
     }
 
     // b2-ii: p ∈ F_k a positive multiple of −w_il (C3); r with −r in the open wedge of
@@ -805,6 +807,7 @@ class Engine {
     }
     edge_.clear();
     stats.b_row_evaluations += evals;
+    for (unsigned c = 0; c < static_cast<unsigned>(Condition::kCount); ++c) stats.b_evaluations[c] += by_condition[c];
     stats.b_arc_row_mismatch += mismatch;
     stats.proposed[EngineStats::kOnPlane] += proposed[kOnPlaneSlot];
     stats.proposed[EngineStats::kB1i] += proposed[kB1iSlot];
@@ -831,37 +834,77 @@ class Engine {
     return n >= 3;
   }
 
-  // b1-ii on one pair of opposite runs of the angular order.
+  // b1-ii on one pair of opposite runs of the angular order: p ∈ run0 with P(p) = d, q ∈ run1
+  // with P(q) = −d, so every fan SPAN+{p, q} lies in the one plane H_d = span(a, d). Writing
+  // p = s_p (x_p a + d), q = t_q (y_q a − d) (s_p, t_q > 0), a ∈ RI(SPAN+{p, q}) (A.1) iff
+  // x_p + y_q > 0, and with σ = sign det[a, d, b] (≠ 0: the runs are off Π_i)
+  //   sign(x_p − x_p′) = −σ·orient(p, p′, ir),   sign(x_p + y_q) = σ·orient(p, q, ir)
+  // (det[p̂, q̂, b] = −(x_p + y_q) det[a, d, b]). A.2 for both pairing wrenches is "beyond H_d
+  // from w_ir", the same plane for every pair: orient(il, p0, r) = −σ. So S (the wrenches whose
+  // pairing wrench is beyond H_d) is found in one pass, S of run0 sorted by x_p is the seed's
+  // ordered list ˢ𝒰, and for each q of S in run1 the p that satisfy A.1 with it are a prefix of
+  // it (one binary search): O(|runs| + |S| lg |S| + K). A.1's row is evaluated on each pair the
+  // lists report, A.2's on each member of S in a reported pair, once (the line through A and the
+  // member itself, as the seed builds S); a kernel with a tolerance may refuse one: counted.
   template <class Pt, class Ord, class Row, class Report>
   void mixed_fans(const Anchor& A, std::pair<std::uint32_t, std::uint32_t> run0,
-                  std::pair<std::uint32_t, std::uint32_t> run1, Pt& pt, const Ord& ord, Row& row, Report& report) {
+                  std::pair<std::uint32_t, std::uint32_t> run1, Pt& pt, const Ord& ord, Row& row, Report& report,
+                  std::uint64_t& mismatch) {
     const std::uint32_t i = A.i;
+    if (ang_[run0.first].x == 0) return;  // runs on Π_i: A.1's rows need both points off the axis
+    const std::size_t p0 = ang_[run0.first].w;
+    note_decision(k_, Decision::kCaseBArc);
+    const int sigma = k_.orient(A.il, p0, A.ir);  // det[a, p0, b] = det[w_il, p0, w_ir]
+    if (sigma == 0) return;
     auto in_s = [&](std::uint32_t from, std::uint32_t to, std::vector<std::uint32_t>& out) {
       out.clear();
       for (std::uint32_t pos = from; pos < to; ++pos) {
         const std::size_t p = ang_[pos].w;
-        const std::uint32_t l = contact(p);
-        if (is_pair(i, l)) continue;
-        note_decision(k_, Decision::kCaseBRows);
-        const FPoint& P = pt(p);
-        if (P.cls.side == Side::M) continue;  // A.1's rows need both points off the axis
-        const seed::LineRef<Frame> line{&P, P.cls.side == Side::L, &P};
-        const FPoint& PP = pt(p ^ 1u);
-        if (row(Condition::kA2, seed::a2_row(PP.cls), l, l, l, [&] { return seed::a2(ord, line, PP, nullptr, "p'"); }))
-          out.push_back(static_cast<std::uint32_t>(p));
+        if (is_pair(i, contact(p))) continue;
+        // p′ strictly beyond H_d from w_ir: sign det[a, p0, p′] = sign det[a, p0, b].
+        if (k_.orient(A.il, p0, p ^ 1u) == -sigma) out.push_back(static_cast<std::uint32_t>(p));
       }
     };
     in_s(run0.first, run0.second, s0_);
     if (s0_.empty()) return;
     in_s(run1.first, run1.second, s1_);
-    for (std::uint32_t p : s0_)
-      for (std::uint32_t q : s1_) {
-        const std::uint32_t l = contact(p), m = contact(q);
-        if (l == m || is_pair(l, m)) continue;
-        const FPoint &P = pt(p), &Qp = pt(q);
-        if (row(Condition::kA1, seed::a1_row(P.cls, Qp.cls), l, m, m, [&] { return seed::a1(ord, P, Qp).has_value(); }))
-          report(kB1iiSlot, l, m);
+    if (s1_.empty()) return;
+    // ˢ𝒰 of run0: decreasing x_p.
+    std::sort(s0_.begin(), s0_.end(),
+              [&](std::uint32_t p, std::uint32_t q) { return sigma * k_.orient(p, q, A.ir) < 0; });
+    for (std::uint32_t q : s1_) {
+      const std::uint32_t m = contact(q);
+      std::size_t lo = 0, hi = s0_.size();  // the prefix with x_p + y_q > 0
+      while (lo < hi) {
+        const std::size_t mid = (lo + hi) / 2;
+        if (sigma * k_.orient(s0_[mid], q, A.ir) > 0) lo = mid + 1; else hi = mid;
       }
+      for (std::size_t t = 0; t < lo; ++t) {
+        const std::uint32_t p = s0_[t], l = contact(p);
+        if (l == m || is_pair(l, m) || has_b(kB1iiSlot, l, m)) continue;
+        note_decision(k_, Decision::kCaseBRows);
+        const FPoint &P = pt(p), &Qp = pt(q);
+        const bool ok = row(Condition::kA1, seed::a1_row(P.cls, Qp.cls), l, m, m,
+                            [&] { return seed::a1(ord, P, Qp).has_value(); }) &&
+                        member(p, pt, ord, row) && member(q, pt, ord, row);
+        if (ok) report(kB1iiSlot, l, m);
+        else ++mismatch;
+      }
+    }
+    for (std::uint32_t p : s0_) s_row_[p] = -1;
+    for (std::uint32_t q : s1_) s_row_[q] = -1;
+  }
+  // A.2's row for the pairing wrench of p with the line through A and p (b1-ii's S), cached.
+  template <class Pt, class Ord, class Row>
+  bool member(std::size_t p, Pt& pt, const Ord& ord, Row& row) {
+    if (s_row_[p] < 0) {
+      const FPoint& P = pt(p);
+      const seed::LineRef<Frame> line{&P, P.cls.side == Side::L, &P};
+      const FPoint& PP = pt(p ^ 1u);
+      const std::uint32_t l = contact(p);
+      s_row_[p] = row(Condition::kA2, seed::a2_row(PP.cls), l, l, l, [&] { return seed::a2(ord, line, PP, nullptr, "p'"); });
+    }
+    return s_row_[p] > 0;
   }
 
   // (a): for every u above Π_i, the v below it whose fan SPAN+{u, v} crosses S. Within the open
@@ -1074,7 +1117,7 @@ class Engine {
   std::vector<FPoint> pts_;                      // (b) classes of the anchor's frame, on demand
   std::vector<char> pts_ok_;
   std::vector<std::uint32_t> above_, below_, both_, fa_, fb_, s0_, s1_, edge_;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> runs_;  // runs of equal direction in ang_
+  std::vector<std::int8_t> s_row_;  // b1-ii: A.2's row of a member of S (−1: not evaluated)
   std::vector<std::uint64_t> span_bits_, plane_bits_;  // the same as one bitmap row
   std::vector<Ang> ang_;
   std::vector<std::uint32_t> ang_w_;  // ang_[p].w, compact for the (c) sweeps
