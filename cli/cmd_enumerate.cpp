@@ -44,6 +44,11 @@ void print_stats(const std::string& engine, const EngineStats* es, const FilterS
                  es->seconds_case_b, es->seconds_b_tests, static_cast<unsigned long long>(es->b_row_evaluations),
                  static_cast<unsigned long long>(es->b_tested), static_cast<unsigned long long>(es->b_rejected),
                  static_cast<unsigned long long>(es->b_arc_row_mismatch));
+    std::fprintf(stderr, "stats: (b) row evaluations by condition:");
+    for (unsigned c = 0; c < static_cast<unsigned>(Condition::kCount); ++c)
+      if (es->b_evaluations[c])
+        std::fprintf(stderr, " %s %llu;", kConditionNames[c], static_cast<unsigned long long>(es->b_evaluations[c]));
+    std::fprintf(stderr, "\n");
     std::fprintf(stderr, "stats: time: pairs %.3f s, triples %.3f s; (c) sweep looked at %llu wrenches\n",
                  es->seconds_pairs, es->seconds_triples, static_cast<unsigned long long>(es->wedge_scanned));
     std::fprintf(stderr, "stats: triples by phase: (b) and angular order %.3f s, (a) crossings %.3f s, "

@@ -843,9 +843,11 @@ class Engine {
   // from w_ir", the same plane for every pair: orient(il, p0, r) = −σ. So S (the wrenches whose
   // pairing wrench is beyond H_d) is found in one pass, S of run0 sorted by x_p is the seed's
   // ordered list ˢ𝒰, and for each q of S in run1 the p that satisfy A.1 with it are a prefix of
-  // it (one binary search): O(|runs| + |S| lg |S| + K). A.1's row is evaluated on each pair the
-  // lists report, A.2's on each member of S in a reported pair, once (the line through A and the
-  // member itself, as the seed builds S); a kernel with a tolerance may refuse one: counted.
+  // it (one binary search): O(|runs| + |S| lg |S| + K). A.2's row is evaluated once on each
+  // member of S in a reported pair (the line through A and the member itself, as the seed builds
+  // S); A.1's row at each cut (exact signs: the cut is its verdict on every pair) or, for a
+  // kernel with a tolerance, on every reported pair. A row refusing what the lists report is
+  // counted (b_arc_row_mismatch; exact kernels: never).
   template <class Pt, class Ord, class Row, class Report>
   void mixed_fans(const Anchor& A, std::pair<std::uint32_t, std::uint32_t> run0,
                   std::pair<std::uint32_t, std::uint32_t> run1, Pt& pt, const Ord& ord, Row& row, Report& report,
@@ -879,16 +881,30 @@ class Engine {
         const std::size_t mid = (lo + hi) / 2;
         if (sigma * k_.orient(s0_[mid], q, A.ir) > 0) lo = mid + 1; else hi = mid;
       }
+      auto a1 = [&](std::uint32_t p) {
+        note_decision(k_, Decision::kCaseBRows);
+        const FPoint &P = pt(p), &Qp = pt(q);
+        return row(Condition::kA1, seed::a1_row(P.cls, Qp.cls), contact(p), m, m,
+                   [&] { return seed::a1(ord, P, Qp).has_value(); });
+      };
+      if constexpr (kExactSigns) {
+        // Exact signs: the list's cut is A.1's verdict on every pair (monotone), so the row is
+        // evaluated at the cut only, on the last pair in and the first pair out of the prefix.
+        if (lo > 0 && !a1(s0_[lo - 1])) ++mismatch;
+        if (lo < s0_.size() && a1(s0_[lo])) ++mismatch;
+        if (lo > 0 && !member(q, pt, ord, row)) ++mismatch;
+      }
       for (std::size_t t = 0; t < lo; ++t) {
         const std::uint32_t p = s0_[t], l = contact(p);
         if (l == m || is_pair(l, m) || has_b(kB1iiSlot, l, m)) continue;
-        note_decision(k_, Decision::kCaseBRows);
-        const FPoint &P = pt(p), &Qp = pt(q);
-        const bool ok = row(Condition::kA1, seed::a1_row(P.cls, Qp.cls), l, m, m,
-                            [&] { return seed::a1(ord, P, Qp).has_value(); }) &&
-                        member(p, pt, ord, row) && member(q, pt, ord, row);
-        if (ok) report(kB1iiSlot, l, m);
-        else ++mismatch;
+        if constexpr (kExactSigns) {
+          if (member(p, pt, ord, row)) report(kB1iiSlot, l, m);
+          else ++mismatch;
+        } else {
+          // A kernel with a tolerance asks every reported pair's rows.
+          if (a1(p) && member(p, pt, ord, row) && member(q, pt, ord, row)) report(kB1iiSlot, l, m);
+          else ++mismatch;
+        }
       }
     }
     for (std::uint32_t p : s0_) s_row_[p] = -1;
