@@ -106,13 +106,18 @@ TEST_CASE("engine equals brute force across bitmap word boundaries (n = 63, 64, 
 TEST_CASE("engine equals brute force on random small-integer configurations") {
   fuzz::Rng rng(7);
   const std::size_t runs = runs_from_env(1500);
-  std::size_t fc_total = 0, degenerate_anchor_sets = 0;
+  std::size_t fc_total = 0, degenerate_anchor_sets = 0, rule_holds = 0, rule_refuses = 0;
   for (std::size_t r = 0; r < runs; ++r) {
     const ContactSet s = small_integer_set(rng, 3 + rng.below(6));
     EngineStats st;
     const Triples want = brute(s), got = engine(s, &st);
     fc_total += want.size();
     degenerate_anchor_sets += st.anchors_without_frame > 0;
+    // The rule "a on F_l's boundary" is exercised both ways (its refusals include exact zeros).
+    const std::uint64_t edge_evals = st.b_evaluations[static_cast<unsigned>(Condition::kEdge)];
+    rule_holds += st.proposed[EngineStats::kEdge] > 0;
+    rule_refuses += edge_evals > st.proposed[EngineStats::kEdge];
+    if (st.anchors_without_frame == 0) CHECK(st.b_tested == 0);
     if (got != want) {
       std::string text;
       for (const auto& c : s.contacts)
@@ -126,6 +131,8 @@ TEST_CASE("engine equals brute force on random small-integer configurations") {
   }
   CHECK(fc_total > 0);
   CHECK(degenerate_anchor_sets > 0);
+  CHECK(rule_holds > 0);
+  CHECK(rule_refuses > 0);
 }
 
 TEST_CASE("triangle corners: cones exactly the interior angles, FC through the degenerate sources") {
@@ -206,6 +213,39 @@ TEST_CASE("a on F_l's boundary beyond A.3 and A.4: FC only through -w_ir inside 
   CHECK(engine(s, &sw, CaseBMode::wholesale) == got);
   CHECK(sw.only[EngineStats::kSpan] == 1);
   CHECK(sw.b_tested == 1);
+}
+
+TEST_CASE("the rule 'a on F_l's boundary' on and 2^-60 off its boundary, every contact moved both ways") {
+  // The pinned C8 configuration sits on several boundaries at once: a ≡ w_2r exactly (moving
+  // contact 0 or 2 puts a in RI(F_2), outside F_2 — lemma 3 — or off span(F_2)), and w_1l on A.3's
+  // boundary (moving contact 1 makes A.3 hold strictly or fail). Each variant: rows = wholesale =
+  // brute force, and the rows test nothing.
+  const Q eps(1, mpz_class(1) << 60);
+  std::size_t fc = 0, not_fc = 0, by_rule = 0;
+  for (int c = -1; c < 3; ++c)
+    for (int coord = 0; coord < 2; ++coord)
+      for (int sign : {-1, 1}) {
+        if (c < 0 && (coord || sign > 0)) continue;  // the exact configuration once
+        ContactSet s;
+        s.contacts = {edge(2, 1, 1, 2, 0, -2), edge(1, -2, 0, 2, 2, 0), edge(1, -1, Q(1, 2), -1, Q(-1, 2), -1)};
+        if (c >= 0) (coord ? s.contacts[c].p.y : s.contacts[c].p.x) += sign * eps;
+        CAPTURE(c);
+        CAPTURE(coord);
+        CAPTURE(sign);
+        EngineStats sr, sw;
+        const Triples want = brute(s);
+        CHECK(engine(s, &sr) == want);
+        CHECK(engine(s, &sw, CaseBMode::wholesale) == want);
+        CHECK(sr.b_tested == 0);
+        CHECK(sr.b_arc_row_mismatch == 0);
+        (want.empty() ? not_fc : fc) += 1;
+        by_rule += sr.found[EngineStats::kEdge];
+      }
+  // The triple is FC through −w_0r ∈ int(F_1 + F_2), an open condition: every variant stays FC,
+  // found by the rule where a stays on F_2's boundary and by another source where it does not.
+  CHECK(fc == 13);
+  CHECK(not_fc == 0);
+  CHECK(by_rule > 0);
 }
 
 TEST_CASE("--stats: per-source counts agree with an independent count of the (a) condition and the pairs") {
