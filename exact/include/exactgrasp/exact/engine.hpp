@@ -11,9 +11,9 @@
 //        condition α_u + α_v < π ∧ β_u + β_v < π; it is a 2-D dominance query over the α and β
 //        orders, answered by an offline sweep over a bitmap in
 //        O(n log n + k) per anchor (plus a summary word per 4096 wrenches of a query's range).
-//   (b)  degenerate incidences, proposed wholesale and settled by the exact test:
-//        a wrench of j lying on Π_i inside S, or a ∈ span(F_j) (a cone edge of i whose line of
-//        action passes through contact j: the seed's A.1–A.4 situations).
+//   (b)  degenerate incidences — a wrench of j lying on Π_i inside S, or a ∈ span(F_j) (a cone
+//        edge of i whose line of action passes through contact j: the seed's A.1–A.4
+//        situations) — decided by the seed's rows and two exact rules, no test (case_b_rows).
 //   (c)  a ∈ SPAN+(F_j ∪ F_k): some boundary wrench of one contact lies in the simplicial cone
 //        E = SPAN+{a, −w_l, −w_r} of the other. Found by an angular sweep around a.
 //
