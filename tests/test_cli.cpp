@@ -383,7 +383,8 @@ TEST_CASE("enumerate --case-b: rows and wholesale give the same bytes; --stats c
     const Result whole = expect(dir, {"enumerate", "--engine", engine, "--case-b", "wholesale", "box5.txt"}, 0);
     CHECK(rows.out == whole.out);
     if (std::string(engine) == "exact") CHECK(rows.out == triples);
-    for (const char* cond : {"(b) b1-i: A.1 and A.2", "(b) b1-ii:", "(b) b2-ii: A.3", "(b) b2-iii: A.4", "stats: (b): source "})
+    for (const char* cond : {"(b) b1-i: A.1 and A.2", "(b) b1-ii:", "(b) b2-ii: A.3", "(b) b2-iii: A.4", "stats: (b): source ",
+                             "(b) a on F_l's boundary: projections along a", "stats: (b) row evaluations by condition: A.1 "})
       CHECK(contains(rows.err, cond));
   }
   const Result bad = expect(dir, {"enumerate", "--case-b", "some", "box5.txt"}, 2);

@@ -163,6 +163,9 @@ TEST_CASE("stats of a threaded run add up to the one-thread run's") {
     CHECK(s1.found[k] == s2.found[k]);
     CHECK(s1.only[k] == s2.only[k]);
   }
+  CHECK(s1.b_row_evaluations == s2.b_row_evaluations);
+  for (unsigned c = 0; c < static_cast<unsigned>(Condition::kCount); ++c) CHECK(s1.b_evaluations[c] == s2.b_evaluations[c]);
+  CHECK(s2.b_evaluations[static_cast<unsigned>(Condition::kA1)] > 0);
 }
 
 TEST_CASE("shards: consecutive, covering every anchor once, about equal cost, and concatenating") {
