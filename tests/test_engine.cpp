@@ -106,13 +106,18 @@ TEST_CASE("engine equals brute force across bitmap word boundaries (n = 63, 64, 
 TEST_CASE("engine equals brute force on random small-integer configurations") {
   fuzz::Rng rng(7);
   const std::size_t runs = runs_from_env(1500);
-  std::size_t fc_total = 0, degenerate_anchor_sets = 0;
+  std::size_t fc_total = 0, degenerate_anchor_sets = 0, rule_holds = 0, rule_refuses = 0;
   for (std::size_t r = 0; r < runs; ++r) {
     const ContactSet s = small_integer_set(rng, 3 + rng.below(6));
     EngineStats st;
     const Triples want = brute(s), got = engine(s, &st);
     fc_total += want.size();
     degenerate_anchor_sets += st.anchors_without_frame > 0;
+    // The rule "a on F_l's boundary" is exercised both ways (its refusals include exact zeros).
+    const std::uint64_t edge_evals = st.b_evaluations[static_cast<unsigned>(Condition::kEdge)];
+    rule_holds += st.proposed[EngineStats::kEdge] > 0;
+    rule_refuses += edge_evals > st.proposed[EngineStats::kEdge];
+    if (st.anchors_without_frame == 0) CHECK(st.b_tested == 0);
     if (got != want) {
       std::string text;
       for (const auto& c : s.contacts)
@@ -126,6 +131,8 @@ TEST_CASE("engine equals brute force on random small-integer configurations") {
   }
   CHECK(fc_total > 0);
   CHECK(degenerate_anchor_sets > 0);
+  CHECK(rule_holds > 0);
+  CHECK(rule_refuses > 0);
 }
 
 TEST_CASE("triangle corners: cones exactly the interior angles, FC through the degenerate sources") {
@@ -160,6 +167,8 @@ TEST_CASE("Case (b) by rows equals the brute force and the wholesale source on e
       CHECK(engine(g.set, &sw, CaseBMode::wholesale) == want);
       CHECK(sr.b_arc_row_mismatch == 0);  // exact signs: every wrench of an arc satisfies its row
       CHECK(sr.b_tested <= sw.b_tested);
+      // Rows: the (b) source tests nothing (anchors without a frame keep the wholesale proposals).
+      if (sr.anchors_without_frame == 0) CHECK(sr.b_tested == 0);
       for (unsigned src : {EngineStats::kB1i, EngineStats::kB1ii, EngineStats::kB2ii, EngineStats::kB2iii})
         by_rows += sr.found[src];
     }
@@ -168,7 +177,7 @@ TEST_CASE("Case (b) by rows equals the brute force and the wholesale source on e
   CHECK(by_rows > 0);
 }
 
-TEST_CASE("Case (b) on grid-sampled rectangles: the rows find what the wholesale source tested, with far fewer tests") {
+TEST_CASE("Case (b) on grid-sampled rectangles: the rows find what the wholesale source tested, with no test") {
   for (const Q& mu : {Q(1), Q(1, 2)}) {
     const ContactSet s = fuzz::grid_rectangle(3, 2, 3, mu);
     CAPTURE(mu.get_str());
@@ -179,24 +188,64 @@ TEST_CASE("Case (b) on grid-sampled rectangles: the rows find what the wholesale
     CHECK(sr.b_row_evaluations > 0);
     CHECK(sr.found[EngineStats::kOnPlane] + sr.found[EngineStats::kB1i] + sr.found[EngineStats::kB2ii] > 0);
     // The wholesale source's tests were mostly refused; the rows' remainder is a small fraction.
-    CHECK(sw.b_rejected > 10 * (sr.b_tested + 1));
-    CHECK(sr.b_tested * 20 < sw.b_tested);
+    CHECK(sw.b_rejected > 10);
+    CHECK(sr.b_tested == 0);  // no wasted exact test: every (b) row and rule is exact
   }
 }
 
-TEST_CASE("the tested remainder of (b) is needed: FC only through -w_ir inside F_j + F_k (pinned)") {
-  // Found by the random run below with the remainder switched off: anchor 0's left edge is a
-  // positive multiple of w_2r (a ∈ span(F_2), no A.1), A.3 sits on its boundary, and the triple
-  // is FC only because −w_0r ∈ int(F_1 + F_2) — the beta (c) this engine does not run.
+TEST_CASE("a on F_l's boundary beyond A.3 and A.4: FC only through -w_ir inside F_j + F_k, decided by the rule (pinned, C8)") {
+  // Found by the random run below with the former tested remainder switched off: anchor 0's left
+  // edge is a positive multiple of w_2r (a ∈ span(F_2), no A.1), A.3 sits on its boundary, and
+  // the triple is FC only because −w_0r ∈ int(F_1 + F_2) — the beta (c) this engine does not
+  // run. The projections along a of w_2l, w_0r, w_1l, w_1r positively span the plane (the rule
+  // of docs/engine.md, lemma 2): reported with no exact test.
   ContactSet s;
   s.contacts = {edge(2, 1, 1, 2, 0, -2), edge(1, -2, 0, 2, 2, 0), edge(1, -1, Q(1, 2), -1, Q(-1, 2), -1)};
   EngineStats st;
   const Triples got = engine(s, &st);
   REQUIRE(got == brute(s));
   REQUIRE(got.size() == 1);
-  CHECK(st.only[EngineStats::kSpan] == 1);
-  CHECK(st.b_tested == 1);
-  CHECK(st.b_rejected == 0);
+  CHECK(st.only[EngineStats::kEdge] == 1);
+  CHECK(st.found[EngineStats::kB2ii] == 0);
+  CHECK(st.b_tested == 0);
+  CHECK(st.tested == 0);
+  EngineStats sw;
+  CHECK(engine(s, &sw, CaseBMode::wholesale) == got);
+  CHECK(sw.only[EngineStats::kSpan] == 1);
+  CHECK(sw.b_tested == 1);
+}
+
+TEST_CASE("the rule 'a on F_l's boundary' on and 2^-60 off its boundary, every contact moved both ways") {
+  // The pinned C8 configuration sits on several boundaries at once: a ≡ w_2r exactly (moving
+  // contact 0 or 2 puts a in RI(F_2), outside F_2 — lemma 3 — or off span(F_2)), and w_1l on A.3's
+  // boundary (moving contact 1 makes A.3 hold strictly or fail). Each variant: rows = wholesale =
+  // brute force, and the rows test nothing.
+  const Q eps(1, mpz_class(1) << 60);
+  std::size_t fc = 0, not_fc = 0, by_rule = 0;
+  for (int c = -1; c < 3; ++c)
+    for (int coord = 0; coord < 2; ++coord)
+      for (int sign : {-1, 1}) {
+        if (c < 0 && (coord || sign > 0)) continue;  // the exact configuration once
+        ContactSet s;
+        s.contacts = {edge(2, 1, 1, 2, 0, -2), edge(1, -2, 0, 2, 2, 0), edge(1, -1, Q(1, 2), -1, Q(-1, 2), -1)};
+        if (c >= 0) (coord ? s.contacts[c].p.y : s.contacts[c].p.x) += sign * eps;
+        CAPTURE(c);
+        CAPTURE(coord);
+        CAPTURE(sign);
+        EngineStats sr, sw;
+        const Triples want = brute(s);
+        CHECK(engine(s, &sr) == want);
+        CHECK(engine(s, &sw, CaseBMode::wholesale) == want);
+        CHECK(sr.b_tested == 0);
+        CHECK(sr.b_arc_row_mismatch == 0);
+        (want.empty() ? not_fc : fc) += 1;
+        by_rule += sr.found[EngineStats::kEdge];
+      }
+  // The triple is FC through −w_0r ∈ int(F_1 + F_2), an open condition: every variant stays FC,
+  // found by the rule where a stays on F_2's boundary and by another source where it does not.
+  CHECK(fc == 13);
+  CHECK(not_fc == 0);
+  CHECK(by_rule > 0);
 }
 
 TEST_CASE("--stats: per-source counts agree with an independent count of the (a) condition and the pairs") {
