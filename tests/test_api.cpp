@@ -2,6 +2,7 @@
 // the internals they wrap, boundaries exactly and 2^-60 off, and the errors.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <functional>
 #include <limits>
 
@@ -25,6 +26,12 @@ std::string error_of(const std::function<void()>& f) {
     return e.what();
   }
   return "";
+}
+
+VerifyOptions explaining(std::size_t max_explained) {
+  VerifyOptions o;
+  o.max_explained = max_explained;
+  return o;
 }
 
 }  // namespace
@@ -146,13 +153,118 @@ TEST_CASE("verify: counts, explained differences with certificates, duplicates, 
   CHECK(extra.explanation.key == "on-boundary");
   CHECK(sgn(extra.explanation.margin) == 0);
   // max_explained bounds the explanations, not the differences.
-  const VerifyResult r0 = verify(s, theirs, VerifyOptions{3, 0});
+  const VerifyResult r0 = verify(s, theirs, explaining(0));
   CHECK(r0.differences.size() == 2);
   CHECK_FALSE(r0.differences[0].explained);
-  CHECK(verify(s, {}, VerifyOptions{3, 10}).counts.missing == truth.size());
+  CHECK(verify(s, {}, explaining(10)).counts.missing == truth.size());
   CHECK(error_of([&] { verify(s, {{0, 1, 5}}); }) ==
         "<reported>:1: index 3: contact index 5 is out of range (the set has 5 contacts, indices 0..4)");
   CHECK(error_of([&] { verify(s, {{0, 1, 2}, {0, 1}}); }).find("<reported>:2: a grasp of 2 indices") == 0);
   CHECK(error_of([&] { verify(s, {{0, 1, 1}}); }) == "<reported>:1: index 3: contact index 1 is repeated");
   CHECK(error_of([&] { is_force_closure(s, {}); }).find("at least one contact") != std::string::npos);
+}
+
+TEST_CASE("verify: the planner options (tolerance band, subset, margins, one-based) and list text") {
+  const ContactSet s = contact_set({contact("0.5", 0, 0, 1, "1/2"), contact("1.5", 0, 0, 1, "1/2"),
+                                    contact(1, 1, 0, -1, "1/2"), contact(0, 0.5, 1, 0, Q(1, 2)),
+                                    contact(2, 0.5, -1, 0, 0.5)});
+  const std::vector<Triple> truth = fc_triples(s);
+  REQUIRE(truth.size() == 4);
+  // {0,1,2} (margin 2/15) left out, {0,2,3} (margin 0, on the boundary) added.
+  std::vector<Grasp> theirs;
+  for (std::size_t t = 1; t < truth.size(); ++t) theirs.push_back({truth[t][0], truth[t][1], truth[t][2]});
+  theirs.push_back({3, 2, 0});
+  const Q missing_margin = margin(s, {0, 1, 2}).value;
+  REQUIRE(missing_margin == Q(2, 15));
+
+  VerifyOptions o;
+  const VerifyResult plain = verify(s, theirs, o);
+  CHECK(plain.counts.missing == 1);
+  CHECK(plain.counts.extra == 1);
+  CHECK(plain.summary.missing.at("fc-zero").count == 1);
+  CHECK(plain.summary.extra.at("on-boundary").count == 1);
+  CHECK(plain.margins.empty());
+
+  // The band: |m| <= EPS tolerated, exactly on EPS included, just below not; 0 only with `zero`.
+  const Q tiny(mpz_class(1), mpz_class(1) << 60);
+  for (const auto& [band, tolerated] : std::vector<std::pair<Q, bool>>{
+           {missing_margin, true}, {missing_margin - tiny, false}, {missing_margin + tiny, true}}) {
+    o.tolerance.band = band;
+    const VerifyResult r = verify(s, theirs, o);
+    CHECK(r.counts.tolerated_missing == (tolerated ? 1u : 0u));
+    CHECK(r.counts.missing == (tolerated ? 0u : 1u));
+    CHECK(r.counts.extra == 1);  // margin 0: not in any band
+    CHECK_FALSE(r.ok());
+    // The report's order: real differences first, then the tolerated ones.
+    REQUIRE(r.differences.size() == 2);
+    CHECK(r.differences.back().tolerated == tolerated);
+    if (tolerated) CHECK(r.summary.tolerated_missing.at("fc-zero").count == 1);
+  }
+  o.tolerance.zero = true;
+  const VerifyResult both = verify(s, theirs, o);
+  CHECK(both.counts.tolerated_extra == 1);
+  CHECK(both.counts.extra == 0);
+  CHECK(both.ok());
+  o.tolerance = {};
+  o.tolerance.band = Q(-1);
+  CHECK(error_of([&] { verify(s, theirs, o); }).find("needs EPS >= 0") != std::string::npos);
+  o.tolerance = {};
+
+  // Subset: the FC grasp not listed is unlisted, not missing.
+  o.subset = true;
+  const VerifyResult sub = verify(s, theirs, o);
+  CHECK(sub.counts.missing == 0);
+  CHECK(sub.counts.unlisted == 1);
+  CHECK(sub.counts.extra == 1);
+  REQUIRE(sub.differences.size() == 1);
+  CHECK_FALSE(sub.differences[0].missing);
+  o.subset = false;
+
+  // Margins: every listed grasp, in list order, with its exact margin, and the ranking.
+  o.margins = true;
+  const VerifyResult mg = verify(s, theirs, o);
+  REQUIRE(mg.margins.size() == theirs.size());
+  for (std::size_t k = 0; k < theirs.size(); ++k) {
+    CHECK(mg.margins[k].line == k + 1);
+    CHECK(mg.margins[k].margin == margin(s, theirs[k]).value);
+  }
+  CHECK(mg.margins.back().grasp == Grasp{0, 2, 3});
+  CHECK(mg.ranked == (mg.ranking.rfind("descending", 0) == 0));
+  std::vector<Grasp> best = theirs;
+  std::sort(best.begin(), best.end(), [&](const Grasp& a, const Grasp& b) { return margin(s, a).value > margin(s, b).value; });
+  CHECK(verify(s, best, o).ranked);
+  o.margins = false;
+
+  // One-based: the list, the result's grasps and the texts count from 1; certificates do not.
+  o.index_base = 1;
+  std::vector<Grasp> one = theirs;
+  for (auto& g : one)
+    for (auto& c : g) ++c;
+  const VerifyResult ob = verify(s, one, o);
+  CHECK(ob.counts.missing == 1);
+  CHECK(ob.counts.extra == 1);
+  CHECK(ob.index_base == 1);
+  CHECK(ob.differences[0].grasp == Grasp{1, 2, 3});
+  CHECK(ob.differences[0].certificate.grasp == Grasp{0, 1, 2});
+  CHECK(ob.differences[1].grasp == Grasp{1, 3, 4});
+  CHECK(error_of([&] { verify(s, {{0, 1, 2}}, o); }).find("<reported>:1: index 1: contact index 0 is out of range") == 0);
+  CHECK(error_of([&] { verify(s, {{1, 6, 2}}, o); }).find("<reported>:1: index 2: contact index 6 is out of range") == 0);
+
+  // The same list as text, through the command line's reader and its errors.
+  std::string text;
+  for (const auto& g : one) text += std::to_string(g[0]) + " " + std::to_string(g[1]) + " " + std::to_string(g[2]) + "\n";
+  const VerifyResult fromtext = verify_text(s, text, "<list>", o);
+  CHECK(fromtext.counts.missing == ob.counts.missing);
+  CHECK(fromtext.counts.extra == ob.counts.extra);
+  CHECK(fromtext.differences[1].line == ob.differences[1].line);
+  CHECK(error_of([&] { verify_text(s, "0 1 2\n", "<list>", o); }) ==
+        "<list>:1:1: index 1: contact index 0 is out of range: indices are 1-based (--one-based), from 1 to 5");
+  ReportFormat csv;
+  csv.header = true;
+  csv.columns = {"i", "j", "k"};
+  const VerifyResult fromcsv = verify_text(s, "score,i,j,k\n0.9," + std::string("2,4,5\n"), "<csv>", o, csv);
+  CHECK(fromcsv.counts.reported == 1);
+  CHECK(fromcsv.counts.agree == 1);
+  o.index_base = 2;
+  CHECK(error_of([&] { verify(s, theirs, o); }).find("from 0 or from 1") != std::string::npos);
 }

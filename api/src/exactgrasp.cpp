@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <system_error>
 
 #include "exactgrasp/exact/exact_engine.hpp"
 #include "exactgrasp/fast/fast_engine.hpp"
@@ -157,10 +159,99 @@ std::string check(const ContactSet& set, const Certificate& cert) { return check
 
 // ---- Verifying another tool's list ------------------------------------------------------------
 
-VerifyResult verify(const ContactSet& set, const std::vector<Grasp>& reported, const VerifyOptions& options) {
-  if (options.arity != 2 && options.arity != 3)
+namespace {
+
+void check_verify_options(const VerifyOptions& o) {
+  if (o.arity != 2 && o.arity != 3)
     throw InputError(Where{"<code>", 0, 0, "arity"}, "a grasp list holds triples (3) or pairs (2), not " +
-                                                         std::to_string(options.arity));
+                                                         std::to_string(o.arity));
+  if (o.index_base > 1)
+    throw InputError(Where{"<code>", 0, 0, "index_base"},
+                     "indices count from 0 or from 1 (--one-based), not from " + std::to_string(o.index_base));
+  if (o.tolerance.band && sgn(*o.tolerance.band) < 0)
+    throw InputError(Where{"<code>", 0, 0, "tolerance"},
+                     "the tolerance band needs EPS >= 0 (a bound on |margin|), got " + o.tolerance.band->get_str());
+}
+
+Grasp shifted(const std::uint32_t* g, std::size_t arity, unsigned base) {
+  Grasp out(g, g + arity);
+  for (auto& c : out) c += base;
+  return out;
+}
+
+// The steps of `exactgrasp verify` (cli/cmd_verify.cpp) and the content of its report
+// (verify/report_writer.cpp), as data. `feed(add)` calls add(indices, line) for every listed
+// grasp (ascending 0-based indices); it is called a second time only if `one_pass` is false and
+// an FC grasp is listed twice (to name its first line).
+template <class Feed>
+VerifyResult run_verification(const ContactSet& set, const VerifyOptions& o, bool one_pass, Feed&& feed) {
+  const std::size_t arity = o.arity;
+  const unsigned base = o.index_base;
+  Verification v(set, arity, o.max_explained);
+  v.set_subset(o.subset);
+  v.set_one_pass(one_pass);
+  std::vector<ListedGrasp> listed;
+  feed([&](const std::uint32_t* g, std::uint64_t line) {
+    v.add(g, line);
+    if (o.margins) listed.push_back({Grasp(g, g + arity), line});
+  });
+  v.finish();
+  v.apply_tolerance(o.tolerance);
+  if (v.wants_second_pass()) feed([&](const std::uint32_t* g, std::uint64_t line) { v.note_line(g, line); });
+
+  VerifyResult result;
+  result.counts = v.counts();
+  result.subset = v.subset();
+  result.tolerance = v.tolerance();
+  result.index_base = base;
+  result.duplicates = v.duplicates();
+  for (auto& d : result.duplicates) d.grasp = shifted(d.grasp.data(), arity, base);
+  for_each_reported_difference(v, [&](const std::uint32_t* g, bool missing, std::uint64_t line, bool tolerated) {
+    VerifiedDifference d;
+    d.grasp = shifted(g, arity, base);
+    d.missing = missing;
+    d.tolerated = tolerated;
+    d.line = line;
+    if (result.differences.size() < o.max_explained) {
+      const Grasp grasp(g, g + arity);
+      d.explained = true;
+      d.explanation = explain_grasp(set, grasp, base);
+      d.certificate = certify(set, grasp);
+      result.summary.add(d.explanation, missing, tolerated);
+    } else {
+      ++result.summary.unexplained;
+    }
+    result.differences.push_back(std::move(d));
+  });
+  if (o.margins) {
+    std::vector<Q> m;
+    m.reserve(listed.size());
+    for (const auto& l : listed) {
+      m.push_back(grasp_margin(set, l.grasp));
+      result.margins.push_back({shifted(l.grasp.data(), arity, base), l.line, m.back()});
+    }
+    result.ranking = ranking_text(m, listed);
+    result.ranked = result.ranking.rfind("descending", 0) == 0;
+  }
+  return result;
+}
+
+ReportFormat list_format(const ContactSet& set, const VerifyOptions& o, ReportFormat format) {
+  check_verify_options(o);
+  format.arity = o.arity;
+  format.one_based = o.index_base == 1;
+  if (format.ids && format.one_based)
+    throw InputError(Where{"<code>", 0, 0, "ids"}, "ids and one-based indices exclude each other");
+  if (format.ids && std::none_of(set.contacts.begin(), set.contacts.end(), [](const Contact& c) { return !c.id.empty(); }))
+    throw InputError(Where{"<code>", 0, 0, "ids"}, "ids: no contact of the contact set has an id");
+  return format;
+}
+
+}  // namespace
+
+VerifyResult verify(const ContactSet& set, const std::vector<Grasp>& reported, const VerifyOptions& options) {
+  check_verify_options(options);
+  const unsigned base = options.index_base;
   std::vector<Grasp> grasps;
   grasps.reserve(reported.size());
   for (std::size_t r = 0; r < reported.size(); ++r) {
@@ -168,30 +259,45 @@ VerifyResult verify(const ContactSet& set, const std::vector<Grasp>& reported, c
     if (reported[r].size() != options.arity)
       throw InputError(at, "a grasp of " + std::to_string(reported[r].size()) + " indices where " +
                                std::to_string(options.arity) + " were expected");
-    grasps.push_back(checked_grasp(set, reported[r], at));
-  }
-  Verification v(set, options.arity);
-  for (std::size_t r = 0; r < grasps.size(); ++r) v.add(grasps[r].data(), r + 1);
-  v.finish();
-  if (v.wants_second_pass())
-    for (std::size_t r = 0; r < grasps.size(); ++r) v.note_line(grasps[r].data(), r + 1);
-
-  VerifyResult result;
-  result.counts = v.counts();
-  result.duplicates = v.duplicates();
-  v.for_each_difference([&](const std::uint32_t* g, bool missing, std::uint64_t line) {
-    VerifiedDifference d;
-    d.grasp.assign(g, g + options.arity);
-    d.missing = missing;
-    d.line = line;
-    if (result.differences.size() < options.max_explained) {
-      d.explained = true;
-      d.explanation = explain_grasp(set, d.grasp);
-      d.certificate = certify(set, d.grasp);
+    Grasp g = reported[r];
+    if (base) {  // 1-based: checked in the list's numbering, then shifted
+      for (std::size_t k = 0; k < g.size(); ++k) {
+        const Where index_at = field(at, "index " + std::to_string(k + 1));
+        if (g[k] == 0 || g[k] > set.size())
+          throw InputError(index_at, "contact index " + std::to_string(g[k]) + " is out of range (the set has " +
+                                         std::to_string(set.size()) + " contacts, 1-based indices 1.." +
+                                         std::to_string(set.size()) + ")");
+        for (std::size_t l = 0; l < k; ++l)
+          if (g[l] == g[k]) throw InputError(index_at, "contact index " + std::to_string(g[k]) + " is repeated");
+      }
+      for (auto& c : g) --c;
     }
-    result.differences.push_back(std::move(d));
+    grasps.push_back(checked_grasp(set, std::move(g), at));
+  }
+  return run_verification(set, options, true, [&](const auto& add) {
+    for (std::size_t r = 0; r < grasps.size(); ++r) add(grasps[r].data(), r + 1);
   });
-  return result;
+}
+
+VerifyResult verify_text(const ContactSet& set, std::string_view text, const std::string& name,
+                         const VerifyOptions& options, ReportFormat format) {
+  format = list_format(set, options, format);
+  return run_verification(set, options, false, [&](const auto& add) {
+    ReportReader reader(text, name, set, format);
+    while (reader.next()) add(reader.indices(), reader.line());
+  });
+}
+
+VerifyResult verify_file(const ContactSet& set, const std::string& path, const VerifyOptions& options,
+                         ReportFormat format) {
+  format = list_format(set, options, format);
+  // As the command line: a regular file is read twice if needed, anything else (a pipe) once.
+  std::error_code ec;
+  const bool one_pass = !std::filesystem::is_regular_file(path, ec);
+  return run_verification(set, options, one_pass, [&](const auto& add) {
+    ReportReader reader(path, set, format);
+    while (reader.next()) add(reader.indices(), reader.line());
+  });
 }
 
 // ---- Fuzz generators ----------------------------------------------------------------------------

@@ -33,6 +33,8 @@
 #include "exactgrasp/verify/certificate_io.hpp"
 #include "exactgrasp/verify/checker.hpp"
 #include "exactgrasp/verify/grasp_list.hpp"
+#include "exactgrasp/verify/report_reader.hpp"
+#include "exactgrasp/verify/report_writer.hpp"
 #include "exactgrasp/verify/verify.hpp"
 
 namespace exactgrasp {
@@ -133,27 +135,57 @@ std::string check(const ContactSet& set, const Certificate& cert);
 struct VerifyOptions {
   std::size_t arity = 3;           // 3: triples, 2: pairs
   std::size_t max_explained = 1000;  // differences explained (and certified) at most
+  // The planner options of `exactgrasp verify`, with its semantics (docs/formats.md):
+  MarginTolerance tolerance;       // band: --tolerate-margin EPS (exact, >= 0); zero: --tolerate-zero
+  bool subset = false;             // --subset: soundness only; FC grasps not listed are `unlisted`
+  bool margins = false;            // --margins: every listed grasp's exact margin, and the ranking
+  unsigned index_base = 0;         // --one-based: 1 (the list, the result's grasps and the texts)
 };
 
 struct VerifiedDifference {
-  Grasp grasp;
+  Grasp grasp;                    // in the list's numbering (VerifyOptions::index_base)
   bool missing = false;           // FC but not reported (else: reported but not FC)
-  std::uint64_t line = 0;         // extra: the 1-based position in the list where first reported
+  bool tolerated = false;         // within VerifyOptions::tolerance: not counted in missing/extra
+  std::uint64_t line = 0;         // extra: the 1-based line (position) where first reported
   bool explained = false;         // false past max_explained: explanation and certificate empty
   GraspExplanation explanation;   // key, reason, exact margin, direction, boundary conditions
-  Certificate certificate;        // the proof of the truth for this grasp
+  Certificate certificate;        // the proof of the truth for this grasp (0-based, the proof format)
+};
+
+// --margins: one listed grasp, in list order, with its exact margin.
+struct ListedMargin {
+  Grasp grasp;                    // ascending, in the list's numbering
+  std::uint64_t line = 0;
+  Q margin;
 };
 
 struct VerifyResult {
-  VerifyCounts counts;
-  std::vector<VerifiedDifference> differences;        // in grasp order
+  VerifyCounts counts;            // missing, extra, agree, tolerated_missing/extra, unlisted, reported, duplicates
+  bool subset = false;
+  MarginTolerance tolerance;
+  unsigned index_base = 0;
+  // The report's order: the real differences in grasp order, then the tolerated ones.
+  std::vector<VerifiedDifference> differences;
   std::vector<Verification::Duplicate> duplicates;    // grasps listed more than once
+  ReasonSummary summary;          // the explained differences by reason key (the report's summary)
+  std::vector<ListedMargin> margins;  // margins = true only
+  std::string ranking;            // margins = true: the report's "ranking" sentence
+  bool ranked = false;            // margins = true: no listed margin is larger than the one before it
+  // The command's exit status 0: tolerated and unlisted grasps are not differences.
   bool ok() const { return counts.missing == 0 && counts.extra == 0; }
 };
 
-// `reported` against the exact FC set: every grasp must have `arity` distinct indices < n, in any
-// order (InputError naming "<reported>", its 1-based position as the line, and the index).
+// `reported` against the exact FC set: every grasp must have `arity` distinct indices (from
+// index_base) < n + index_base, in any order (InputError naming "<reported>", its 1-based
+// position as the line, and the index). The same Verification steps as `exactgrasp verify`.
 VerifyResult verify(const ContactSet& set, const std::vector<Grasp>& reported, const VerifyOptions& options = {});
+// A grasp list as the command line reads it (docs/formats.md; `format` for the CSV variants:
+// header, columns, ids; its arity and one_based are taken from `options`), from text in memory
+// (`name` in messages) or from a file; the same errors as `exactgrasp verify`.
+VerifyResult verify_text(const ContactSet& set, std::string_view text, const std::string& name,
+                         const VerifyOptions& options = {}, ReportFormat format = {});
+VerifyResult verify_file(const ContactSet& set, const std::string& path, const VerifyOptions& options = {},
+                         ReportFormat format = {});
 
 // ---- Fuzz generators ----------------------------------------------------------------------------
 
