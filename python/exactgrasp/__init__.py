@@ -116,17 +116,30 @@ def _tol(tolerance):
     return -1.0 if tolerance is None else float(tolerance)
 
 
-def enumerate(contacts, engine="fast", *, pairs=False, tolerance=None):
+def _threads(threads):
+    if isinstance(threads, bool) or not isinstance(threads, _numbers.Integral):
+        raise TypeError(f"threads must be an int, got {type(threads).__name__}")
+    if not 1 <= threads <= 1024:  # as `enumerate --threads`
+        raise InputError(f"<python>: threads: expected an integer from 1 to 1024, got {threads}")
+    return int(threads)
+
+
+def enumerate(contacts, engine="fast", *, pairs=False, tolerance=None, threads=1):
     """FC triples (or pairs) as a (K, 3) (or (K, 2)) int32 array, lexicographic, from an engine:
-    "exact", "brute", "fast" (doubles with a tolerance: NOT exact; docs/fast.md), "double-brute"."""
+    "exact", "brute", "fast" (doubles with a tolerance: NOT exact; docs/fast.md), "double-brute".
+    `threads`: the exact and fast engines' triples on that many threads, through the command
+    line's driver (`enumerate --threads`); the same array whatever the number."""
     c = _as_contacts(contacts)
-    return (_core._fc_pairs if pairs else _core._fc_triples)(c, engine, _tol(tolerance))
+    if pairs:
+        return _core._fc_pairs(c, engine, _tol(tolerance))
+    return _core._fc_triples(c, engine, _tol(tolerance), _threads(threads))
 
 
-def fc_triples(contacts, engine="exact", *, tolerance=None, callback=None):
+def fc_triples(contacts, engine="exact", *, tolerance=None, threads=1, callback=None):
     """Every FC triple i < j < k once, lexicographic, as a (K, 3) int32 numpy array (the GIL is
-    released while the engine runs). With `callback`, callback(i, j, k) is called per triple."""
-    a = enumerate(contacts, engine, tolerance=tolerance)
+    released while the engine runs; `threads` as for enumerate). With `callback`,
+    callback(i, j, k) is called per triple."""
+    a = enumerate(contacts, engine, tolerance=tolerance, threads=threads)
     if callback is None:
         return a
     for i, j, k in a.tolist():
@@ -233,25 +246,48 @@ def check(contacts, certificates):
     return CheckReport(len(certs), failures)
 
 
-def verify(contacts, grasps, *, pairs=False, max_explained=1000):
-    """Another tool's grasp list against the exact truth: a VerifyReport with the counts
-    (missing, extra, agree, reported, duplicates), `ok`, and `differences`, each with the reason
-    (key, reason, details), the exact margin and a certificate. `grasps`: a (K, 3) (or (K, 2) with
-    pairs=True) array or list of index lists in any order, or the path of a grasp-list file."""
+def verify(contacts, grasps, *, pairs=False, tolerate_margin=None, tolerate_zero=False, subset=False,
+           margins=False, one_based=False, header=False, columns=None, ids=False, max_explained=1000):
+    """Another tool's grasp list against the exact truth, as `exactgrasp verify` (the same C++
+    code): a VerifyReport with the counts (missing, extra, agree, tolerated_missing,
+    tolerated_extra, unlisted, reported, duplicates), `ok`, `summary` (by reason), and
+    `differences`, each with the reason (key, reason, details), the exact margin and a certificate.
+
+    `grasps`: a (K, 3) (or (K, 2) with pairs=True) array or list of index lists in any order, or
+    the path of a grasp-list file (`header`, `columns` ("2,3,4" or "i,j,k") and `ids` read the
+    CSV variants, as the command line's options of those names).
+
+    The planner options (docs/planners.md), with the command line's meaning:
+      tolerate_margin=EPS  a difference whose exact margin m has 0 < |m| <= EPS is tolerated
+                           (counted in tolerated_missing/extra, not in missing/extra). EPS is exact,
+                           on the normalised-margin scale: a str ("1e-9" is 1/10^9), Fraction or
+                           int; a float is its exact binary value (1e-9 is not 1/10^9).
+      tolerate_zero=True   also tolerate margin exactly 0 (grasps on the FC boundary).
+      subset=True          soundness only (top-k lists): FC grasps not listed are `unlisted`.
+      margins=True         `margins`: (grasp, line, exact margin) per listed grasp in list order;
+                           `ranked`: whether the list is ranked best first; `ranking`: in words.
+      one_based=True       indices count from 1, in `grasps` and in the report (certificates
+                           stay 0-based: the proof format).
+    """
     c = _as_contacts(contacts)
     arity = 2 if pairs else 3
+    band = None if tolerate_margin is None else _text(tolerate_margin, "tolerate_margin")
+    cols = "" if columns is None else (columns if isinstance(columns, str) else ",".join(str(x) for x in columns))
+    flags = (int(max_explained), band, bool(tolerate_zero), bool(subset), bool(margins), bool(one_based),
+             bool(header), cols, bool(ids))
     if isinstance(grasps, (str, _os.PathLike)):
-        arr = _core._read_grasp_file(_os.fspath(grasps), arity, c)
-    else:
-        arr = _np.asarray(grasps)
-        if arr.size == 0:
-            arr = arr.reshape(0, arity)
-        if arr.dtype.kind not in "iu":
-            if arr.dtype.kind == "O" and all(isinstance(x, _numbers.Integral) for x in arr.reshape(-1).tolist()):
-                arr = arr.astype(_np.int64)
-            else:
-                raise InputError(f"<reported>: grasp indices must be integers, got dtype {arr.dtype}")
-    return _core._verify(c, arr, arity, int(max_explained))
+        return _core._verify(c, None, _os.fspath(grasps), arity, *flags)
+    if header or columns is not None or ids:
+        raise InputError("<python>: header, columns and ids describe a grasp-list file, not an array")
+    arr = _np.asarray(grasps)
+    if arr.size == 0:  # [] is a float array to numpy: an empty list of grasps
+        arr = _np.zeros((0, arity), _np.int64)
+    if arr.dtype.kind not in "iu":
+        if arr.dtype.kind == "O" and all(isinstance(x, _numbers.Integral) for x in arr.reshape(-1).tolist()):
+            arr = arr.astype(_np.int64)
+        else:
+            raise InputError(f"<reported>: grasp indices must be integers, got dtype {arr.dtype}")
+    return _core._verify(c, arr, "", arity, *flags)
 
 
 def generate(family, seed, *, min_n=3, max_n=8):

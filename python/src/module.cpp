@@ -8,12 +8,21 @@
 
 #include <sys/mman.h>
 
+#include <algorithm>
+#include <bit>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
+#include <map>
+#include <string_view>
 #include <memory>
 #include <new>
 
+#include "exactgrasp/exact/exact_engine.hpp"
 #include "exactgrasp/exactgrasp.hpp"
+#include "exactgrasp/fast/double_range.hpp"
+#include "exactgrasp/fast/fast_engine.hpp"
+#include "exactgrasp/verify/grasp_writer.hpp"
 
 namespace py = pybind11;
 using namespace exactgrasp;
@@ -96,12 +105,23 @@ struct IndexBuffer {
     data = static_cast<std::int32_t*>(p);
     capacity = want;
   }
+  // Room for `more` int32s at data + size.
+  std::int32_t* reserve(std::size_t more) {
+    if (size + more > capacity) grow(std::max(capacity * 2, size + more));
+    return data + size;
+  }
   void push3(std::uint32_t i, std::uint32_t j, std::uint32_t k) {
-    if (size + 3 > capacity) grow(capacity * 2);
-    data[size] = static_cast<std::int32_t>(i);
-    data[size + 1] = static_cast<std::int32_t>(j);
-    data[size + 2] = static_cast<std::int32_t>(k);
+    std::int32_t* p = reserve(3);
+    p[0] = static_cast<std::int32_t>(i);
+    p[1] = static_cast<std::int32_t>(j);
+    p[2] = static_cast<std::int32_t>(k);
     size += 3;
+  }
+  // Bytes of native int32s (whole triples) appended.
+  void append(std::string_view bytes) {
+    const std::size_t ints = bytes.size() / sizeof(std::int32_t);
+    std::memcpy(reserve(ints), bytes.data(), bytes.size());
+    size += ints;
   }
   // A (size/width, width) numpy array owning the mapping.
   py::array_t<std::int32_t> release(std::size_t width) {
@@ -130,15 +150,86 @@ EnumerateOptions enumerate_options(const std::string& engine, double tolerance) 
   return o;
 }
 
-py::array_t<std::int32_t> triples_array(const ContactSet& set, const std::string& engine, double tolerance) {
+// The triples of one thread's engine, stored straight into the array (no copy); the runs of a
+// row (range) and the verified candidate words (word) are written without a call per triple. With
+// several threads the driver hands each worker a fresh() buffer instead: the command line's own
+// npy-body sink (little-endian u32 triples), whose bytes write_buffer() appends in anchor order.
+class ArraySink final : public BufferedSink {
+ public:
+  ArraySink(IndexBuffer& out, std::uint32_t n) : out_(out), n_(n) {}
+  std::unique_ptr<BufferedSink> fresh() const override { return make_triple_sink(GraspFormat::kNpy, n_, 0); }
+  void triple(std::uint32_t i, std::uint32_t j, std::uint32_t k) override {
+    out_.push3(i, j, k);
+    ++triples;
+  }
+  void range(std::uint32_t i, std::uint32_t j, std::uint32_t k0, std::uint32_t k1) override {
+    std::int32_t* p = out_.reserve(3 * std::size_t{k1 - k0});
+    for (std::uint32_t k = k0; k < k1; ++k, p += 3) put(p, i, j, k);
+    out_.size += 3 * std::size_t{k1 - k0};
+    triples += k1 - k0;
+  }
+  void word(std::uint32_t i, std::uint32_t j, std::uint32_t base, std::uint64_t mask) override {
+    const auto count = static_cast<std::size_t>(std::popcount(mask));
+    std::int32_t* p = out_.reserve(3 * count);
+    for (; mask; mask &= mask - 1, p += 3) put(p, i, j, base + static_cast<std::uint32_t>(std::countr_zero(mask)));
+    out_.size += 3 * count;
+    triples += count;
+  }
+  // The write callback of the enumeration driver (only the threaded path calls it).
+  void write_buffer(std::string_view chunk) {
+    if constexpr (std::endian::native == std::endian::little) {
+      out_.append(chunk);
+    } else {
+      const auto* b = reinterpret_cast<const unsigned char*>(chunk.data());
+      for (std::size_t at = 0; at + 12 <= chunk.size(); at += 12) {
+        std::uint32_t v[3];
+        for (int c = 0; c < 3; ++c)
+          v[c] = std::uint32_t{b[at + 4 * c]} | std::uint32_t{b[at + 4 * c + 1]} << 8 |
+                 std::uint32_t{b[at + 4 * c + 2]} << 16 | std::uint32_t{b[at + 4 * c + 3]} << 24;
+        out_.push3(v[0], v[1], v[2]);
+      }
+    }
+  }
+
+ private:
+  static void put(std::int32_t* p, std::uint32_t i, std::uint32_t j, std::uint32_t k) {
+    p[0] = static_cast<std::int32_t>(i);
+    p[1] = static_cast<std::int32_t>(j);
+    p[2] = static_cast<std::int32_t>(k);
+  }
+  IndexBuffer& out_;
+  std::uint32_t n_;
+};
+
+// fc_triples / enumerate: the exact and fast engines through the command line's enumeration
+// driver (exact_enumerate / fast_enumerate, as `enumerate --threads T`); brute and double-brute
+// on one thread, as the command line runs them.
+py::array_t<std::int32_t> triples_array(const ContactSet& set, const std::string& engine, double tolerance,
+                                        unsigned threads) {
   require_int32_indices(set);
   const EnumerateOptions o = enumerate_options(engine, tolerance);
+  if (threads < 1 || threads > 1024)
+    throw InputError(Where{"<python>", 0, 0, "threads"}, "threads: expected an integer from 1 to 1024, got " +
+                                                             std::to_string(threads));
+  if (o.engine == EngineKind::fast)  // never a garbage answer: the command line's range check
+    if (const auto problem = fast::double_range_problem(set)) throw InputError(problem->where, problem->message);
   const std::uint64_t n = set.size();
   const std::uint64_t all = n < 3 ? 0 : n * (n - 1) / 2 * (n - 2) / 3;  // C(n, 3), exactly
   IndexBuffer buf(16384, static_cast<std::size_t>(3 * all + 3));  // 64 KiB start: a multiple of the page size
   {
     py::gil_scoped_release release;
-    fc_triples(set, [&](std::uint32_t i, std::uint32_t j, std::uint32_t k) { buf.push3(i, j, k); }, o);
+    if (o.engine == EngineKind::exact || o.engine == EngineKind::fast) {
+      ArraySink sink(buf, static_cast<std::uint32_t>(n));
+      const auto write = [&](std::string_view b) { sink.write_buffer(b); };
+      EnumerationOptions eo;
+      if (o.engine == EngineKind::exact)
+        exact_enumerate(WrenchTable(set), threads, sink, write, eo, o.stats);
+      else
+        fast::fast_enumerate(set, tolerance >= 0 ? tolerance : fast::kDefaultTolerance, threads, sink, write, eo,
+                             o.stats);
+    } else {
+      fc_triples(set, [&](std::uint32_t i, std::uint32_t j, std::uint32_t k) { buf.push3(i, j, k); }, o);
+    }
   }
   return buf.release(3);
 }
@@ -146,6 +237,8 @@ py::array_t<std::int32_t> triples_array(const ContactSet& set, const std::string
 py::array_t<std::int32_t> pairs_array(const ContactSet& set, const std::string& engine, double tolerance) {
   require_int32_indices(set);
   const EnumerateOptions o = enumerate_options(engine, tolerance);
+  if (o.engine == EngineKind::fast)
+    if (const auto problem = fast::double_range_problem(set)) throw InputError(problem->where, problem->message);
   std::vector<Pair> pairs;
   {
     py::gil_scoped_release release;
@@ -227,21 +320,6 @@ py::list exact_rows(const ContactSet& set) {
   return rows;
 }
 
-std::vector<Grasp> grasps_of(const ContactSet& set, py::array_t<long long, py::array::c_style | py::array::forcecast> a,
-                             std::size_t arity) {
-  if (a.ndim() != 2 || static_cast<std::size_t>(a.shape(1)) != arity)
-    throw InputError(Where{"<reported>", 0, 0, ""}, "the grasps must be a (K, " + std::to_string(arity) + ") array");
-  std::vector<Grasp> out;
-  out.reserve(static_cast<std::size_t>(a.shape(0)));
-  auto r = a.unchecked<2>();
-  std::vector<long long> g(arity);
-  for (py::ssize_t i = 0; i < a.shape(0); ++i) {
-    for (std::size_t k = 0; k < arity; ++k) g[k] = r(i, static_cast<py::ssize_t>(k));
-    out.push_back(grasp_of(set, g, Where{"<reported>", static_cast<std::size_t>(i) + 1, 0, ""}));
-  }
-  return out;
-}
-
 }  // namespace
 
 PYBIND11_MODULE(_core, m) {
@@ -278,7 +356,7 @@ PYBIND11_MODULE(_core, m) {
         py::arg("path"), py::arg("as_double") = false);
   m.def("_parse", [](const std::string& text, const std::string& name) { return read_contacts(text, name); });
 
-  m.def("_fc_triples", &triples_array, py::arg("contacts"), py::arg("engine"), py::arg("tolerance"));
+  m.def("_fc_triples", &triples_array, py::arg("contacts"), py::arg("engine"), py::arg("tolerance"), py::arg("threads"));
   m.def("_fc_pairs", &pairs_array, py::arg("contacts"), py::arg("engine"), py::arg("tolerance"));
 
   m.def("_is_force_closure", [](const ContactSet& s, const std::vector<long long>& g) {
@@ -332,6 +410,11 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("grasp", [](const VerifiedDifference& d) { return py::tuple(py::cast(d.grasp)); })
       .def_readonly("missing", &VerifiedDifference::missing, "FC but not reported (else: reported but not FC).")
       .def_property_readonly("kind", [](const VerifiedDifference& d) { return d.missing ? "missing" : "extra"; })
+      .def_readonly("tolerated", &VerifiedDifference::tolerated,
+                    "Within the tolerance band (tolerate_margin / tolerate_zero): not counted in missing/extra.")
+      .def_property_readonly("label", [](const VerifiedDifference& d) {
+        return std::string(d.tolerated ? "tolerated-" : "") + (d.missing ? "missing" : "extra");
+      }, "As the text report names it: missing, extra, tolerated-missing, tolerated-extra.")
       .def_readonly("line", &VerifiedDifference::line, "extra: the 1-based position where it was first reported.")
       .def_readonly("explained", &VerifiedDifference::explained)
       .def_property_readonly("fc", [](const VerifiedDifference& d) { return d.missing; })
@@ -361,7 +444,7 @@ PYBIND11_MODULE(_core, m) {
       .def("__repr__", [](const VerifiedDifference& d) {
         std::string g;
         for (auto k : d.grasp) g += (g.empty() ? "" : ", ") + std::to_string(k);
-        return "<exactgrasp.Difference " + std::string(d.missing ? "missing" : "extra") + " (" + g + ") " +
+        return "<exactgrasp.Difference " + std::string(d.tolerated ? "tolerated-" : "") + (d.missing ? "missing" : "extra") + " (" + g + ") " +
                d.explanation.key + ">";
       });
 
@@ -369,9 +452,27 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("missing", [](const VerifyResult& r) { return r.counts.missing; })
       .def_property_readonly("extra", [](const VerifyResult& r) { return r.counts.extra; })
       .def_property_readonly("agree", [](const VerifyResult& r) { return r.counts.agree; })
+      .def_property_readonly("tolerated_missing", [](const VerifyResult& r) { return r.counts.tolerated_missing; })
+      .def_property_readonly("tolerated_extra", [](const VerifyResult& r) { return r.counts.tolerated_extra; })
+      .def_property_readonly("tolerated", [](const VerifyResult& r) {
+        return r.counts.tolerated_missing + r.counts.tolerated_extra;
+      })
+      .def_property_readonly("unlisted", [](const VerifyResult& r) { return r.counts.unlisted; },
+                             "subset=True: FC grasps not in the list (not differences).")
       .def_property_readonly("reported", [](const VerifyResult& r) { return r.counts.reported; })
       .def_property_readonly("duplicate_lines", [](const VerifyResult& r) { return r.counts.duplicate_lines; })
       .def_property_readonly("duplicate_grasps", [](const VerifyResult& r) { return r.counts.duplicate_grasps; })
+      .def_readonly("subset", &VerifyResult::subset)
+      .def_readonly("index_base", &VerifyResult::index_base)
+      .def_property_readonly("tolerate_margin", [](const VerifyResult& r) -> py::object {
+        if (!r.tolerance.band) return py::none();
+        return to_fraction(*r.tolerance.band);
+      }, "The tolerance band EPS as a Fraction (None without one).")
+      .def_property_readonly("tolerate_zero", [](const VerifyResult& r) { return r.tolerance.zero; })
+      .def_property_readonly("tolerance", [](const VerifyResult& r) -> py::object {
+        if (!r.tolerance.active()) return py::none();
+        return py::str(r.tolerance.describe());
+      }, "The band in words, as the report states it (None without one).")
       .def_property_readonly("ok", &VerifyResult::ok)
       .def("__bool__", &VerifyResult::ok)
       .def_readonly("differences", &VerifyResult::differences)
@@ -381,18 +482,85 @@ PYBIND11_MODULE(_core, m) {
           l.append(py::make_tuple(py::tuple(py::cast(d.grasp)), d.times, py::cast(d.lines)));
         return l;
       }, "(grasp, times listed, first lines) per grasp listed more than once.")
+      .def_property_readonly("summary", [](const VerifyResult& r) {
+        const auto table = [](const std::map<std::string, ReasonSummary::Entry>& t) {
+          py::dict d;
+          for (const auto& [key, e] : t) d[py::str(key)] = e.count;
+          return d;
+        };
+        py::dict d;
+        d["missing"] = table(r.summary.missing);
+        d["extra"] = table(r.summary.extra);
+        d["tolerated_missing"] = table(r.summary.tolerated_missing);
+        d["tolerated_extra"] = table(r.summary.tolerated_extra);
+        d["unexplained"] = r.summary.unexplained;
+        return d;
+      }, "The explained differences counted by reason key, as the report's summary: {'missing': {key: "
+         "count}, 'extra': ..., 'tolerated_missing': ..., 'tolerated_extra': ..., 'unexplained': n}.")
+      .def_property_readonly("margins", [](const VerifyResult& r) -> py::object {
+        if (r.ranking.empty()) return py::none();
+        py::list l;
+        for (const auto& x : r.margins) l.append(py::make_tuple(py::tuple(py::cast(x.grasp)), x.line, to_fraction(x.margin)));
+        return l;
+      }, "margins=True: (grasp, line, exact margin) per listed grasp, in list order.")
+      .def_property_readonly("ranked", [](const VerifyResult& r) -> py::object {
+        if (r.ranking.empty()) return py::none();
+        return py::bool_(r.ranked);
+      }, "margins=True: whether no listed margin is larger than the one before it (best first).")
+      .def_property_readonly("ranking", [](const VerifyResult& r) -> py::object {
+        if (r.ranking.empty()) return py::none();
+        return py::str(r.ranking);
+      }, "margins=True: the report's ranking sentence.")
       .def("__repr__", [](const VerifyResult& r) {
-        return "<exactgrasp.VerifyReport missing " + std::to_string(r.counts.missing) + " extra " +
-               std::to_string(r.counts.extra) + " agree " + std::to_string(r.counts.agree) + ">";
+        std::string s = "<exactgrasp.VerifyReport missing " + std::to_string(r.counts.missing) + " extra " +
+                        std::to_string(r.counts.extra) + " agree " + std::to_string(r.counts.agree);
+        if (r.subset) s += " unlisted " + std::to_string(r.counts.unlisted);
+        if (r.tolerance.active()) s += " tolerated " + std::to_string(r.counts.tolerated_missing + r.counts.tolerated_extra);
+        return s + ">";
       });
-  m.def("_verify", [](const ContactSet& s, py::array_t<long long, py::array::c_style | py::array::forcecast> grasps,
-                      std::size_t arity, std::size_t max_explained) {
-    std::vector<Grasp> g = grasps_of(s, std::move(grasps), arity);
+  // verify(): a grasp array (rendered as the plain list and read by the command line's reader,
+  // so that its errors are the command line's) or a grasp-list file, with verify's options.
+  m.def("_verify", [](const ContactSet& s, py::object grasps, const std::string& path, std::size_t arity,
+                      std::size_t max_explained, py::object band, bool zero, bool subset, bool margins, bool one_based,
+                      bool header, const std::string& columns, bool ids) {
     VerifyOptions o;
     o.arity = arity;
     o.max_explained = max_explained;
+    o.subset = subset;
+    o.margins = margins;
+    o.index_base = one_based ? 1 : 0;
+    o.tolerance.zero = zero;
+    if (!band.is_none()) {
+      const std::string text = py::cast<std::string>(band);
+      const Q q = parse_rational(text, Where{"<python>", 0, 0, "tolerate_margin"});
+      if (sgn(q) < 0)
+        throw InputError(Where{"<python>", 0, 0, "tolerate_margin"},
+                         "tolerate_margin needs EPS >= 0 (a bound on |margin|), got '" + text + "'");
+      o.tolerance.band = q;
+    }
+    ReportFormat f;
+    f.header = header;
+    f.ids = ids;
+    if (!columns.empty()) f.columns = parse_column_list(columns);
+    if (!path.empty()) {
+      py::gil_scoped_release release;
+      return verify_file(s, path, o, f);
+    }
+    const auto a = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(grasps);
+    if (!a || a.ndim() != 2 || static_cast<std::size_t>(a.shape(1)) != arity)
+      throw InputError(Where{"<reported>", 0, 0, ""}, "the grasps must be a (K, " + std::to_string(arity) + ") array");
+    std::string text;
+    text.reserve(static_cast<std::size_t>(a.shape(0)) * arity * 6);
+    const long long* p = a.data();
+    for (py::ssize_t r = 0; r < a.shape(0); ++r) {
+      for (std::size_t k = 0; k < arity; ++k, ++p) {
+        if (k) text += ' ';
+        text += std::to_string(*p);
+      }
+      text += '\n';
+    }
     py::gil_scoped_release release;
-    return verify(s, g, o);
+    return verify_text(s, text, "<reported>", o, f);
   });
   m.def("_read_grasp_file", [](const std::string& path, std::size_t arity, const ContactSet& s) {
     const GraspList list = read_grasp_file(path, arity, s.size());

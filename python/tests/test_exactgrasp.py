@@ -59,6 +59,9 @@ def test_corpus_against_cli(path):
     with open(path[: -len(".json")] + ".triples") as f:
         assert rows(triples) == [list(map(int, l.split())) for l in f if l.strip() and not l.startswith("#")]
     assert rows(eg.fc_triples(c, "brute")) == rows(triples)
+    # Two threads through the command line's driver: the same array.
+    assert np.array_equal(eg.fc_triples(c, threads=2), triples)
+    assert np.array_equal(eg.fc_triples(c, "fast", threads=2), eg.enumerate(c, "fast"))
     # The fast engine: the same answers as the CLI's, right or wrong, at both tolerances.
     assert rows(eg.enumerate(c)) == cli_grasps("enumerate", "--engine", "fast", path)
     assert rows(eg.enumerate(c, tolerance=0)) == cli_grasps("enumerate", "--engine", "fast", "--tolerance", "0", path)
@@ -85,6 +88,17 @@ def test_corpus_verify_and_certify_against_cli(path, tmp_path):
     assert r.missing == (1 if truth else 0) and r.extra == len(wrong)
     assert r.ok == (not truth and not wrong)
     assert eg.verify(c, str(listing)).missing == r.missing  # a grasp-list file, read as the CLI reads it
+    assert_same_as_cli(r, report)
+    # verify's planner options, field by field against the CLI on the same list.
+    for opts in ({"tolerate_margin": "1e-9", "tolerate_zero": True}, {"subset": True, "margins": True},
+                 {"one_based": True, "tolerate_margin": Fraction(1, 3), "margins": True}):
+        base = 1 if opts.get("one_based") else 0
+        listing.write_text("".join(f"{a + base} {b + base} {d + base}\n" for a, b, d in theirs))
+        res = cli("verify", "--json", *cli_flags(opts), path, str(listing), check=False)
+        got = eg.verify(c, [[x + base for x in g] for g in theirs], **opts)
+        assert_same_as_cli(got, json.loads(res.stdout))
+        assert got.ok == (res.returncode == 0)
+    listing.write_text("".join(f"{a} {b} {d}\n" for a, b, d in theirs))
     for d in r.differences:
         assert d.certificate.fc == d.missing
         assert (d.margin > 0) == d.missing
@@ -97,6 +111,245 @@ def test_corpus_verify_and_certify_against_cli(path, tmp_path):
     out.write_text(cli("certify", path).stdout)
     rep = eg.check(c, str(out))
     assert rep.ok and rep.total == len(allt) and rep.held == len(allt)
+
+
+# ---- verify's planner options against `exactgrasp verify --json` ------------------------------
+
+def planner_list(c, arity, seed, eps=Fraction(1, 10 ** 6)):
+    """A float planner's list: grasps with margin > eps, and those within eps of the boundary on
+    the wrong side (tiny positive ones dropped, zero and tiny negative ones listed), plus one clear
+    mistake each way and a repeated line, in a shuffled order with shuffled indices."""
+    import itertools
+    import random
+    rnd = random.Random(seed)
+    allg = list(itertools.combinations(range(len(c)), arity))
+    m = {g: eg.margin(c, g).exact for g in allg}
+    listed = [g for g in allg if m[g] > eps or -eps < m[g] <= 0]
+    clear_fc = sorted((g for g in allg if m[g] > eps), key=lambda g: -m[g])
+    clear_not = sorted((g for g in allg if m[g] < -eps), key=lambda g: m[g])
+    if clear_fc:
+        listed.remove(clear_fc[0])
+    if clear_not:
+        listed.append(clear_not[0])
+    rnd.shuffle(listed)
+    if listed:
+        listed.insert(rnd.randrange(len(listed) + 1), listed[0])
+    out = []
+    for g in listed:
+        g = list(g)
+        rnd.shuffle(g)
+        out.append(g)
+    return out, m
+
+
+PLANNER_OPTIONS = [
+    {},
+    {"tolerate_margin": "1e-9"},
+    {"tolerate_margin": "1e-9", "tolerate_zero": True},
+    {"tolerate_zero": True},
+    {"tolerate_margin": 1e-9},  # a float: its exact binary value, not 1/10^9
+    {"subset": True},
+    {"subset": True, "tolerate_margin": Fraction(1, 1000), "margins": True},
+    {"margins": True},
+    {"margins": True, "one_based": True},
+    {"one_based": True, "tolerate_margin": Fraction(1, 10 ** 6), "tolerate_zero": True, "subset": True},
+    {"tolerate_margin": 0},
+    {"max_explained": 1, "tolerate_margin": 1},
+]
+
+
+def cli_flags(opts):
+    flags = []
+    if "tolerate_margin" in opts:
+        v = opts["tolerate_margin"]
+        f = Fraction(v) if not isinstance(v, str) else None
+        flags += ["--tolerate-margin", v if isinstance(v, str) else f"{f.numerator}/{f.denominator}"]
+    for k, flag in (("tolerate_zero", "--tolerate-zero"), ("subset", "--subset"), ("margins", "--margins"),
+                    ("one_based", "--one-based")):
+        if opts.get(k):
+            flags.append(flag)
+    if "max_explained" in opts:
+        flags += ["--max-explained", str(opts["max_explained"])]
+    return flags
+
+
+def assert_same_as_cli(r, j):
+    """A VerifyReport against the JSON report of `exactgrasp verify --json` on the same input."""
+    assert (r.missing, r.extra, r.agree, r.reported, r.duplicate_lines, r.duplicate_grasps) == (
+        j["missing"], j["extra"], j["agree"], j["reported"], j["duplicate_lines"], j["duplicate_grasps"])
+    assert (r.unlisted, r.tolerated_missing, r.tolerated_extra, r.subset, r.index_base) == (
+        j["unlisted"], j["tolerated_missing"], j["tolerated_extra"], j["subset"], j["index_base"])
+    assert r.tolerated == r.tolerated_missing + r.tolerated_extra
+    assert (None if r.tolerate_margin is None else str(r.tolerate_margin)) == j["tolerance"]["margin"]
+    assert r.tolerate_zero == j["tolerance"]["zero"]
+    ours = []
+    for d in r.differences:
+        row = [d.kind, d.tolerated, list(d.grasp), d.line if d.kind == "extra" else None, d.explained]
+        if d.explained:
+            row += [d.key, d.reason, str(d.margin), d.details, d.conditions, [str(x) for x in d.direction]]
+        ours.append(row)
+    theirs = []
+    for x in j["differences"]:
+        row = [x["kind"], x["tolerated"], x["grasp"], x.get("line"), x["explained"]]
+        if x["explained"]:
+            row += [x["reason"], x["text"], x["margin"], x["details"], x["conditions"], x["direction"]]
+        theirs.append(row)
+    assert ours == theirs
+    assert [d.label for d in r.differences] == [("tolerated-" if x["tolerated"] else "") + x["kind"]
+                                                for x in j["differences"]]
+    assert [(list(g), t, list(l)) for g, t, l in r.duplicates] == [
+        (x["grasp"], x["times"], x["lines"]) for x in j["duplicates"]]
+    for key in ("missing", "extra", "tolerated_missing", "tolerated_extra"):
+        assert r.summary[key] == {e["reason"]: e["count"] for e in j["summary"][key]}
+    assert r.summary["unexplained"] == j["summary"]["unexplained"]
+    if "margins" in j:
+        assert [(list(g), line, str(m)) for g, line, m in r.margins] == [
+            (x["grasp"], x["line"], x["margin"]) for x in j["margins"]]
+        assert r.ranking == j["ranking"]
+        assert r.ranked == j["ranking"].startswith("descending")
+    else:
+        assert r.margins is None and r.ranked is None and r.ranking is None
+
+
+PLANNER_SETS = [("near-a4", 3), ("near-a3", 3), ("near-anchor-plane", 3), ("near-equal-alpha", 3), ("near-a1", 3),
+                ("near-a4", 2), ("near-circle", 2)]
+
+
+@pytest.mark.parametrize("family, arity", PLANNER_SETS)
+def test_verify_planner_options_against_cli(family, arity, tmp_path):
+    c = eg.generate(family, 3, min_n=6, max_n=8).contacts
+    contacts = tmp_path / "contacts.txt"
+    contacts.write_text(c.text())
+    listed, m = planner_list(c, arity, seed=len(family))
+    seen_tolerated = False
+    for opts in PLANNER_OPTIONS:
+        base = 1 if opts.get("one_based") else 0
+        rows_ = [[i + base for i in g] for g in listed]
+        listing = tmp_path / "theirs.txt"
+        listing.write_text("".join(" ".join(map(str, g)) + "\n" for g in rows_))
+        args = ["verify", "--json", *(["--pairs"] if arity == 2 else []), *cli_flags(opts), str(contacts), str(listing)]
+        res = cli(*args, check=False)
+        assert res.returncode in (0, 1), res.stderr
+        j = json.loads(res.stdout)
+        r = eg.verify(c, rows_, pairs=arity == 2, **opts)
+        assert_same_as_cli(r, j)
+        assert r.ok == (res.returncode == 0)
+        # The same list as a file, read by the command line's reader.
+        assert_same_as_cli(eg.verify(c, str(listing), pairs=arity == 2, **opts), j)
+        seen_tolerated |= r.tolerated > 0
+        # What the options mean, beyond agreeing with the command line:
+        band = opts.get("tolerate_margin")
+        band = None if band is None else Fraction(band)
+        for d in r.differences:
+            if not d.explained:
+                continue
+            assert d.tolerated == ((band is not None and 0 < abs(d.margin) <= band)
+                                   or (opts.get("tolerate_zero", False) and d.margin == 0))
+            assert eg.check(c, d.certificate).ok and (d.certificate.fc == d.missing)
+        if opts.get("subset"):
+            assert r.missing == 0 and not any(d.kind == "missing" for d in r.differences)
+            assert r.unlisted == sum(1 for g, x in m.items() if x > 0) - r.agree
+        if opts.get("margins"):
+            assert [x for _, _, x in r.margins] == [m[tuple(sorted(i - base for i in g))] for g in rows_]
+        if opts.get("one_based"):
+            assert all(min(d.grasp) >= 1 for d in r.differences)
+            assert all(min(d.certificate.grasp) >= 0 for d in r.differences if d.explained)
+    if family in ("near-a4", "near-a3", "near-anchor-plane"):
+        assert seen_tolerated, "the planner's near-boundary mistakes should have been tolerated"
+
+
+def test_verify_float_tolerance_is_its_binary_value():
+    c = eg.generate("near-a4", 3, min_n=6, max_n=8).contacts
+    listed, _ = planner_list(c, 3, seed=1)
+    r = eg.verify(c, listed, tolerate_margin=1e-9)
+    assert r.tolerate_margin == Fraction(1e-9) != Fraction(1, 10 ** 9)
+    assert eg.verify(c, listed, tolerate_margin="1e-9").tolerate_margin == Fraction(1, 10 ** 9)
+    assert eg.verify(c, listed, tolerate_margin="1/1000000000").tolerate_margin == Fraction(1, 10 ** 9)
+    assert eg.verify(c, listed, tolerate_margin=Fraction(3, 7)).tolerate_margin == Fraction(3, 7)
+    assert eg.verify(c, listed, tolerate_margin=0).tolerate_margin == 0
+
+
+def test_verify_tolerance_band_exactly_on_its_boundary():
+    """A difference of margin m is tolerated for EPS = |m| exactly and above, not for EPS just below;
+    margin 0 only with tolerate_zero."""
+    c = eg.generate("near-a4", 3, min_n=6, max_n=8).contacts
+    listed, m = planner_list(c, 3, seed=1)
+    r = eg.verify(c, listed)
+    small = [d for d in r.differences if d.margin != 0 and abs(d.margin) < Fraction(1, 10 ** 6)]
+    zero = [d for d in r.differences if d.margin == 0]
+    assert small and zero
+    for d in small:
+        eps = abs(d.margin)
+        for band, tolerated in ((eps, True), (eps * (1 - Fraction(1, 2 ** 60)), False),
+                                (eps * (1 + Fraction(1, 2 ** 60)), True)):
+            got = {tuple(x.grasp): x.tolerated for x in eg.verify(c, listed, tolerate_margin=band).differences}
+            assert got[tuple(d.grasp)] == tolerated, (d, band)
+    big = eg.verify(c, listed, tolerate_margin=1)
+    assert not any(x.tolerated for x in big.differences if x.margin == 0)
+    assert all(x.tolerated for x in eg.verify(c, listed, tolerate_zero=True).differences if x.margin == 0)
+    assert not any(x.tolerated for x in eg.verify(c, listed, tolerate_zero=True).differences if x.margin != 0)
+
+
+def test_verify_margins_ranked_best_first_against_cli(tmp_path):
+    """A top-k list sorted by exact margin, best first, is `ranked`; one swapped pair is not."""
+    c = eg.generate("near-a3", 3, min_n=6, max_n=8).contacts
+    contacts = tmp_path / "c.txt"
+    contacts.write_text(c.text())
+    _, m = planner_list(c, 3, seed=2)
+    best = sorted((g for g in m if m[g] > 0), key=lambda g: -m[g])[:5]
+    assert len(best) == 5 and m[best[0]] > m[best[1]]
+    for listed, ranked in ((best, True), ([best[1], best[0]] + best[2:], False)):
+        listing = tmp_path / "top.txt"
+        listing.write_text("".join(" ".join(map(str, g)) + "\n" for g in listed))
+        res = cli("verify", "--json", "--subset", "--margins", str(contacts), str(listing))
+        j = json.loads(res.stdout)
+        r = eg.verify(c, listed, subset=True, margins=True)
+        assert_same_as_cli(r, j)
+        assert r.ok and r.ranked == ranked and r.unlisted == sum(1 for x in m.values() if x > 0) - 5
+        assert [x for _, _, x in r.margins] == [m[g] for g in listed]
+
+
+def test_verify_option_errors_are_the_cli_messages(tmp_path):
+    c = eg.generate("near-a4", 3, min_n=6, max_n=8).contacts
+    contacts = tmp_path / "c.txt"
+    contacts.write_text(c.text())
+    listing = tmp_path / "g.txt"
+    listing.write_text("1 2 3\n0 1 2\n")
+    r = cli("verify", "--one-based", str(contacts), str(listing), check=False)
+    assert r.returncode == 2
+    want = r.stderr.split(": ", 1)[1].strip().replace(str(listing), "<reported>")
+    with pytest.raises(ValueError) as e:
+        eg.verify(c, [[1, 2, 3], [0, 1, 2]], one_based=True)
+    assert str(e.value) == want
+    with pytest.raises(ValueError) as e:
+        eg.verify(c, str(listing), one_based=True)
+    assert str(e.value) == r.stderr.split(": ", 1)[1].strip()
+    r = cli("verify", "--tolerate-margin", "-1/2", str(contacts), str(listing), check=False)
+    assert r.returncode == 2 and "needs EPS >= 0 (a bound on |margin|), got '-1/2'" in r.stderr
+    with pytest.raises(ValueError, match=re.escape("tolerate_margin needs EPS >= 0 (a bound on |margin|), got '-1/2'")):
+        eg.verify(c, [[0, 1, 2]], tolerate_margin=Fraction(-1, 2))
+    with pytest.raises(ValueError, match="tolerate_margin"):
+        eg.verify(c, [[0, 1, 2]], tolerate_margin="one")
+    with pytest.raises(ValueError, match="not a finite number"):
+        eg.verify(c, [[0, 1, 2]], tolerate_margin=float("inf"))
+    with pytest.raises(ValueError, match="grasp-list file"):
+        eg.verify(c, [[0, 1, 2]], header=True)
+
+
+def test_verify_csv_options_against_cli(tmp_path):
+    c = eg.generate("near-a3", 3, min_n=6, max_n=8).contacts
+    contacts = tmp_path / "c.txt"
+    contacts.write_text(c.text())
+    listed, _ = planner_list(c, 3, seed=4)
+    csv = tmp_path / "theirs.csv"
+    csv.write_text("score,i,j,k\n" + "".join(f"0.5,{a + 1},{b + 1},{d + 1}\n" for a, b, d in listed))
+    res = cli("verify", "--json", "--header", "--columns", "i,j,k", "--one-based", "--margins", "--tolerate-margin",
+              "1e-9", str(contacts), str(csv), check=False)
+    j = json.loads(res.stdout)
+    r = eg.verify(c, csv, header=True, columns="i,j,k", one_based=True, margins=True, tolerate_margin="1e-9")
+    assert_same_as_cli(r, j)
+    assert_same_as_cli(eg.verify(c, csv, header=True, columns=[2, 3, 4], one_based=True, margins=True,
+                                 tolerate_margin="1e-9"), j)
 
 
 # ---- Input: exact values, the same errors as the CLI ------------------------------------------
@@ -123,6 +376,21 @@ def test_read_errors_are_the_cli_messages(name, tmp_path):
         eg.read(path)
     assert isinstance(e.value, eg.InputError)
     assert str(e.value) == r.stderr[len(prefix):].rstrip("\n")
+
+
+def test_fast_engine_refuses_what_a_double_cannot_hold_as_the_cli(tmp_path):
+    path = tmp_path / "huge.txt"
+    path.write_text("0 0 1 0 1\n1e400 0 -1 0 1\n0 1 0 -1 1\n")
+    r = cli("enumerate", "--engine", "fast", str(path), check=False)
+    assert r.returncode == 2
+    want = r.stderr[len("exactgrasp enumerate: "):].rstrip("\n")
+    c = eg.read(path)
+    for call in (lambda: eg.enumerate(c, "fast"), lambda: eg.fc_triples(c, "fast", threads=2),
+                 lambda: eg.fc_pairs(c, "fast")):
+        with pytest.raises(ValueError) as e:
+            call()
+        assert str(e.value) == want
+    assert len(eg.fc_triples(c)) == len(cli_grasps("enumerate", str(path)))  # exact: no limit
 
 
 def test_missing_file_is_the_cli_message(tmp_path):
@@ -172,9 +440,15 @@ def test_bad_input_raises_value_error_naming_the_field():
         eg.certify(c, [1, 1])
     with pytest.raises(ValueError, match="unknown engine 'exakt'"):
         eg.fc_triples(c, "exakt")
+    with pytest.raises(ValueError, match="threads: expected an integer from 1 to 1024, got 0"):
+        eg.fc_triples(c, threads=0)
+    with pytest.raises(TypeError):
+        eg.fc_triples(c, threads=1.5)
+    with pytest.raises(ValueError, match="tolerance applies to the floating-point engines only"):
+        eg.fc_triples(c, "exact", tolerance=0)
     with pytest.raises(ValueError, match="unknown family"):
         eg.generate("no-such-family", 1)
-    with pytest.raises(ValueError, match=r"<reported>:2: index 2: contact index 5 is out of range"):
+    with pytest.raises(ValueError, match=r"<reported>:2:3: index 2: contact index 5 is out of range"):
         eg.verify(c, [[0, 1], [0, 5]], pairs=True)
 
 

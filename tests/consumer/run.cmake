@@ -78,6 +78,14 @@ print(len(exactgrasp.fc_pairs(exactgrasp.parse("0 0 1 0 1\n1 0 -1 0 1\n"))))
     if(NOT run_output STREQUAL "${prefix}/${PYTHON_DIR}/exactgrasp\n1\n")
       message(FATAL_ERROR "the installed Python module: '${run_output}'")
     endif()
+    # With the default prefix the module needs no PYTHONPATH: PREFIX/PYTHON_DIR for PREFIX =
+    # /usr/local is on the interpreter's own path.
+    run("the interpreter's path" ${CMAKE_COMMAND} -E env --unset=PYTHONPATH ${PYTHON} -c
+        "import sys; print('/usr/local/${PYTHON_DIR}' in sys.path)")
+    if(NOT run_output STREQUAL "True\n")
+      message(FATAL_ERROR "cmake --install --prefix /usr/local would put the module in /usr/local/${PYTHON_DIR}, "
+                          "which ${PYTHON} does not search")
+    endif()
   endif()
   list(APPEND args -DCMAKE_PREFIX_PATH=${prefix})
 else()
