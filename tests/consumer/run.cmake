@@ -81,7 +81,7 @@ print(len(exactgrasp.fc_pairs(exactgrasp.parse("0 0 1 0 1\n1 0 -1 0 1\n"))))
     # With the default prefix the module needs no PYTHONPATH: PREFIX/PYTHON_DIR for PREFIX =
     # /usr/local is on the interpreter's own path.
     run("the interpreter's path" ${CMAKE_COMMAND} -E env --unset=PYTHONPATH ${PYTHON} -c
-        "import sys; print('/usr/local/${PYTHON_DIR}' in sys.path)")
+        "print('/usr/local/${PYTHON_DIR}' in __import__('sys').path)")  # no ';': run() takes a list
     if(NOT run_output STREQUAL "True\n")
       message(FATAL_ERROR "cmake --install --prefix /usr/local would put the module in /usr/local/${PYTHON_DIR}, "
                           "which ${PYTHON} does not search")
