@@ -1,6 +1,6 @@
 // Enumeration output and threads, side by side in one run (docs/benchmarks.md, "Output and
 // threads"):
-//   build/bench/bench_enumerate [--family arc|polygon|grid|below] [--mu P/Q] [--threads T] [n ...]
+//   build/bench/bench_enumerate [--family arc|polygon|grid|below] [--mu P/Q] [--threads T] [--sweeps] [n ...]
 // For each n: the triples K, and seconds (and ns per triple) of
 //   before   the engine's per-triple callback through std::function into to_chars lines (what
 //            `enumerate` did before the sinks)
@@ -8,6 +8,9 @@
 //   bin      the binary sink, one thread        textT  the text sink on T threads (default 2)
 // The output bytes are handed to a writer that only adds up their size (no I/O), and every
 // variant's byte count (or K) is checked against the text one's.
+// With --sweeps, instead: the (c) sweep's modes side by side (docs/benchmarks.md, "(c) by halfplane
+// range reporting"), the counting sink on one thread: scan (the former sweep), adaptive (the
+// default), tree (the structure on every arc), their K checked equal.
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -54,20 +57,27 @@ int main(int argc, char** argv) {
   std::string family = "arc";
   Q mu(5);
   unsigned threads = 2;
+  bool sweeps = false;
   std::vector<std::size_t> ns;
   for (int k = 1; k < argc; ++k) {
     if (!std::strcmp(argv[k], "--family") && k + 1 < argc) family = argv[++k];
     else if (!std::strcmp(argv[k], "--mu") && k + 1 < argc) {
       if (mu.set_str(argv[++k], 10) != 0) return std::fprintf(stderr, "bench_enumerate: bad --mu\n"), 2;
       mu.canonicalize();
-    } else if (!std::strcmp(argv[k], "--threads") && k + 1 < argc)
+    } else if (!std::strcmp(argv[k], "--sweeps"))
+      sweeps = true;
+    else if (!std::strcmp(argv[k], "--threads") && k + 1 < argc)
       threads = static_cast<unsigned>(std::strtoul(argv[++k], nullptr, 10));
     else
       ns.push_back(std::strtoul(argv[k], nullptr, 10));
   }
   if (ns.empty()) ns = {500, 1000};
-  std::printf("%-8s %6s %12s %9s %9s %9s %9s %9s   ns/triple: %6s %6s %6s %6s %6s  text/textT\n", "family", "n", "K",
-              "before", "text", "count", "bin", "textT", "before", "text", "count", "bin", "textT");
+  if (sweeps)
+    std::printf("%-8s %6s %12s %9s %9s %9s %12s %12s\n", "family", "n", "K", "scan", "adaptive", "tree", "scan/adapt",
+                "tree queries");
+  else
+    std::printf("%-8s %6s %12s %9s %9s %9s %9s %9s   ns/triple: %6s %6s %6s %6s %6s  text/textT\n", "family", "n", "K",
+                "before", "text", "count", "bin", "textT", "before", "text", "count", "bin", "textT");
   fuzz::Rng rng(5);
   for (std::size_t n : ns) {
     ContactSet set;
@@ -78,6 +88,25 @@ int main(int argc, char** argv) {
     else return std::fprintf(stderr, "bench_enumerate: unknown family '%s'\n", family.c_str()), 2;
     const WrenchTable table(set);
     const auto nc = static_cast<std::uint32_t>(set.size());
+    if (sweeps) {
+      double t[3];
+      std::uint64_t kk[3], queries = 0;
+      const CSweepMode modes[3] = {CSweepMode::scan, CSweepMode::adaptive, CSweepMode::tree};
+      for (int m = 0; m < 3; ++m) {
+        auto sink = make_triple_sink(GraspFormat::kCount, nc, 0);
+        EnumerationOptions opt;
+        opt.c_sweep = modes[m];
+        EngineStats st;
+        t[m] = bench::seconds([&] { kk[m] = exact_enumerate(table, 1, *sink, [](std::string_view) {}, opt, &st); });
+        if (m == 1) queries = st.c_tree_queries;
+      }
+      if (kk[1] != kk[0] || kk[2] != kk[0]) return std::fprintf(stderr, "bench_enumerate: the sweeps differ\n"), 1;
+      std::printf("%-8s %6zu %12llu %9.3f %9.3f %9.3f %12.2f %12llu\n", family.c_str(), set.size(),
+                  static_cast<unsigned long long>(kk[0]), t[0], t[1], t[2], t[0] / t[1],
+                  static_cast<unsigned long long>(queries));
+      std::fflush(stdout);
+      continue;
+    }
 
     std::uint64_t bytes_before = 0, k = 0;
     const double before = bench::seconds([&] {

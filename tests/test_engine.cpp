@@ -323,3 +323,139 @@ TEST_CASE("one anchor with more than 4096 wrenches below its plane: (a)'s summar
     CHECK(by_crossing > 0);
   }
 }
+
+// ---- (c) by halfplane range reporting (docs/engine.md step 5, "Cost") ----
+namespace {
+
+Triples engine_c(const ContactSet& s, CSweepMode c, EngineStats* st = nullptr) {
+  const WrenchTable t(s);
+  Engine<WrenchTable> e(t);
+  e.set_c_sweep(c);
+  Triples out;
+  e.fc_triples([&](std::uint32_t i, std::uint32_t j, std::uint32_t k) { out.push_back({i, j, k}); });
+  if (st) *st = e.stats;
+  return out;
+}
+
+// The issue's worst case for the scan: every contact pushes from below (normals (−1…1, 5…9)),
+// random rational positions; no FC triple, every arc long.
+ContactSet below_set(fuzz::Rng& rng, std::size_t n, const Q& mu, std::int64_t range = 1000000) {
+  ContactSet s;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 p{Q(rng.between(-range, range), 1000), Q(rng.between(-range, range), 1000)};
+    const Vec2 nrm{Q(rng.between(-1, 1)), Q(rng.between(5, 9))};
+    s.contacts.push_back(contact_from_normal(p, nrm, mu));
+  }
+  return s;
+}
+
+// The tree and the scan report the same (l, wrench) incidences, so even the proposal counts agree.
+void check_c_modes(const ContactSet& s, std::uint64_t* tree_queries = nullptr, const Triples* want = nullptr) {
+  EngineStats ss, st;
+  const Triples scan = engine_c(s, CSweepMode::scan, &ss);
+  const Triples tree = engine_c(s, CSweepMode::tree, &st);
+  CHECK(tree == scan);
+  if (want) CHECK(scan == *want);
+  CHECK(st.proposed[EngineStats::kCone] == ss.proposed[EngineStats::kCone]);
+  CHECK(st.found[EngineStats::kCone] == ss.found[EngineStats::kCone]);
+  CHECK(st.c_tree_abandoned == 0);  // forced: no budget
+  CHECK(ss.c_tree_queries == 0);
+  if (tree_queries) *tree_queries += st.c_tree_queries;
+}
+
+}  // namespace
+
+TEST_CASE("(c) by halfplane range reporting equals the scan and the brute force on every fuzz family") {
+  fuzz::Rng rng(1414);
+  std::uint64_t queries = 0;
+  for (const auto& fam : fuzz::families()) {
+    CAPTURE(fam.name);
+    for (int rep = 0; rep < 25; ++rep) {
+      const fuzz::Generated g = fuzz::generate(fam, rng, fuzz::GenOptions{});
+      const Triples want = brute(g.set);
+      check_c_modes(g.set, &queries, &want);
+    }
+  }
+  CHECK(queries > 1000);
+}
+
+TEST_CASE("(c) by halfplane range reporting on random small-integer configurations") {
+  // Equal positions, μ = 0 (rays: binary searches on a run), explicit edges, wrenches on Π_i.
+  fuzz::Rng rng(77);
+  const std::size_t runs = runs_from_env(1500);
+  std::uint64_t queries = 0;
+  for (std::size_t r = 0; r < runs; ++r) {
+    const ContactSet s = small_integer_set(rng, 3 + rng.below(10));
+    const Triples want = brute(s);
+    check_c_modes(s, &queries, &want);
+  }
+  CHECK(queries > 1000);
+}
+
+TEST_CASE("(c) by halfplane range reporting: many wrenches on the anchor plane, long runs of equal direction") {
+  // Grid-sampled rectangles: contacts share normals and lines, so runs of equal direction around
+  // a are long and many wrenches lie on Π_i; the μ values make the fans' edges meet the grid.
+  std::uint64_t queries = 0;
+  for (const Q& mu : {Q(0), Q(1, 2), Q(1), Q(2), Q(1, 3)})
+    for (int k : {2, 4, 6}) {
+      const ContactSet s = fuzz::grid_rectangle(3, 2, k, mu);
+      CAPTURE(mu.get_str());
+      CAPTURE(k);
+      const Triples want = brute(s);
+      check_c_modes(s, &queries, &want);
+    }
+  // Small-integer positions on few lines with few normals: collinear wrenches everywhere.
+  fuzz::Rng rng(4242);
+  for (int r = 0; r < 60; ++r) {
+    ContactSet s;
+    const std::size_t n = 10 + rng.below(20);
+    for (std::size_t c = 0; c < n; ++c) {
+      const Vec2 p{Q(rng.between(-3, 3)), Q(rng.below(3) == 0 ? 0 : rng.between(-1, 1))};
+      const Vec2 nrm{Q(rng.between(-1, 1)), Q(rng.between(1, 2))};
+      const Q mus[] = {Q(0), Q(1, 2), Q(1)};
+      s.contacts.push_back(contact_from_normal(p, nrm, mus[rng.below(3)]));
+    }
+    const Triples want = brute(s);
+    check_c_modes(s, &queries, &want);
+  }
+  CHECK(queries > 100);
+}
+
+TEST_CASE("(c) by halfplane range reporting across the tree's node boundaries (the 'below' family)") {
+  // Nodes of at most 8 points are scanned, larger ones hold a hull: sides of 1 … 80 wrenches
+  // cover leaves only, one and two levels, and splits at every parity.
+  fuzz::Rng rng(88);
+  std::uint64_t queries = 0;
+  for (std::size_t n = 3; n <= 40; ++n)
+    for (const Q& mu : {Q(1, 2), Q(1, 5), Q(2)}) {
+      const ContactSet s = below_set(rng, n, mu, n % 3 == 0 ? 3 : 1000000);  // small range: coincidences
+      CAPTURE(n);
+      if (n <= 16) {
+        const Triples want = brute(s);
+        check_c_modes(s, &queries, &want);
+      } else {
+        check_c_modes(s, &queries);
+      }
+    }
+  CHECK(queries > 1000);
+}
+
+TEST_CASE("(c) adaptive: the 'below' family goes through the tree, the result is the scan's") {
+  fuzz::Rng rng(5);
+  const ContactSet s = below_set(rng, 300, Q(1, 2));
+  EngineStats sa, ss;
+  const Triples a = engine_c(s, CSweepMode::adaptive, &sa);
+  const Triples sc = engine_c(s, CSweepMode::scan, &ss);
+  CHECK(a == sc);
+  CHECK(a.empty());  // all push from below: no FC triple
+  CHECK(sa.c_tree_anchors > 0);
+  CHECK(sa.c_tree_queries > 1000);
+  CHECK(sa.proposed[EngineStats::kCone] == ss.proposed[EngineStats::kCone]);
+  // The point of the structure: far fewer wrenches looked at than the scan's.
+  CHECK(sa.wedge_scanned < ss.wedge_scanned);
+  // A polygon with many FC triples: the budget sends output-heavy arcs back to the scan.
+  const ContactSet poly = fuzz::random_polygon(rng, 200, 16, Q(1));
+  EngineStats pa, ps;
+  CHECK(engine_c(poly, CSweepMode::adaptive, &pa) == engine_c(poly, CSweepMode::scan, &ps));
+  CHECK(pa.proposed[EngineStats::kCone] == ps.proposed[EngineStats::kCone]);
+}

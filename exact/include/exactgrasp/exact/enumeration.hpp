@@ -34,6 +34,7 @@ struct EnumerationOptions {
   std::function<void(std::uint32_t done, double cost_done, double cost_total, std::uint64_t triples)> progress;
   std::size_t flush_bytes = std::size_t{1} << 20;  // write the one-thread buffer out past this
   CaseBMode case_b = CaseBMode::rows;               // docs/engine.md step 4
+  CSweepMode c_sweep = CSweepMode::adaptive;        // docs/engine.md step 5
 };
 
 // Sums the counters of per-thread engines (times add up as CPU time).
@@ -49,6 +50,10 @@ inline void add_stats(EngineStats& into, const EngineStats& s) {
   into.triples += s.triples;
   into.anchors_without_frame += s.anchors_without_frame;
   into.wedge_scanned += s.wedge_scanned;
+  into.c_tree_anchors += s.c_tree_anchors;
+  into.c_tree_queries += s.c_tree_queries;
+  into.c_tree_abandoned += s.c_tree_abandoned;
+  into.c_tree_work += s.c_tree_work;
   into.seconds_triples += s.seconds_triples;
   into.seconds_order += s.seconds_order;
   into.seconds_crossings += s.seconds_crossings;
@@ -78,6 +83,7 @@ std::uint64_t enumerate_triples(const std::vector<const K*>& kernels, BufferedSi
   double cost_total = 0;
   for (std::uint32_t a = first; a < last; ++a) cost_total += anchor_cost(n, a);
   Engine<K> lead(*kernels.front(), opt.case_b);
+  lead.set_c_sweep(opt.c_sweep);
   lead.fc_pairs();
   const auto t0 = std::chrono::steady_clock::now();
   std::uint64_t triples = 0;
