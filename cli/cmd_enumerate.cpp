@@ -46,6 +46,10 @@ void print_stats(const std::string& engine, const EngineStats* es, const FilterS
                  static_cast<unsigned long long>(es->b_arc_row_mismatch));
     std::fprintf(stderr, "stats: time: pairs %.3f s, triples %.3f s; (c) sweep looked at %llu wrenches\n",
                  es->seconds_pairs, es->seconds_triples, static_cast<unsigned long long>(es->wedge_scanned));
+    std::fprintf(stderr, "stats: (c) by halfplane range reporting: anchors %llu, arcs %llu (abandoned for the scan %llu), "
+                         "orientations %llu\n",
+                 static_cast<unsigned long long>(es->c_tree_anchors), static_cast<unsigned long long>(es->c_tree_queries),
+                 static_cast<unsigned long long>(es->c_tree_abandoned), static_cast<unsigned long long>(es->c_tree_work));
     std::fprintf(stderr, "stats: triples by phase: (b) and angular order %.3f s, (a) crossings %.3f s, "
                          "(c) sweeps %.3f s, rows (exact tests, output) %.3f s\n",
                  es->seconds_order, es->seconds_crossings, es->seconds_cones, es->seconds_rows);

@@ -1045,11 +1045,11 @@ class Engine {
   // (c): for every later contact l not in span, the wrenches w of other later contacts inside
   // E_l = SPAN+{a, −w_ll, −w_lr}: their projections along a lie in the arc from −P(w_ll) to
   // −P(w_lr), and w lies on a's side of the plane of F_l. By a scan of each arc, or (exact kernels,
-  // frame anchors) by halfplane range reporting (cones_tree).
+  // by halfplane range reporting (cones_tree).
   void cones(const Anchor& A) {
     if (ang_.empty()) return;
     if constexpr (kExactSigns) {
-      if (A.frame && c_sweep_ != CSweepMode::scan) return cones_tree(A);
+      if (c_sweep_ != CSweepMode::scan) return cones_tree(A);
     }
     std::uint64_t proposed = 0, scanned = 0;
     for (std::uint32_t l = A.i + 1; l < n_; ++l) {
@@ -1154,8 +1154,12 @@ class Engine {
     while (l0 < N && ang_[l0].x == 0) ++l0;
     parts_ = {0, u0, u1, l0, N};
     // Runs of equal direction, each sorted by λ/μ for w = λ a + μ d (d its direction): off Π_i
-    // by h · det[w1, w2, w_ir] > 0 (h = +1 above, −1 below: "up" in the chart of the side), on
+    // by h · det[w1, w2, n1] > 0 (h = +1 above, −1 below: "up" in the chart of the side), on
     // Π_i by det[w1, w2, z0] > 0. Either way every query's answer on a run is a prefix or a suffix.
+    // n1: the wrench the angular order starts from (w_ir, or for an anchor without a frame the
+    // first later wrench off the line of a, whose run is at angle 0: ang_[0]); "Π_i" is the plane
+    // through a and n1 (the split of the angular order).
+    const std::size_t n1 = A.frame ? A.ir : ang_w_[0];
     const std::size_t M = cw_.size();
     run_last_.assign(M, 0);
     std::uint64_t work = 0;
@@ -1168,7 +1172,7 @@ class Engine {
         if (e0.x != 0) {
           const int h = e0.x > 0 ? 1 : -1;
           std::sort(cw_.begin() + t, cw_.begin() + te,
-                    [&](std::uint32_t w1, std::uint32_t w2) { return h * k_.orient(w1, w2, A.ir) > 0; });
+                    [&](std::uint32_t w1, std::uint32_t w2) { return h * k_.orient(w1, w2, n1) > 0; });
         } else if (have_z0) {
           std::sort(cw_.begin() + t, cw_.begin() + te,
                     [&](std::uint32_t w1, std::uint32_t w2) { return k_.orient(w1, w2, z0) > 0; });

@@ -10,14 +10,17 @@
 //
 // In the canonical picture of one side (array order = left to right, "up" = the side of L that a
 // query reports), `HalfplaneTree` is a segment tree over the points in that order, each node above
-// kLeaf points storing the upper convex chain of its points (Andrew's monotone chain: linear per
-// node, the points being sorted already; of a run of equal x only its top point, the last of the
-// run in the array, can be a vertex). A query reports the points of an index range [ql, qh) on or
+// kLeaf points storing the upper and the lower convex chain of its points (Andrew's monotone
+// chain: linear per node, the points being sorted already; of a run of equal x only its top
+// point, the last of the run in the array, can be a vertex of the upper chain, only its bottom
+// point, the first, of the lower). A query reports the points of an index range [ql, qh) on or
 // above L, where L passes through a point P strictly left (or strictly right) of every point of
-// the range: at a node inside the range, the chain vertex T of largest slope seen from P (smallest,
-// from the right) is found by binary search — the turn signs O(P, h_t, h_t+1) along a strictly
-// concave chain seen from a point beyond one end change sign once — and some point of the node is
-// on or above L iff T is; empty nodes are pruned, the others refined down to the leaves, whose
+// the range: at a node inside the range, the upper chain's vertex T of largest slope seen from P
+// (smallest, from the right) is found by binary search — the turn signs O(P, h_t, h_t+1) along a
+// strictly concave chain seen from a point beyond one end change sign once — and some point of
+// the node is on or above L iff T is; likewise all of them are iff the lower chain's vertex of
+// smallest slope is. Empty nodes are pruned, full ones reported whole (with no orientation per
+// point when that vertex is strictly above L), the others refined down to the leaves, whose
 // points are tested one by one. O(lg² m) orientations per query plus O(lg² m) per reported point.
 #pragma once
 #include <cstdint>
@@ -39,6 +42,8 @@ class HalfplaneTree {
     pts_ = pts, run_last_ = run_last, m_ = m;
     off_.assign(m > kLeaf ? 4 * (m / kLeaf + 1) : 2, 0);
     len_.assign(off_.size(), 0);
+    loff_.assign(off_.size(), 0);
+    llen_.assign(off_.size(), 0);
     chain_.clear(), edge_.clear();
     if (m > kLeaf) build_node(k, 1, 0, m, work);
   }
@@ -63,27 +68,33 @@ class HalfplaneTree {
     bool p_left;
   };
 
-  void build_node(const K& k, std::uint32_t node, std::uint32_t s, std::uint32_t e, std::uint64_t& work) {
-    // Upper chain of pts[s..e): left to right, popping while the last two and the new point do
-    // not turn clockwise (O ≥ 0: a left turn or collinear).
-    off_[node] = static_cast<std::uint32_t>(chain_.size());
+  // One chain of pts[s..e) into chain_, left to right: upper (sign +1: pop while the last two and
+  // the new point do not turn clockwise, O ≥ 0) or lower (sign −1: pop while O ≤ 0).
+  void build_chain(const K& k, std::uint32_t s, std::uint32_t e, int sign, std::uint32_t& off, std::uint32_t& len,
+                   std::uint64_t& work) {
+    off = static_cast<std::uint32_t>(chain_.size());
     const std::size_t base = chain_.size();
     for (std::uint32_t t = s; t < e; ++t) {
-      if (!run_last_[t] && t + 1 != e) continue;  // not the top of its run within the node
+      // Only the top (upper) or bottom (lower) point of its run within the node.
+      if (sign > 0 ? !run_last_[t] && t + 1 != e : t != s && !run_last_[t - 1]) continue;
       const std::uint32_t w = pts_[t];
       while (chain_.size() >= base + 2) {
         const std::size_t n = chain_.size();
         ++work;
-        if (k.orient(chain_[n - 2], chain_[n - 1], w) < 0) break;
+        if (sign * k.orient(chain_[n - 2], chain_[n - 1], w) < 0) break;
         chain_.pop_back();
       }
       chain_.push_back(w);
     }
-    const std::size_t len = chain_.size() - base;
-    len_[node] = static_cast<std::uint32_t>(len);
+    len = static_cast<std::uint32_t>(chain_.size() - base);
     // The edges' pairs, for O(P, h_t, h_t+1) = det[h_t, h_t+1, P] in one step.
     edge_.resize(chain_.size());
     for (std::size_t t = base; t + 1 < chain_.size(); ++t) edge_[t] = k.pair(chain_[t], chain_[t + 1]);
+  }
+
+  void build_node(const K& k, std::uint32_t node, std::uint32_t s, std::uint32_t e, std::uint64_t& work) {
+    build_chain(k, s, e, +1, off_[node], len_[node], work);
+    build_chain(k, s, e, -1, loff_[node], llen_[node], work);
     if (e - s > kLeaf) {
       const std::uint32_t mid = s + (e - s) / 2;
       if (mid - s > kLeaf) build_node(k, 2 * node, s, mid, work);
@@ -91,22 +102,25 @@ class HalfplaneTree {
     }
   }
 
-  // Whether some point of the node is on or above L: the chain vertex of extreme slope from P.
+  // alpha_of at the vertex of the upper chain of extreme slope from P (upper: ≥ 0 iff some point
+  // of the node is on or above L), or of the lower chain (lower: ≥ 0 iff all of them are; > 0 iff
+  // all are strictly above).
   template <class Alpha>
-  bool nonempty(const K& k, const Q& q, std::uint32_t node, Alpha& alpha_of, std::uint64_t& work) const {
-    const std::uint32_t off = off_[node], len = len_[node];
+  int extreme(const K& k, const Q& q, std::uint32_t node, bool upper, Alpha& alpha_of, std::uint64_t& work) const {
+    const std::uint32_t off = upper ? off_[node] : loff_[node], len = upper ? len_[node] : llen_[node];
+    const int sign = upper ? q.p_sign : -q.p_sign;  // the lower chain: the upper one of the mirror image
     std::uint32_t lo = 0, hi = len - 1;  // search over the edges t = 0 … len−2
     while (lo < hi) {
       const std::uint32_t mid = (lo + hi) / 2;
       ++work;
-      const int o = q.p_sign * k.orient(edge_[off + mid], chain_[off + mid], chain_[off + mid + 1], q.p);
+      const int o = sign * k.orient(edge_[off + mid], chain_[off + mid], chain_[off + mid + 1], q.p);
       // From the left: the slope rises while O > 0 (T = first t with O ≤ 0); from the right the
       // signs run the other way (T = first t with O > 0).
       const bool before_t = q.p_left ? o > 0 : o <= 0;
       if (before_t) lo = mid + 1; else hi = mid;
     }
     ++work;
-    return alpha_of(chain_[off + lo]) >= 0;
+    return alpha_of(chain_[off + lo]);
   }
 
   template <class Alpha, class Report>
@@ -121,7 +135,19 @@ class HalfplaneTree {
       }
       return work <= budget;
     }
-    if (q.ql <= s && e <= q.qh && !nonempty(k, q, node, alpha_of, work)) return work <= budget;
+    if (q.ql <= s && e <= q.qh) {
+      if (extreme(k, q, node, true, alpha_of, work) < 0) return work <= budget;  // none on or above L
+      const int all = extreme(k, q, node, false, alpha_of, work);
+      if (all > 0) {  // all strictly above L
+        for (std::uint32_t t = s; t < e; ++t) report(t, 1);
+        return work <= budget;
+      }
+      if (all == 0) {  // all on or above L
+        work += e - s;
+        for (std::uint32_t t = s; t < e; ++t) report(t, alpha_of(pts_[t]));
+        return work <= budget;
+      }
+    }
     if (work > budget) return false;
     const std::uint32_t mid = s + (e - s) / 2;
     return visit(k, q, 2 * node, s, mid, alpha_of, report, work, budget) &&
@@ -131,7 +157,7 @@ class HalfplaneTree {
   const std::uint32_t* pts_ = nullptr;
   const std::uint8_t* run_last_ = nullptr;
   std::uint32_t m_ = 0;
-  std::vector<std::uint32_t> off_, len_;  // per node (heap order, root 1): its chain in chain_
+  std::vector<std::uint32_t> off_, len_, loff_, llen_;  // per node (heap order, root 1): its chains in chain_
   std::vector<std::uint32_t> chain_;
   std::vector<Pair> edge_;  // edge_[t] = pair(chain_[t], chain_[t + 1]) within a chain
 };
