@@ -10,12 +10,15 @@
 // variant's byte count (or K) is checked against the text one's.
 // With --sweeps, instead: the (c) sweep's modes side by side (docs/benchmarks.md, "(c) by halfplane
 // range reporting"), the counting sink on one thread: scan (the former sweep), adaptive (the
-// default), tree (the structure on every arc), their K checked equal.
+// default), tree (the structure on every arc), their K checked equal; CPU seconds of the process
+// (std::clock: on a loaded machine less noisy than wall time) and the (c) work: the orientations
+// the structure asked plus the wrenches the scans looked at.
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -73,8 +76,8 @@ int main(int argc, char** argv) {
   }
   if (ns.empty()) ns = {500, 1000};
   if (sweeps)
-    std::printf("%-8s %6s %12s %9s %9s %9s %12s %12s\n", "family", "n", "K", "scan", "adaptive", "tree", "scan/adapt",
-                "tree queries");
+    std::printf("%-8s %6s %12s %9s %9s %9s %11s %13s %13s %13s\n", "family", "n", "K", "scan cpu", "adapt cpu",
+                "tree cpu", "scan/adapt", "scan work", "adapt work", "tree work");
   else
     std::printf("%-8s %6s %12s %9s %9s %9s %9s %9s   ns/triple: %6s %6s %6s %6s %6s  text/textT\n", "family", "n", "K",
                 "before", "text", "count", "bin", "textT", "before", "text", "count", "bin", "textT");
@@ -90,20 +93,23 @@ int main(int argc, char** argv) {
     const auto nc = static_cast<std::uint32_t>(set.size());
     if (sweeps) {
       double t[3];
-      std::uint64_t kk[3], queries = 0;
+      std::uint64_t kk[3], work[3];
       const CSweepMode modes[3] = {CSweepMode::scan, CSweepMode::adaptive, CSweepMode::tree};
       for (int m = 0; m < 3; ++m) {
         auto sink = make_triple_sink(GraspFormat::kCount, nc, 0);
         EnumerationOptions opt;
         opt.c_sweep = modes[m];
         EngineStats st;
-        t[m] = bench::seconds([&] { kk[m] = exact_enumerate(table, 1, *sink, [](std::string_view) {}, opt, &st); });
-        if (m == 1) queries = st.c_tree_queries;
+        const std::clock_t c0 = std::clock();
+        kk[m] = exact_enumerate(table, 1, *sink, [](std::string_view) {}, opt, &st);
+        t[m] = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+        work[m] = st.c_tree_work + st.wedge_scanned;
       }
       if (kk[1] != kk[0] || kk[2] != kk[0]) return std::fprintf(stderr, "bench_enumerate: the sweeps differ\n"), 1;
-      std::printf("%-8s %6zu %12llu %9.3f %9.3f %9.3f %12.2f %12llu\n", family.c_str(), set.size(),
+      std::printf("%-8s %6zu %12llu %9.3f %9.3f %9.3f %11.2f %13llu %13llu %13llu\n", family.c_str(), set.size(),
                   static_cast<unsigned long long>(kk[0]), t[0], t[1], t[2], t[0] / t[1],
-                  static_cast<unsigned long long>(queries));
+                  static_cast<unsigned long long>(work[0]), static_cast<unsigned long long>(work[1]),
+                  static_cast<unsigned long long>(work[2]));
       std::fflush(stdout);
       continue;
     }
