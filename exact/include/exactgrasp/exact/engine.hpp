@@ -100,9 +100,10 @@ void note_condition_end(const K& k) {
 enum class CaseBMode : std::uint8_t { rows, wholesale };
 
 // How the engine runs the (c) sweep (docs/engine.md step 5): `adaptive` scans short arcs and
-// answers long ones by halfplane range reporting (exact kernels, frame anchors; the proved bound
-// of "Cost"); `scan` always scans (the former sweep); `tree` answers every arc through the
-// structure, with no budget (a differential check for the tests and the benchmark).
+// answers long ones by halfplane range reporting (exact kernels; the proved bound of "Cost");
+// `scan` always scans (the former sweep); `tree` answers every arc through the structure, with
+// no budget (a differential check for the tests and the benchmark). Kernels with a tolerance
+// always scan.
 enum class CSweepMode : std::uint8_t { adaptive, scan, tree };
 
 // Bits set in x. std::popcount is a libgcc call unless the target has POPCNT; this is the
