@@ -93,7 +93,7 @@ int cmd_verify(Args& args) {
   }
 
   // Every input error is found here, before anything is written.
-  Verification v(set, arity, max_explained);
+  Verification v(set, arity);  // at most 1000 duplicates shown (and as many not FC), the rest counted
   v.set_subset(args.has("--subset"));
   // A regular file is read twice if a grasp is listed twice (to name its first line, without
   // holding a line per grasp); anything else (a pipe, a FIFO, /dev/stdin) once, keeping the lines.

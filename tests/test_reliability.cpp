@@ -7,13 +7,20 @@
 #include <sys/sysmacros.h>
 
 #include <map>
+#include <nlohmann/json.hpp>
 #include <random>
+#include <regex>
+#include <set>
 #include <thread>
 
 #include "cli_support.hpp"
+#include "exactgrasp/exact/oracle.hpp"
 #include "exactgrasp/exact/output_file.hpp"
 #include "exactgrasp/exact/reader.hpp"
 #include "exactgrasp/fast/double_range.hpp"
+#include "exactgrasp/verify/grasp_list.hpp"
+#include "exactgrasp/verify/report_reader.hpp"
+#include "exactgrasp/verify/verify.hpp"
 
 using namespace cli_test;
 
@@ -62,6 +69,12 @@ struct Child {
     return st;
   }
 };
+
+bool has_line(const std::string& out, const std::string& line) {
+  for (const auto& l : lines_of(out))
+    if (l == line) return true;
+  return false;
+}
 
 std::vector<std::string> temporaries(const TempDir& dir, const std::string& sub = "") {
   std::vector<std::string> out;
@@ -346,6 +359,56 @@ TEST_SUITE("bounded input") {
     CHECK(r.seconds < 5);
   }
 
+  TEST_CASE("a grasp-list line of 10^7 fields: both grasp-list readers stop at 4097 fields, same message") {
+    TempDir d;
+    d.write("c.txt", contacts(6, 15));
+    std::string line;
+    line.reserve(20000000);
+    for (int k = 0; k < 10000000; ++k) line += "1 ";
+    d.write("wide.txt", "0 1 2\n" + line + "\n");
+    const std::string want = "wide.txt:2:7: index 4: unexpected field: a grasp line has 3 contact indices, "
+                             "this one has more than 4096";
+    for (const auto& args : std::vector<std::vector<std::string>>{{"verify", "c.txt", "wide.txt"},
+                                                                   {"certify", "c.txt", "wide.txt"}}) {
+      const Result r = run_in(d, args, 60);
+      CLI_CHECK_STATUS(r, 2);
+      CHECK_MESSAGE(contains(r.err, want), r.err);
+    }
+    // The library's two readers (verify's streamed one, and read_grasp_list) say the same, from a
+    // file and from memory; a line of exactly 4097 fields is counted, one more is "more than".
+    const auto set = exactgrasp::read_contacts_text(contacts(6, 15), "c.txt");
+    const auto streamed = [&](const std::string& text) {
+      exactgrasp::ReportFormat f;
+      f.arity = 3;
+      try {
+        exactgrasp::ReportReader rr(text, "wide.txt", set, f);
+        while (rr.next()) {
+        }
+      } catch (const exactgrasp::InputError& e) {
+        return std::string(e.what());
+      }
+      return std::string();
+    };
+    const auto listed = [&](const std::string& text) {
+      try {
+        (void)exactgrasp::read_grasp_list(text, "wide.txt", 3, set.size());
+      } catch (const exactgrasp::InputError& e) {
+        return std::string(e.what());
+      }
+      return std::string();
+    };
+    const std::string big = "0 1 2\n" + line + "\n";
+    CHECK(contains(streamed(big), want));
+    CHECK(streamed(big) == listed(big));
+    std::string exact4097, more;
+    for (int k = 0; k < 4097; ++k) exact4097 += "1 ";
+    more = exact4097 + "1";
+    CHECK(contains(streamed(exact4097), "this one has 4097"));
+    CHECK(streamed(exact4097) == listed(exact4097));
+    CHECK(contains(streamed(more), "this one has more than 4096"));
+    CHECK(streamed(more) == listed(more));
+  }
+
   TEST_CASE("the number grammar of docs/formats.md: +3, .5, 1., -.5 are numbers; '.', '+', '1e' are not") {
     TempDir d;
     d.write("ok.txt", "+3 .5 1. -.5 1\n0 0 1 0 +1/2\n1 1 -1 0 0.\n");
@@ -516,5 +579,160 @@ TEST_SUITE("the double engines outside binary64") {
       }
       CLI_CHECK_STATUS(run_in(d, {"enumerate", f}), 0);
     }
+  }
+}
+
+TEST_SUITE("verify reports") {
+  // All triples of n contacts, each a line.
+  static std::vector<std::string> all_triples(int n) {
+    std::vector<std::string> out;
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j)
+        for (int k = j + 1; k < n; ++k) out.push_back(std::to_string(i) + " " + std::to_string(j) + " " + std::to_string(k));
+    return out;
+  }
+
+  TEST_CASE("more than 1000 duplicated grasps: the report says how many it left out (text and JSON)") {
+    TempDir d;
+    const int n = 30;
+    d.write("c.txt", contacts(n, 17));
+    const std::vector<std::string> fc = lines_of(run_in(d, {"enumerate", "c.txt"}, 60).out);
+    std::set<std::string> fc_set(fc.begin(), fc.end());
+    std::vector<std::string> not_fc;
+    for (const auto& t : all_triples(n))
+      if (!fc_set.count(t)) not_fc.push_back(t);
+    REQUIRE(fc.size() > 1000);
+    REQUIRE(not_fc.size() > 1100);
+    not_fc.resize(1100);
+    // Every FC triple twice, and 1100 triples that are not FC twice.
+    std::string list;
+    for (int twice = 0; twice < 2; ++twice) {
+      for (const auto& t : fc) list += t + "\n";
+      for (const auto& t : not_fc) list += t + "\n";
+    }
+    d.write("twice.txt", list);
+    const std::uint64_t dups = fc.size() + not_fc.size(), shown = 1000 + 1000;
+    const Result r = run_in(d, {"verify", "c.txt", "twice.txt", "--max-explained", "0"}, 120);
+    CLI_CHECK_STATUS(r, 1);  // the 1100 extras
+    std::size_t blocks = 0;
+    for (const auto& l : lines_of(r.out)) blocks += starts_with(l, "duplicate ");
+    CHECK(blocks == shown);
+    CHECK_MESSAGE(has_line(r.out, "duplicates-omitted " + std::to_string(dups - shown) +
+                                      ": grasps listed more than once and not shown above (at most 1000 FC and 1000 "
+                                      "other ones are)"),
+                  r.out.substr(0, 300));
+    CHECK(contains(r.out, "(" + std::to_string(dups) + " grasps listed more than once)"));
+    const Result j = run_in(d, {"verify", "--json", "c.txt", "twice.txt", "--max-explained", "0"}, 120);
+    CLI_CHECK_STATUS(j, 1);
+    const auto doc = nlohmann::json::parse(j.out);
+    CHECK(doc["duplicates"].size() == shown);
+    CHECK(doc["duplicates_omitted"] == dups - shown);
+    CHECK(doc["duplicate_grasps"] == dups);
+    // Below the cap nothing is left out, and the line is absent.
+    d.write("few.txt", fc[0] + "\n" + fc[0] + "\n" + fc[1] + "\n");
+    const Result few = run_in(d, {"verify", "c.txt", "few.txt"}, 60);
+    CHECK(!contains(few.out, "duplicates-omitted"));
+    CHECK(nlohmann::json::parse(run_in(d, {"verify", "--json", "c.txt", "few.txt"}, 60).out)["duplicates_omitted"] == 0);
+  }
+}
+
+TEST_SUITE("huge numbers") {
+  // Five contacts, one of them with a friction coefficient of `digits` decimal digits (a
+  // 100,000-digit number made verify take minutes: every one of the margin LP's ~500 candidate
+  // systems was solved in 100,000-digit rationals).
+  static std::string huge_set(int digits) {
+    std::mt19937 rng(5);
+    std::string big = "1";
+    for (int k = 1; k < digits; ++k) big += static_cast<char>('0' + rng() % 10);
+    return "0 0 1 0 1/2\n4 0 -1 0 1/2\n3 3 0 -1 " + big + "\n2 -3 0 1 1/2\n1 1 1 1 1/3\n";
+  }
+  static std::vector<exactgrasp::Grasp> grasps_of(std::size_t n) {
+    std::vector<exactgrasp::Grasp> out;
+    for (std::uint32_t i = 0; i < n; ++i)
+      for (std::uint32_t j = i + 1; j < n; ++j) {
+        out.push_back({i, j});
+        for (std::uint32_t k = j + 1; k < n; ++k) out.push_back({i, j, k});
+      }
+    return out;
+  }
+
+  TEST_CASE("the filtered margin equals the exhaustive one: random, degenerate and 2,000-digit sets") {
+    using exactgrasp::MarginStats;
+    std::vector<exactgrasp::ContactSet> sets;
+    sets.push_back(exactgrasp::read_contacts_text(huge_set(2000), "huge.txt"));
+    for (unsigned seed = 0; seed < 40; ++seed) sets.push_back(exactgrasp::read_contacts_text(contacts(5, 100 + seed), "r.txt"));
+    // Degenerate: the shrunk cases of the regression corpus (every case condition on its boundary).
+    for (const auto& e : fs::directory_iterator(source_dir() + "/tests/regression"))
+      if (e.path().extension() == ".json" && sets.size() < 80) sets.push_back(exactgrasp::read_contact_file(e.path().string()));
+    std::size_t candidates = 0, exact = 0;
+    for (const auto& s : sets)
+      for (const auto& g : grasps_of(std::min<std::size_t>(s.size(), 6))) {
+        exactgrasp::Wrench fv, ev;
+        MarginStats fs_, es;
+        const exactgrasp::Q f = exactgrasp::grasp_margin_stats(s, g, &fv, &fs_);
+        const exactgrasp::Q ex = exactgrasp::grasp_margin_stats(s, g, &ev, &es, true);
+        REQUIRE(f == ex);
+        REQUIRE(fv.x == ev.x);  // the same attaining direction: the first in enumeration order
+        REQUIRE(fv.y == ev.y);
+        REQUIRE(fv.t == ev.t);
+        CHECK(es.exact == es.candidates);
+        CHECK(fs_.exact <= fs_.candidates);
+        candidates += fs_.candidates;
+        exact += fs_.exact;
+      }
+    MESSAGE("margin candidates " << candidates << ", evaluated exactly " << exact);
+    CHECK(exact * 4 < candidates);
+  }
+
+  TEST_CASE("a 100,000-digit number: the margin LP solves few candidates exactly; verify, draw, explain answer") {
+    const std::string text = huge_set(100000);
+    const auto set = exactgrasp::read_contacts_text(text, "huge.txt");
+    // Structural bound: on this input the interval pass leaves at most a tenth of the candidates
+    // (at most a fifth for any one grasp)
+    // to exact arithmetic (before: all ~500 of each of the 20 triples and pairs).
+    std::size_t candidates = 0, exact = 0;
+    for (const auto& g : grasps_of(set.size())) {
+      exactgrasp::Wrench v;
+      exactgrasp::MarginStats st;
+      const exactgrasp::Q m = exactgrasp::grasp_margin_stats(set, g, &v, &st);
+      CAPTURE(g.size());
+      CHECK(st.exact * 5 <= st.candidates);
+      candidates += st.candidates;
+      exact += st.exact;
+      // The direction attains the margin: max over the wrenches of -v.w/|w|_1 = m, |v|_max = 1.
+      exactgrasp::Q worst;
+      bool first = true;
+      for (const auto& w : exactgrasp::grasp_wrenches(set, g)) {
+        const exactgrasp::Q norm = exactgrasp::Q(abs(w.x)) + exactgrasp::Q(abs(w.y)) + exactgrasp::Q(abs(w.t));
+        const exactgrasp::Q val = -(v.x * w.x + v.y * w.y + v.t * w.t) / norm;
+        if (first || val > worst) worst = val;
+        first = false;
+      }
+      CHECK(worst == m);
+      const exactgrasp::Q ax = abs(v.x), ay = abs(v.y), at = abs(v.t);
+      CHECK(std::max({ax, ay, at}) == 1);
+      CHECK((sgn(m) > 0) == cli_test::independent::fc(set, g));
+    }
+    MESSAGE("100,000 digits: margin candidates " << candidates << ", evaluated exactly " << exact);
+    CHECK(exact * 10 <= candidates);
+    // The commands, with a timeout only as a guard against a hang.
+    TempDir d;
+    d.write("huge.txt", text);
+    d.write("empty.txt", "");
+    const double guard = sanitized() ? 600 : 120;
+    const Result truth = run_in(d, {"enumerate", "huge.txt"}, guard);
+    CLI_CHECK_STATUS(truth, 0);
+    const auto fc_lines = lines_of(truth.out);
+    const Result r = run_in(d, {"verify", "huge.txt", "empty.txt"}, guard);
+    CLI_CHECK_STATUS(r, 1);
+    CHECK(first_line(r.out) == "missing " + std::to_string(fc_lines.size()) + " extra 0 agree 0");
+    for (const auto& l : fc_lines) CHECK(has_line(r.out, "missing " + l));
+    const Result dr = run_in(d, {"draw", "--grasp", "2,3,4", "huge.txt", "-o", "p.svg"}, guard);
+    CLI_CHECK_STATUS(dr, 0);
+    CHECK(contains(d.read("p.svg"), "</svg>"));
+    CHECK_FALSE(std::regex_search(d.read("p.svg"), std::regex("\\b(inf|nan)\\b", std::regex::icase)));
+    const Result ex = run_in(d, {"explain", "huge.txt", "2", "3", "4"}, guard);
+    CLI_CHECK_STATUS(ex, 0);
+    CHECK(contains(ex.out, "triple {2,3,4}"));
   }
 }

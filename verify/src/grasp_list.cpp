@@ -40,7 +40,7 @@ GraspList read_grasp_list(std::string_view text, const std::string& name, std::s
       }
       if (i >= arity) {
         throw InputError(where, "unexpected field: " + shape + ", this one has " +
-                                    std::to_string(k));
+                                    (tl.more ? "more than " + std::to_string(kMaxFieldsPerLine) : std::to_string(k)));
       }
       std::uint64_t value = 0;
       bool big = false;

@@ -292,6 +292,7 @@ bool ReportReader::parse_line(const char* b, const char* e) {
   while (p < end && is_space(*p)) ++p;
   if (p == end) return false;
   const char* line_end_field = p;
+  bool more = false;
   while (true) {
     const char* q = p;
     while (q < end && !is_space(*q) && *q != ',') ++q;
@@ -304,8 +305,14 @@ bool ReportReader::parse_line(const char* b, const char* e) {
       ++k;
       while (k < end && is_space(*k)) ++k;
     }
+    if (fields_.size() > kMaxFieldsPerLine) {  // bounded as read, as for_each_text_line: the rest is not split
+      more = true;
+      break;
+    }
     p = k;
   }
+  // "K", or "more than 4096" for a line cut short.
+  const auto count = [&](std::size_t k) { return more ? "more than " + std::to_string(kMaxFieldsPerLine) : std::to_string(k); };
   if (header_pending_) {
     header_line(b, end);
     return false;
@@ -321,7 +328,7 @@ bool ReportReader::parse_line(const char* b, const char* e) {
              "empty field (two commas in a row, or a comma at the start or end of the line)");
       if (i >= arity)
         fail(b, fb, "index " + std::to_string(i + 1),
-             "unexpected field: " + shape() + ", this one has " + std::to_string(k));
+             "unexpected field: " + shape() + ", this one has " + count(k));
       try {
         idx_[i] = field_value(std::string_view(fb, static_cast<std::size_t>(fe - fb)), idx_.data(), i);
       } catch (const FieldProblem& err) {
@@ -337,7 +344,7 @@ bool ReportReader::parse_line(const char* b, const char* e) {
       if (pos >= k)
         fail(b, line_end_field, column_label_[a],
              "missing field: the contact indices are read from field " + std::to_string(pos + 1) +
-                 " (--columns), this line has " + std::to_string(k) + (k == 1 ? " field" : " fields"));
+                 " (--columns), this line has " + count(k) + (k == 1 ? " field" : " fields"));
       const auto [fb, fe] = fields_[pos];
       if (fb == fe) fail(b, fb, column_label_[a], "empty field where a contact index was expected");
       try {

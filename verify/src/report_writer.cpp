@@ -1,5 +1,7 @@
 #include "exactgrasp/verify/report_writer.hpp"
 
+#include <algorithm>
+
 #include <ostream>
 #include <string>
 
@@ -113,7 +115,8 @@ ReasonSummary write_text_report(std::ostream& os, const Verification& v, const R
     }
     flush_if_big(os, buf);
   });
-  for (const auto& d : v.duplicates()) {
+  const std::vector<Verification::Duplicate> dups = v.duplicates();
+  for (const auto& d : dups) {
     buf += "duplicate";
     for (auto x : d.grasp) buf += " " + std::to_string(std::uint64_t{x} + base);
     buf += "\n  listed on lines";
@@ -121,6 +124,11 @@ ReasonSummary write_text_report(std::ostream& os, const Verification& v, const R
     if (d.lines.size() < d.times) buf += (d.lines.empty() ? " ... (" : ", ... (") + std::to_string(d.times) + " times)";
     buf += "\n";
   }
+  if (c.duplicate_grasps > dups.size())
+    buf += "duplicates-omitted " + std::to_string(c.duplicate_grasps - dups.size()) +
+           ": grasps listed more than once and not shown above (at most " +
+           std::to_string(v.max_detailed_duplicates()) + " FC and " + std::to_string(v.max_detailed_duplicates()) +
+           " other ones are)\n";
   if (opt.margins) {
     const std::vector<Q> m = listed_margins(v, *opt.margins);
     for (std::size_t k = 0; k < m.size(); ++k) {
@@ -215,7 +223,8 @@ ReasonSummary write_json_report(std::ostream& os, const Verification& v, const R
   });
   buf += first ? "],\n \"duplicates\": [" : "\n ],\n \"duplicates\": [";
   first = true;
-  for (const auto& d : v.duplicates()) {
+  const std::vector<Verification::Duplicate> dups = v.duplicates();
+  for (const auto& d : dups) {
     buf += first ? "\n  " : ",\n  ";
     first = false;
     buf += "{\"grasp\": [";
@@ -225,6 +234,7 @@ ReasonSummary write_json_report(std::ostream& os, const Verification& v, const R
     buf += "]}";
   }
   buf += first ? "],\n" : "\n ],\n";
+  buf += " \"duplicates_omitted\": " + std::to_string(c.duplicate_grasps - std::min<std::uint64_t>(c.duplicate_grasps, dups.size())) + ",\n";
   if (opt.margins) {
     const std::vector<Q> m = listed_margins(v, *opt.margins);
     buf += " \"margins\": [";

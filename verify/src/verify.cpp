@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <string_view>
 #include <type_traits>
 #include <stdexcept>
@@ -10,6 +12,9 @@
 #include "exactgrasp/exact/exact_engine.hpp"
 #include "exactgrasp/exact/oracle.hpp"
 #include "exactgrasp/exact/wrench_table.hpp"
+
+#include <CGAL/Interval_nt.h>
+#include <CGAL/mpq_class.h>
 
 namespace exactgrasp {
 
@@ -239,99 +244,210 @@ struct Candidate {
   std::size_t k = 0, l = 0, q = 0;
 };
 
-// Calls f(cand, x, y, ok, conditioning) for every candidate; ok = the system was solvable (its
-// determinant nonzero). Exact (T = Q).
-template <class T, class F>
-void for_each_candidate(const std::vector<std::array<T, 3>>& u, F&& f) {
+// The margin LP is solved twice over one enumeration (for_each_candidate, written once over the
+// number type): first in interval arithmetic (IA, CGAL::Interval_nt with directed rounding), which
+// bounds every candidate's value and drops the candidates that cannot be the minimum, then exactly
+// (Q) for the survivors only. With 100,000-digit input the exact pass is what costs (every rational
+// operation is a 100,000-digit multiplication and gcd): the filter keeps it to the candidates whose
+// value the doubles cannot separate from the minimum (usually a handful of ~500).
+using IA = CGAL::Interval_nt<false>;
+
+// Whether a divisor is exactly zero (the system has no solution), certainly nonzero, or unknown.
+enum class Zero { yes, no, unknown };
+inline Zero zero_test(const Q& d) { return sgn(d) == 0 ? Zero::yes : Zero::no; }
+inline Zero zero_test(const IA& d) {
+  if (d.inf() > 0 || d.sup() < 0) return Zero::no;
+  return d.inf() == 0 && d.sup() == 0 ? Zero::yes : Zero::unknown;
+}
+// Whether x lies in [-1, 1]: yes, no, or unknown (an interval across ±1, or not finite).
+enum class In { yes, no, unknown };
+inline In in_unit(const Q& x) { return x > 1 || x < -1 ? In::no : In::yes; }
+inline In in_unit(const IA& x) {
+  if (x.inf() > 1 || x.sup() < -1) return In::no;  // false for NaN bounds: then unknown
+  return x.inf() >= -1 && x.sup() <= 1 ? In::yes : In::unknown;
+}
+inline bool finite(const IA& v) { return std::isfinite(v.inf()) && std::isfinite(v.sup()); }
+
+// Calls, in one fixed order (the same for every number type), for every candidate `idx` with
+// want(idx) (returns the number of candidates): f(idx, cand, x, y, h(x, y), in) if its system has a solution (x, y) that may lie in
+// the square (`in`: In::yes when it certainly does), or unknown(idx) when the number type cannot
+// tell whether the system is solvable or its solution is bounded (intervals only). Candidates not
+// wanted cost nothing: the pair differences are computed on first use. same(k, l, j): whether
+// u[k][j] == u[l][j] exactly (an equality test, no arithmetic), which decides the structural
+// zeros of the systems' determinants (equal components) for both number types.
+template <class T, class S, class W, class F, class U>
+std::size_t for_each_candidate(const std::vector<std::array<T, 3>>& u, S&& same, W&& want, F&& f, U&& unknown) {
   const std::size_t m = u.size();
   std::vector<T> al(m), be(m), ga(m);
+  std::size_t idx = 0;
   for (int c = 0; c < 3; ++c)
     for (int sigma : {1, -1}) {
       const int a = (c + 1) % 3, b = (c + 2) % 3;
       for (std::size_t k = 0; k < m; ++k) {
-        al[k] = -T(sigma) * u[k][c];
+        al[k] = sigma > 0 ? T(-u[k][c]) : u[k][c];
         be[k] = -u[k][a];
         ga[k] = -u[k][b];
       }
+      // (be_k - be_l, ga_k - ga_l, al_l - al_k), on first use.
+      std::vector<std::optional<std::array<T, 3>>> diff(m * m);
+      const auto d = [&](std::size_t k, std::size_t l) -> const std::array<T, 3>& {
+        auto& x = diff[k * m + l];
+        if (!x) x = std::array<T, 3>{be[k] - be[l], ga[k] - ga[l], al[l] - al[k]};
+        return *x;
+      };
       const auto h = [&](const T& x, const T& y) {
         T mx = al[0] + be[0] * x + ga[0] * y;
         for (std::size_t k = 1; k < m; ++k) {
           T v = al[k] + be[k] * x + ga[k] * y;
-          if (v > mx) mx = v;
+          if constexpr (std::is_same_v<T, IA>)
+            mx = CGAL::max(mx, v);
+          else if (v > mx)
+            mx = v;
         }
         return mx;
       };
       Candidate cand;
       cand.c = c;
       cand.sigma = sigma;
-      const auto emit = [&](const T& x, const T& y, const T& cond) {
-        if (x > T(1) || x < T(-1) || y > T(1) || y < T(-1)) return;
-        f(cand, x, y, h(x, y), cond);
+      // One candidate: x = xn / den, y = yn / den (den = 1: the corners); zero: den is 0 exactly.
+      const auto emit = [&](std::size_t id, bool zero, const auto& den_of, const auto& xn, const auto& yn) {
+        if (zero) return;
+        const T den = den_of();
+        const Zero z = zero_test(den);
+        if (z == Zero::yes) return;
+        if (z == Zero::unknown) return unknown(id);
+        const T xt = xn(), yt = yn();
+        if constexpr (std::is_same_v<T, Q>)  // |x| <= 1 iff |xt| <= |den|: a comparison, no division
+          if (cmp(abs_q(xt), abs_q(den)) > 0 || cmp(abs_q(yt), abs_q(den)) > 0) return;
+        const T x = xt / den, y = yt / den;
+        const In ix = in_unit(x), iy = in_unit(y);
+        if (ix == In::no || iy == In::no) return;
+        if constexpr (std::is_same_v<T, IA>)
+          if (!finite(x) || !finite(y)) return unknown(id);
+        f(id, cand, x, y, h(x, y), ix == In::yes && iy == In::yes ? In::yes : In::unknown);
       };
+      const T one(1);
       cand.kind = 0;
       for (int x : {-1, 1})
         for (int y : {-1, 1}) {
           cand.e1 = x, cand.e2 = y;
-          emit(T(x), T(y), T(1));
+          if (want(idx)) emit(idx, false, [&]() -> T { return one; }, [&]() -> T { return T(x); }, [&]() -> T { return T(y); });
+          ++idx;
         }
       for (std::size_t k = 0; k < m; ++k)
         for (std::size_t l = k + 1; l < m; ++l) {
           cand.k = k, cand.l = l;
-          const T db = be[k] - be[l], dg = ga[k] - ga[l], da = al[l] - al[k];
           for (int e : {-1, 1}) {
             cand.e1 = e;
-            cand.kind = 1;
-            if (dg != T(0)) emit(T(e), (da - db * T(e)) / dg, dg);  // x = e
-            cand.kind = 2;
-            if (db != T(0)) emit((da - dg * T(e)) / db, T(e), db);  // y = e
+            cand.kind = 1;  // x = e
+            if (want(idx)) {
+              const auto& [db, dg, da] = d(k, l);
+              emit(idx, same(k, l, b), [&]() -> T { return dg; }, [&]() -> T { return T(e); }, [&]() -> T { return da - db * T(e); });
+            }
+            ++idx;
+            cand.kind = 2;  // y = e
+            if (want(idx)) {
+              const auto& [db, dg, da] = d(k, l);
+              emit(idx, same(k, l, a), [&]() -> T { return db; }, [&]() -> T { return da - dg * T(e); }, [&]() -> T { return T(e); });
+            }
+            ++idx;
           }
           cand.kind = 3;
           for (std::size_t q = l + 1; q < m; ++q) {
             cand.q = q;
-            const T db2 = be[k] - be[q], dg2 = ga[k] - ga[q], da2 = al[q] - al[k];
-            const T det = db * dg2 - dg * db2;
-            if (det == T(0)) continue;
-            emit((da * dg2 - dg * da2) / det, (db * da2 - da * db2) / det, det);
+            if (want(idx)) {
+              const auto& [db, dg, da] = d(k, l);
+              const auto& [db2, dg2, da2] = d(k, q);
+              // db dg2 - dg db2 is 0 when a factor of each product is.
+              const bool zero = (same(k, l, a) || same(k, q, b)) && (same(k, l, b) || same(k, q, a));
+              emit(
+                  idx, zero, [&]() -> T { return db * dg2 - dg * db2; }, [&]() -> T { return da * dg2 - dg * da2; },
+                  [&]() -> T { return db * da2 - da * db2; });
+            }
+            ++idx;
           }
         }
     }
+  return idx;
 }
-
-template <class T>
-std::vector<std::array<T, 3>> normalised(const std::vector<Wrench>& w) {
-  std::vector<std::array<T, 3>> u(w.size());
+// u_k = w_k / |w_k|_1, exactly.
+std::vector<std::array<Q, 3>> normalised(const std::vector<Wrench>& w) {
+  std::vector<std::array<Q, 3>> u(w.size());
   for (std::size_t k = 0; k < w.size(); ++k) {
     const Q norm = abs_q(w[k].x) + abs_q(w[k].y) + abs_q(w[k].t);
-    const Q x = w[k].x / norm, y = w[k].y / norm, t = w[k].t / norm;
-    u[k] = {x, y, t};
+    u[k] = {w[k].x / norm, w[k].y / norm, w[k].t / norm};
   }
   return u;
 }
 
-Q margin_of(const std::vector<Wrench>& w, Wrench* direction) {
+Q margin_of(const std::vector<Wrench>& w, Wrench* direction, MarginStats* stats = nullptr, bool exhaustive = false) {
   // Normalised wrenches u_k = w_k / |w_k|_1. d = min over the 6 faces {v_c = ±1} of the cube of
   // min over (v_a, v_b) in [-1,1]^2 of h(v) = max_k g_k(v), g_k(v) = -v.u_k. h is convex and
   // piecewise linear: its minimum over the square is attained at a vertex of the LP
   // min s s.t. s >= g_k(v), |v_a|, |v_b| <= 1 — three independent tight constraints: three g's
   // equal, two g's equal on an edge of the square, or a corner.
-  // Every candidate is enumerated and evaluated exactly (no floating-point pre-selection: which
-  // vertex is the minimum is itself a decision), about 500 small rational systems per triple.
+  // The answer (the minimum, and the first candidate in enumeration order attaining it) is
+  // decided exactly: the interval pass only drops candidates whose value is certainly above the
+  // value of a candidate certainly in the square (so above the minimum), and the exact pass
+  // evaluates every other one in the same order, as if it were alone.
+  const std::vector<std::array<Q, 3>> u = normalised(w);
+  const auto same = [&](std::size_t k, std::size_t l, int j) {
+    return u[k][static_cast<std::size_t>(j)] == u[l][static_cast<std::size_t>(j)];
+  };
+  std::vector<std::array<IA, 3>> ui(u.size());
+  for (std::size_t k = 0; k < u.size(); ++k)
+    for (std::size_t j = 0; j < 3; ++j) {
+      const auto p = CGAL::to_interval(u[k][j]);
+      ui[k][j] = IA(p.first, p.second);
+    }
+  // Interval pass: lower[idx] bounds candidate idx's value from below (-inf: unknown; absent: it
+  // certainly has no solution in the square); upper = the least upper bound of a candidate
+  // certainly in the square (the corners always are).
+  std::vector<double> lower(64 * u.size() * u.size(), std::numeric_limits<double>::infinity());
+  double upper = std::numeric_limits<double>::infinity();
+  std::size_t candidates = 0;
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    const auto slot = [&](std::size_t idx) -> double& {
+      if (idx >= lower.size()) lower.resize(idx + 1, std::numeric_limits<double>::infinity());
+      return lower[idx];
+    };
+    candidates = for_each_candidate(
+        ui, same, [](std::size_t) { return true; },
+        [&](std::size_t idx, const Candidate&, const IA&, const IA&, const IA& v, In in) {
+          if (!finite(v)) {
+            slot(idx) = -std::numeric_limits<double>::infinity();
+            return;
+          }
+          slot(idx) = v.inf();
+          if (in == In::yes) upper = std::min(upper, v.sup());
+        },
+        [&](std::size_t idx) { slot(idx) = -std::numeric_limits<double>::infinity(); });
+  }
+  // Exact pass over the survivors: lower <= upper (NaN never survives a comparison, so test the
+  // negation).
+  const auto want = [&](std::size_t idx) { return exhaustive || (idx < lower.size() && !(lower[idx] > upper)); };
   bool have = false;
   Q best;
   Wrench best_v;
-  const auto take = [&](const Candidate& c, const Q& x, const Q& y, const Q& v) {
-    if (have && !(v < best)) return;
-    best = v;
-    Q comp[3];
-    comp[c.c] = c.sigma;
-    comp[(c.c + 1) % 3] = x;
-    comp[(c.c + 2) % 3] = y;
-    best_v = Wrench{comp[0], comp[1], comp[2]};
-    have = true;
-  };
-  for_each_candidate(normalised<Q>(w), [&](const Candidate& c, const Q& x, const Q& y, const Q& v, const Q&) {
-    take(c, x, y, v);
-  });
+  for_each_candidate(
+      u, same, want,
+      [&](std::size_t, const Candidate& c, const Q& x, const Q& y, const Q& v, In) {
+        if (have && !(v < best)) return;
+        best = v;
+        Q comp[3];
+        comp[c.c] = c.sigma;
+        comp[(c.c + 1) % 3] = x;
+        comp[(c.c + 2) % 3] = y;
+        best_v = Wrench{comp[0], comp[1], comp[2]};
+        have = true;
+      },
+      [](std::size_t) {});
+  if (stats) {
+    stats->candidates = candidates;
+    stats->exact = 0;
+    for (std::size_t k = 0; k < candidates; ++k) stats->exact += want(k);
+  }
   if (direction) *direction = best_v;
   return best;
 }
@@ -341,6 +457,11 @@ Q margin_of(const std::vector<Wrench>& w, Wrench* direction) {
 Q grasp_margin(const ContactSet& set, const Grasp& grasp, Wrench* direction) {
   const auto w = grasp_wrenches(set, grasp);
   return margin_of(w, direction);
+}
+
+Q grasp_margin_stats(const ContactSet& set, const Grasp& grasp, Wrench* direction, MarginStats* stats,
+                     bool exhaustive) {
+  return margin_of(grasp_wrenches(set, grasp), direction, stats, exhaustive);
 }
 
 GraspExplanation explain_grasp(const ContactSet& set, const Grasp& grasp, unsigned index_base) {

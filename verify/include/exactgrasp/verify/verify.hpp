@@ -102,6 +102,16 @@ inline const Q& near_boundary_margin() {
 GraspExplanation explain_grasp(const ContactSet& set, const Grasp& grasp, unsigned index_base = 0);
 Q grasp_margin(const ContactSet& set, const Grasp& grasp, Wrench* direction = nullptr);
 
+// How the margin LP was solved: its vertex candidates (about 500 for a triple), and how many of
+// them the exact pass evaluated (those the interval pass could not rule out as the minimum).
+struct MarginStats {
+  std::size_t candidates = 0, exact = 0;
+};
+// grasp_margin with its statistics; `exhaustive`: evaluate every candidate exactly (no interval
+// pass), the reference the filtered answer must equal (tests).
+Q grasp_margin_stats(const ContactSet& set, const Grasp& grasp, Wrench* direction, MarginStats* stats,
+                     bool exhaustive = false);
+
 // Wrench names in the theory's notation: position 2k is w_{g_k l}, 2k+1 is w_{g_k r} (contact
 // numbers shifted by index_base).
 std::string wrench_name(const Grasp& grasp, std::size_t position, unsigned index_base = 0);
@@ -187,8 +197,10 @@ class Verification {
     std::vector<std::uint64_t> lines;   // the first kDuplicateLines lines, ascending
   };
   static constexpr std::size_t kDuplicateLines = 20;
-  // Duplicates in grasp order (at most max_detailed_duplicates of them; counts() has them all).
+  // Duplicates in grasp order (at most max_detailed_duplicates() FC grasps and as many others;
+  // counts() has them all: reports say how many were left out).
   std::vector<Duplicate> duplicates() const;
+  std::size_t max_detailed_duplicates() const { return max_dups_; }
 
   // Every difference in grasp order: f(grasp, missing, line) (line: where an extra was first
   // listed; 0 for a missing grasp). Subset mode: extras only. Tolerated ones included (ask
