@@ -5,7 +5,8 @@ packages=(cmake ninja-build g++ pkg-config libcgal-dev libgmp-dev libmpfr-dev li
           libeigen3-dev doctest-dev nlohmann-json3-dev
           chromium  # the suite opens verify --html's page in it (tests/test_html_report.cpp)
           python3 python3-dev python3-numpy python3-pytest pybind11-dev  # the Python module
-          ccache)  # scripts/test.sh compiles through it
+          ccache  # scripts/test.sh compiles through it
+          clang-14 libclang-rt-14-dev)  # scripts/libfuzzer.sh: clang's -fsanitize=fuzzer runtime
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -6,6 +6,7 @@
 #include <sys/resource.h>
 #include <sys/sysmacros.h>
 
+#include <algorithm>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -633,6 +634,26 @@ TEST_SUITE("verify reports") {
     const Result few = run_in(d, {"verify", "c.txt", "few.txt"}, 60);
     CHECK(!contains(few.out, "duplicates-omitted"));
     CHECK(nlohmann::json::parse(run_in(d, {"verify", "--json", "c.txt", "few.txt"}, 60).out)["duplicates_omitted"] == 0);
+  }
+}
+
+TEST_SUITE("check is not vacuous") {
+  TEST_CASE("a certificate file cut short: mid-line is an error naming the line; empty is '0 certificates', exit 1") {
+    TempDir d;
+    d.copy("cli/box5.txt", "box5.txt");
+    const std::string full = run_in(d, {"certify", "box5.txt"}).out;
+    REQUIRE(lines_of(full).size() > 5);
+    const std::size_t cut = full.find('\n', full.size() / 2) + 10;  // ten bytes into a line
+    const std::size_t line = static_cast<std::size_t>(std::count(full.begin(), full.begin() + static_cast<long>(cut), '\n')) + 1;
+    d.write("cut.jsonl", full.substr(0, cut));
+    const Result r = run_in(d, {"check", "box5.txt", "cut.jsonl"});
+    CLI_CHECK_STATUS(r, 2);
+    CHECK_MESSAGE(contains(r.err, "cut.jsonl:" + std::to_string(line) + ":"), r.err);
+    CHECK(r.out.empty());
+    d.write("empty.jsonl", "");
+    const Result e = run_in(d, {"check", "box5.txt", "empty.jsonl"});
+    CLI_CHECK_STATUS(e, 1);
+    CHECK(contains(e.out, "certificates 0 hold 0 fail 0"));
   }
 }
 

@@ -237,7 +237,6 @@ std::string short_q(const Q& q) {
 
 const char* const kGrasp = "#1c3f99";
 const char* const kGraspFill = "#3a6ee8";
-const char* const kFaint = "#9a9a9a";
 const char* const kPlane = "#c00000";
 const char* const kZero = "#d98200";
 const char* const kForce = "#1a8f2a";

@@ -341,13 +341,15 @@ std::size_t for_each_candidate(const std::vector<std::array<T, 3>>& u, S&& same,
             cand.e1 = e;
             cand.kind = 1;  // x = e
             if (want(idx)) {
-              const auto& [db, dg, da] = d(k, l);
+              const auto& p = d(k, l);
+              const T &db = p[0], &dg = p[1], &da = p[2];  // no structured binding: lambdas capture them
               emit(idx, same(k, l, b), [&]() -> T { return dg; }, [&]() -> T { return T(e); }, [&]() -> T { return da - db * T(e); });
             }
             ++idx;
             cand.kind = 2;  // y = e
             if (want(idx)) {
-              const auto& [db, dg, da] = d(k, l);
+              const auto& p = d(k, l);
+              const T &db = p[0], &dg = p[1], &da = p[2];  // no structured binding: lambdas capture them
               emit(idx, same(k, l, a), [&]() -> T { return db; }, [&]() -> T { return da - dg * T(e); }, [&]() -> T { return T(e); });
             }
             ++idx;
@@ -356,8 +358,10 @@ std::size_t for_each_candidate(const std::vector<std::array<T, 3>>& u, S&& same,
           for (std::size_t q = l + 1; q < m; ++q) {
             cand.q = q;
             if (want(idx)) {
-              const auto& [db, dg, da] = d(k, l);
-              const auto& [db2, dg2, da2] = d(k, q);
+              const auto& p = d(k, l);
+              const T &db = p[0], &dg = p[1], &da = p[2];  // no structured binding: lambdas capture them
+              const auto& p2 = d(k, q);
+              const T &db2 = p2[0], &dg2 = p2[1], &da2 = p2[2];
               // db dg2 - dg db2 is 0 when a factor of each product is.
               const bool zero = (same(k, l, a) || same(k, q, b)) && (same(k, l, b) || same(k, q, a));
               emit(
