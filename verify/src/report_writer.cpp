@@ -234,7 +234,8 @@ ReasonSummary write_json_report(std::ostream& os, const Verification& v, const R
     buf += "]}";
   }
   buf += first ? "],\n" : "\n ],\n";
-  buf += " \"duplicates_omitted\": " + std::to_string(c.duplicate_grasps - std::min<std::uint64_t>(c.duplicate_grasps, dups.size())) + ",\n";
+  const std::uint64_t omitted = c.duplicate_grasps - std::min<std::uint64_t>(c.duplicate_grasps, dups.size());
+  buf += " \"duplicates_omitted\": " + std::to_string(omitted) + ",\n";
   if (opt.margins) {
     const std::vector<Q> m = listed_margins(v, *opt.margins);
     buf += " \"margins\": [";

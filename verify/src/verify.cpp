@@ -269,12 +269,13 @@ inline In in_unit(const IA& x) {
 inline bool finite(const IA& v) { return std::isfinite(v.inf()) && std::isfinite(v.sup()); }
 
 // Calls, in one fixed order (the same for every number type), for every candidate `idx` with
-// want(idx) (returns the number of candidates): f(idx, cand, x, y, h(x, y), in) if its system has a solution (x, y) that may lie in
+// want(idx): f(idx, cand, x, y, h(x, y), in) if its system has a solution (x, y) that may lie in
 // the square (`in`: In::yes when it certainly does), or unknown(idx) when the number type cannot
 // tell whether the system is solvable or its solution is bounded (intervals only). Candidates not
 // wanted cost nothing: the pair differences are computed on first use. same(k, l, j): whether
 // u[k][j] == u[l][j] exactly (an equality test, no arithmetic), which decides the structural
-// zeros of the systems' determinants (equal components) for both number types.
+// zeros of the systems' determinants (equal components) for both number types. Returns the
+// number of candidates.
 template <class T, class S, class W, class F, class U>
 std::size_t for_each_candidate(const std::vector<std::array<T, 3>>& u, S&& same, W&& want, F&& f, U&& unknown) {
   const std::size_t m = u.size();
@@ -331,7 +332,8 @@ std::size_t for_each_candidate(const std::vector<std::array<T, 3>>& u, S&& same,
       for (int x : {-1, 1})
         for (int y : {-1, 1}) {
           cand.e1 = x, cand.e2 = y;
-          if (want(idx)) emit(idx, false, [&]() -> T { return one; }, [&]() -> T { return T(x); }, [&]() -> T { return T(y); });
+          if (want(idx))
+            emit(idx, false, [&]() -> T { return one; }, [&]() -> T { return T(x); }, [&]() -> T { return T(y); });
           ++idx;
         }
       for (std::size_t k = 0; k < m; ++k)
@@ -341,16 +343,19 @@ std::size_t for_each_candidate(const std::vector<std::array<T, 3>>& u, S&& same,
             cand.e1 = e;
             cand.kind = 1;  // x = e
             if (want(idx)) {
+              // References, not a structured binding: clang 14 cannot capture one in a lambda.
               const auto& p = d(k, l);
-              const T &db = p[0], &dg = p[1], &da = p[2];  // no structured binding: lambdas capture them
-              emit(idx, same(k, l, b), [&]() -> T { return dg; }, [&]() -> T { return T(e); }, [&]() -> T { return da - db * T(e); });
+              const T &db = p[0], &dg = p[1], &da = p[2];
+              emit(idx, same(k, l, b), [&]() -> T { return dg; }, [&]() -> T { return T(e); },
+                   [&]() -> T { return da - db * T(e); });
             }
             ++idx;
             cand.kind = 2;  // y = e
             if (want(idx)) {
               const auto& p = d(k, l);
-              const T &db = p[0], &dg = p[1], &da = p[2];  // no structured binding: lambdas capture them
-              emit(idx, same(k, l, a), [&]() -> T { return db; }, [&]() -> T { return da - dg * T(e); }, [&]() -> T { return T(e); });
+              const T &db = p[0], &dg = p[1], &da = p[2];
+              emit(idx, same(k, l, a), [&]() -> T { return db; }, [&]() -> T { return da - dg * T(e); },
+                   [&]() -> T { return T(e); });
             }
             ++idx;
           }
@@ -359,7 +364,7 @@ std::size_t for_each_candidate(const std::vector<std::array<T, 3>>& u, S&& same,
             cand.q = q;
             if (want(idx)) {
               const auto& p = d(k, l);
-              const T &db = p[0], &dg = p[1], &da = p[2];  // no structured binding: lambdas capture them
+              const T &db = p[0], &dg = p[1], &da = p[2];
               const auto& p2 = d(k, q);
               const T &db2 = p2[0], &dg2 = p2[1], &da2 = p2[2];
               // db dg2 - dg db2 is 0 when a factor of each product is.
