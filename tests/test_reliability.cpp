@@ -363,9 +363,10 @@ TEST_SUITE("bounded input") {
   TEST_CASE("a grasp-list line of 10^7 fields: both grasp-list readers stop at 4097 fields, same message") {
     TempDir d;
     d.write("c.txt", contacts(6, 15));
-    std::string line;
+    // Three good indices, then 3s: the first unexpected field is the fourth (column 7).
+    std::string line = "0 1 2 ";
     line.reserve(20000000);
-    for (int k = 0; k < 10000000; ++k) line += "1 ";
+    for (int k = 3; k < 10000000; ++k) line += "3 ";
     d.write("wide.txt", "0 1 2\n" + line + "\n");
     const std::string want = "wide.txt:2:7: index 4: unexpected field: a grasp line has 3 contact indices, "
                              "this one has more than 4096";
@@ -401,9 +402,9 @@ TEST_SUITE("bounded input") {
     const std::string big = "0 1 2\n" + line + "\n";
     CHECK(contains(streamed(big), want));
     CHECK(streamed(big) == listed(big));
-    std::string exact4097, more;
-    for (int k = 0; k < 4097; ++k) exact4097 += "1 ";
-    more = exact4097 + "1";
+    std::string exact4097 = "0 1 2", more;
+    for (int k = 3; k < 4097; ++k) exact4097 += " 3";
+    more = exact4097 + " 3";
     CHECK(contains(streamed(exact4097), "this one has 4097"));
     CHECK(streamed(exact4097) == listed(exact4097));
     CHECK(contains(streamed(more), "this one has more than 4096"));

@@ -1,8 +1,6 @@
-# libFuzzer harnesses (clang only), built when EXACTGRASP_LIBFUZZER=ON (docs/fuzzing.md):
-#   CC=clang-14 CXX=clang++-14 cmake -S . -B build-libfuzzer -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-#       -DEXACTGRASP_LIBFUZZER=ON
-#   cmake --build build-libfuzzer --target libfuzzer_readers libfuzzer_engines
-#   build-libfuzzer/fuzz/libfuzzer/libfuzzer_engines -max_total_time=60 CORPUS_DIR
+# libFuzzer harnesses (clang only), built when EXACTGRASP_LIBFUZZER=ON (docs/fuzzing.md).
+# scripts/libfuzzer.sh SECONDS configures build-libfuzzer/, builds the three and runs each for
+# SECONDS, seeded from tests/data and tests/regression (CI: .ci/run, 25 s each).
 # The libraries the harnesses exercise are instrumented for coverage (fuzzer-no-link) and built
 # with AddressSanitizer and UndefinedBehaviorSanitizer, so coverage guides the search through the
 # readers and the engines, and any memory error or UB is a crash.
