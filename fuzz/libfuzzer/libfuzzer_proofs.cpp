@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <stdexcept>
 #include <string_view>
 
 #include <unistd.h>
@@ -99,7 +100,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     ReportFormat f;
     f.arity = arity;
     f.one_based = (data[0] & 8) != 0;
-    read_grasps_from_file(text, s, f);
+    // Flag bits 16 and 32: a header line, and the indices read from columns (by number, or by
+    // name from the header: verify's --header and --columns).
+    f.header = (data[0] & 16) != 0;
+    if (data[0] & 32) {
+      static const char* const kNumbers[] = {"2", "4", "1", "3"};
+      static const char* const kNames[] = {"i", "j", "k", "l"};
+      for (std::size_t c = 0; c < arity; ++c) f.columns.push_back(f.header ? kNames[c] : kNumbers[c]);
+    }
+    try {
+      read_grasps_from_file(text, s, f);
+    } catch (const std::invalid_argument&) {  // a format the reader refuses up front
+    }
   }
   return 0;
 }
