@@ -186,7 +186,7 @@ class Engine {
   // `other`'s FC pairs instead of computing them again. `other` must have computed them.
   Engine(const K& k, const Engine& other)
       : k_(k), mode_(other.mode_), c_sweep_(other.c_sweep_), n_(other.n_), ray_(other.ray_), pairs_done_(other.pairs_done_),
-        stride_(other.stride_), pairs_(other.pairs_), pair_bits_(other.pair_bits_) {}
+        stride_(other.stride_), pairs_(other.pairs_), pair_bits_(other.pair_bits_), pair_hi_(other.pair_hi_) {}
 
   // All FC pairs {j, k}, j < k, in lexicographic order.
   const std::vector<std::array<std::uint32_t, 2>>& fc_pairs() {
@@ -200,6 +200,7 @@ class Engine {
     fc_pairs();
     const auto t0 = std::chrono::steady_clock::now();
     cand_bits_.assign(std::size_t{n_} * stride_ * kSlots, 0);
+    row_hi_.assign(n_, 0);
     b_bits_.assign(std::size_t{n_} * stride_ * kBSlots, 0);
     b_dirty_.assign(n_, 0);
     for (std::uint32_t i = 0; i + 2 < n_; ++i) anchor_triples(i, out);
@@ -212,7 +213,10 @@ class Engine {
   template <class Out>
   void anchor_fc_triples(std::uint32_t i, Out&& out) {
     fc_pairs();
-    if (cand_bits_.size() != std::size_t{n_} * stride_ * kSlots) cand_bits_.assign(std::size_t{n_} * stride_ * kSlots, 0);
+    if (cand_bits_.size() != std::size_t{n_} * stride_ * kSlots) {
+      cand_bits_.assign(std::size_t{n_} * stride_ * kSlots, 0);
+      row_hi_.assign(n_, 0);
+    }
     if (b_bits_.size() != std::size_t{n_} * stride_ * kBSlots) {
       b_bits_.assign(std::size_t{n_} * stride_ * kBSlots, 0);
       b_dirty_.assign(n_, 0);
@@ -287,9 +291,12 @@ class Engine {
     }
     stats.pairs = pairs_.size();
     pair_bits_.assign(static_cast<std::size_t>(n_) * stride_, 0);
+    pair_hi_.assign(n_, 0);
     for (const auto& [j, k] : pairs_) {
       set_pair_bit(j, k);
       set_pair_bit(k, j);
+      pair_hi_[j] = std::max(pair_hi_[j], k / 64 + 1);  // k > j: the partners above j
+      pair_hi_[k] = std::max(pair_hi_[k], j / 64 + 1);
     }
     pairs_done_ = true;
     stats.seconds_pairs += seconds_since(t0);
@@ -434,6 +441,7 @@ class Engine {
   //   kStrictSlot: (c) a wrench strictly inside E_l (certain).
   std::uint64_t* cand_word(std::uint32_t j, std::uint32_t k) {
     if (j > k) std::swap(j, k);
+    row_hi_[j] = std::max(row_hi_[j], k / 64 + 1);
     return &cand_bits_[(j * stride_ + k / 64) * kSlots];
   }
   static std::uint64_t bit(std::uint32_t k) { return std::uint64_t{1} << (k % 64); }
@@ -450,26 +458,37 @@ class Engine {
   // Streams the FC triples {i, j, k} row by row in canonical order, 64 values of k a step: row j
   // is everything (FC pair {i, j}), or the FC partners of i or of j above j, and the candidates of
   // row j, the uncertain ones settled by the exact test. Clears the candidate rows as it goes.
-  // O(n²/64 + output) per anchor, no sort.
+  // A row is read only up to the last word that can hold anything: its highest candidate
+  // (row_hi_, kept by cand_word), the highest FC partner of i and of j (pair_hi_), or the whole
+  // row when (b) marked it or a contact in span / on the plane is proposed with every row. So an
+  // anchor with no candidate and no FC pair costs O(n), not O(n²/64): O(n + Σ_rows read n/64 +
+  // output) per anchor, no sort.
   template <class Out>
   void emit_rows(std::uint32_t i, Out& out) {
     const std::uint64_t* pi = &pair_bits_[i * stride_];
     const std::size_t last = (std::size_t{n_} - 1) / 64;
     const std::uint64_t last_mask = ~std::uint64_t{0} >> (63 - (std::size_t{n_} - 1) % 64);
     std::uint64_t from_pairs = 0;
+    bool every_row = false;  // a (b) contact proposed with every partner: its column is in every row
+    for (std::size_t w = 0; w < stride_ && !every_row; ++w) every_row = (span_bits_[w] | plane_bits_[w]) != 0;
     for (std::uint32_t j = i + 1; j + 1 < n_; ++j) {
       std::uint64_t* row = &cand_bits_[j * stride_ * kSlots];
       const std::size_t first = (std::size_t{j} + 1) / 64;
+      const std::size_t cand_end = row_hi_[j];  // words [first, cand_end) may hold candidates
+      row_hi_[j] = 0;
       if (is_pair(i, j)) {
         emit_range(out, i, j, j + 1, n_);
         from_pairs += n_ - j - 1;
-        std::fill(row + first * kSlots, row + (last + 1) * kSlots, 0);
+        if (cand_end > first) std::fill(row + first * kSlots, row + cand_end * kSlots, 0);
         if (b_dirty_[j]) std::fill(&b_bits_[j * stride_ * kBSlots], &b_bits_[(j + 1) * stride_ * kBSlots], 0);
         b_dirty_[j] = 0;
         continue;
       }
       const std::uint64_t* pj = &pair_bits_[j * stride_];
-      for (std::size_t w = first; w <= last; ++w) {
+      const std::size_t end = every_row || in_span_[j] || on_plane_[j] || b_dirty_[j]
+                                  ? last + 1
+                                  : std::max({cand_end, std::size_t{pair_hi_[i]}, std::size_t{pair_hi_[j]}});
+      for (std::size_t w = first; w < end; ++w) {
         std::uint64_t valid = w == last ? last_mask : ~std::uint64_t{0};
         if (w == first) valid &= ~std::uint64_t{0} << ((j + 1) % 64);
         std::uint64_t* c = row + w * kSlots;
@@ -1371,8 +1390,10 @@ class Engine {
   std::size_t stride_;  // 64-bit words per bitmap row
   std::vector<std::array<std::uint32_t, 2>> pairs_;
   std::vector<std::uint64_t> pair_bits_;
+  std::vector<std::uint32_t> pair_hi_;  // per contact: one past the word of its highest FC partner (0: none)
   // per-anchor scratch, reused
   std::vector<std::uint64_t> cand_bits_;         // n rows × stride_ × kSlots, zero between anchors
+  std::vector<std::uint32_t> row_hi_;            // per row: one past its highest word with a candidate (0: none)
   std::vector<char> in_span_, on_plane_;         // (b) contacts proposed with every other (tested)
   std::vector<char> a_span_;                     // a ∈ span(F_l)
   std::vector<std::int8_t> raw_side_;            // sign det[w_ir, w_il, w] per wrench (0: on Π_i)
