@@ -177,11 +177,12 @@ EnumerateOutput output_options(const Args& args, std::size_t contacts) {
   return o;
 }
 
-// The output-sensitive engines keep n × n bitmaps: the FC pairs (n²/8 bytes) and, per thread,
-// the candidates (3n²/8 bytes) and a copy of the pairs. What would not fit in --max-memory
-// (default: the machine's physical memory) is refused by the reader at the first contact too
-// many (file and line, exit 2), naming the numbers — not after the whole file is parsed, and
-// not hours later.
+// The output-sensitive engines keep n × n bitmaps, per engine: the FC pairs (n²/8 bytes), the
+// candidates (3n²/8) and, once a (b) row is proposed, Case (b)'s certain pairs by condition
+// (6n²/8): 5n²/4 bytes at most. One thread is one engine; T > 1 threads are T engines and the
+// first one's FC pairs. What could not fit in --max-memory (default: the machine's physical
+// memory) is refused by the reader at the first contact too many (file and line, exit 2), naming
+// the numbers — not after the whole file is parsed, and not hours later.
 struct MemoryBound {
   std::uint64_t limit = 0;  // bytes; 0: unknown (no bound)
   long double per_n2 = 0;   // bytes per n²
@@ -201,7 +202,7 @@ MemoryBound memory_bound(const Args& args, unsigned threads, bool pairs) {
   MemoryBound b;
   if (auto m = args.value("--max-memory")) b.limit = parse_size(*m, "--max-memory");
   else b.limit = static_cast<std::uint64_t>(::sysconf(_SC_PHYS_PAGES)) * static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
-  b.per_n2 = pairs ? 0.125L : threads == 1 ? 0.5L : 0.125L + static_cast<long double>(threads) * 0.5L;
+  b.per_n2 = pairs ? 0.125L : threads == 1 ? 1.25L : 0.125L + static_cast<long double>(threads) * 1.25L;
   return b;
 }
 
@@ -212,7 +213,7 @@ std::string memory_reason(const Args& args, const MemoryBound& b, bool pairs) {
                 "%zu contacts would need about %.0Lf bytes for the engine's bitmaps (n^2/8 for the FC pairs%s), "
                 "more than the %s of %llu bytes; use fewer --threads, --engine brute (no bitmaps, O(n^3) time), "
                 "or raise --max-memory",
-                b.max_contacts() + 1, b.per_n2 * m * m, pairs ? "" : ", n^2/2 per thread",
+                b.max_contacts() + 1, b.per_n2 * m * m, pairs ? "" : ", 5n^2/4 per thread",
                 args.value("--max-memory") ? "--max-memory" : "physical memory", static_cast<unsigned long long>(b.limit));
   return msg;
 }

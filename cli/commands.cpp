@@ -41,7 +41,7 @@ const std::vector<Command>& commands() {
        "                         --count shards add up: for array jobs, e.g. SLURM's\n"
        "  --progress             a progress line on stderr (anchors, triples, rate, ETA) for runs over 2 s;\n"
        "                         on by default when stderr is a terminal (--no-progress turns it off)\n"
-       "  --max-memory S         refuse input whose engine bitmaps (n^2/2 bytes per thread) would exceed S\n"
+       "  --max-memory S         refuse input whose engine bitmaps (5n^2/4 bytes per thread) could exceed S\n"
        "                         (e.g. 512M, 24G; default: physical memory), at once, with exit 2\n"
        "  --margins              each line 'i j k MARGIN DECIMAL': the grasp's exact margin\n"
        "                         (docs/formats.md) and its decimal (verify --columns 1,2,3 reads it);\n"

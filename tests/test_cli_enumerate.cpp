@@ -190,25 +190,25 @@ TEST_CASE("enumerate output options: bad usage is exit 2 with the option named")
 TEST_CASE("enumerate --max-memory: input whose bitmaps would not fit is refused at once, exit 2") {
   TempDir dir;
   std::string s;
-  for (int k = 0; k < 100; ++k) s += std::to_string(k) + " 0 0 1 1/2\n";  // 100 contacts: n^2/2 = 5000 bytes
+  for (int k = 0; k < 100; ++k) s += std::to_string(k) + " 0 0 1 1/2\n";  // 100 contacts: 5n^2/4 = 12500 bytes
   dir.write("line.txt", s);
   Result r = expect(dir, {"enumerate", "--threads", "1", "--max-memory", "4K", "line.txt"}, 2);
   CHECK(r.out.empty());
-  // 90^2/2 = 4050 <= 4096 < 91^2/2: the reader stops at contact 91 (line 91), naming the numbers.
-  CHECK_MESSAGE(contains(r.err, "line.txt:91"), r.err);
-  CHECK(contains(r.err, "more than 90 contacts"));
-  CHECK(contains(r.err, "91 contacts would need about 4140 bytes"));
+  // 57^2·5/4 = 4061.25 <= 4096 < 58^2·5/4: the reader stops at contact 58 (line 58), naming the numbers.
+  CHECK_MESSAGE(contains(r.err, "line.txt:58"), r.err);
+  CHECK(contains(r.err, "more than 57 contacts"));
+  CHECK(contains(r.err, "58 contacts would need about 4205 bytes"));
   CHECK(contains(r.err, "--max-memory"));
   // At once: the rest of the file is never parsed (a bad line after the cap is not the error).
   dir.write("line-bad-tail.txt", s + "this is not a contact\n");
   Result t = expect(dir, {"enumerate", "--threads", "1", "--max-memory", "4K", "line-bad-tail.txt"}, 2);
-  CHECK_MESSAGE(contains(t.err, "more than 90 contacts"), t.err);
+  CHECK_MESSAGE(contains(t.err, "more than 57 contacts"), t.err);
   CHECK(!contains(t.err, "this is not"));
-  CHECK(expect(dir, {"enumerate", "--threads", "1", "--max-memory", "5K", "--count", "line.txt"}, 0).out == "0\n");
-  // Two threads need n^2/8 + 2 n^2/2 = 11250 bytes; pairs n^2/8 = 1250.
-  // (96^2 · 9/8 = 10368 > 10240 >= 95^2 · 9/8).
+  CHECK(expect(dir, {"enumerate", "--threads", "1", "--max-memory", "13K", "--count", "line.txt"}, 0).out == "0\n");
+  // --pairs needs n^2/8 = 1250 bytes.
+  // Two threads: n^2/8 + 2 · 5n^2/4 = 21n^2/8 (63^2 · 21/8 = 10418.6 > 10240 >= 62^2 · 21/8).
   CHECK(contains(expect(dir, {"enumerate", "--threads", "2", "--max-memory", "10K", "line.txt"}, 2).err,
-                 "96 contacts would need about 10368 bytes"));
+                 "63 contacts would need about 10419 bytes"));
   expect(dir, {"enumerate", "--pairs", "--max-memory", "2K", "line.txt"}, 0);
   // The brute force keeps no bitmaps.
   expect(dir, {"enumerate", "--engine", "brute", "--max-memory", "1K", "--count", "line.txt"}, 0);

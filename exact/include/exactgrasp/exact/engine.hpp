@@ -201,7 +201,7 @@ class Engine {
     const auto t0 = std::chrono::steady_clock::now();
     cand_bits_.assign(std::size_t{n_} * stride_ * kSlots, 0);
     row_hi_.assign(n_, 0);
-    b_bits_.assign(std::size_t{n_} * stride_ * kBSlots, 0);
+    b_bits_.clear();  // allocated by the first (b) proposal
     b_dirty_.assign(n_, 0);
     for (std::uint32_t i = 0; i + 2 < n_; ++i) anchor_triples(i, out);
     stats.seconds_triples += seconds_since(t0);
@@ -217,10 +217,7 @@ class Engine {
       cand_bits_.assign(std::size_t{n_} * stride_ * kSlots, 0);
       row_hi_.assign(n_, 0);
     }
-    if (b_bits_.size() != std::size_t{n_} * stride_ * kBSlots) {
-      b_bits_.assign(std::size_t{n_} * stride_ * kBSlots, 0);
-      b_dirty_.assign(n_, 0);
-    }
+    if (b_dirty_.size() != n_) b_dirty_.assign(n_, 0);  // b_bits_: allocated by the first (b) proposal
     if (i + 2 < n_) anchor_triples(i, out);
   }
 
@@ -580,14 +577,18 @@ class Engine {
   // necessary-and-sufficient condition), so it is reported with no test, one slot per condition
   // for --stats.
   enum BSlot : std::size_t { kOnPlaneSlot = 0, kB1iSlot, kB1iiSlot, kB2iiSlot, kB2iiiSlot, kEdgeSlot, kBSlots };
+  // b_bits_ (n²·kBSlots/64 words, the largest bitmap) is allocated by the first proposal: a
+  // set without (b) situations never pays for it.
   void propose_b(BSlot slot, std::uint32_t j, std::uint32_t k) {
     if (j > k) std::swap(j, k);
+    if (b_bits_.empty()) b_bits_.assign(std::size_t{n_} * stride_ * kBSlots, 0);
     b_bits_[(j * stride_ + k / 64) * kBSlots + slot] |= bit(k);
     b_dirty_[j] = 1;
   }
   // Whether {j, k} is already reported by that slot (its other wrenches need no evaluation).
   bool has_b(BSlot slot, std::uint32_t j, std::uint32_t k) const {
     if (j > k) std::swap(j, k);
+    if (b_bits_.empty()) return false;
     return (b_bits_[(j * stride_ + k / 64) * kBSlots + slot] >> (k % 64)) & 1;
   }
   using Frame = EngineFrame<K>;
