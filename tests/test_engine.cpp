@@ -441,6 +441,32 @@ TEST_CASE("(c) by halfplane range reporting on random small-integer configuratio
   CHECK(queries > 1000);
 }
 
+TEST_CASE("(c) by halfplane range reporting: an anchor whose later wrenches all lie on its plane") {
+  // Found by EXACTGRASP_ENGINE_RUNS=100000 (run 52812): contacts 1–4 share a position, so for
+  // anchor 1 every later wrench lies on Π_1 and the structure had no wrench off it to sort Π_1's
+  // runs by; the ray of contact 2 then missed contact 3's wrench (3 proposals against the scan's
+  // 4, the same triples). No triple of such an anchor is FC (six wrenches in one plane), so (c)
+  // proposes nothing there, in both modes.
+  ContactSet s;
+  s.contacts.push_back(edge(Q(0), Q(0), Q(2), Q(-1), Q(-2), Q(-1)));
+  s.contacts.push_back(edge(Q(-1), Q(1), Q(1, 2), Q(-1), Q(-1, 2), Q(-1)));
+  s.contacts.push_back(edge(Q(-1), Q(1), Q(1), Q(-1), Q(1), Q(-1)));
+  s.contacts.push_back(edge(Q(-1), Q(1), Q(-1), Q(-1), Q(-1), Q(1)));
+  s.contacts.push_back(edge(Q(-1), Q(1), Q(-1), Q(0), Q(0), Q(1)));
+  const Triples want = brute(s);
+  check_c_modes(s, nullptr, &want);
+  // Anchor 1 alone: nothing proposed by (c) (its later wrenches are all on Π_1).
+  for (CSweepMode m : {CSweepMode::scan, CSweepMode::tree}) {
+    const WrenchTable t(s);
+    Engine<WrenchTable> e(t);
+    e.set_c_sweep(m);
+    Triples got;
+    e.anchor_fc_triples(1, [&](std::uint32_t i, std::uint32_t j, std::uint32_t k) { got.push_back({i, j, k}); });
+    CHECK(got.empty());
+    CHECK(e.stats.proposed[EngineStats::kCone] == 0);
+  }
+}
+
 TEST_CASE("(c) by halfplane range reporting: many wrenches on the anchor plane, long runs of equal direction") {
   // Grid-sampled rectangles: contacts share normals and lines, so runs of equal direction around
   // a are long and many wrenches lie on Π_i; the μ values make the fans' edges meet the grid.

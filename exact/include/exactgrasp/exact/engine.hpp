@@ -1168,6 +1168,11 @@ class Engine {
   // by halfplane range reporting (cones_tree).
   void cones(const Anchor& A) {
     if (ang_.empty()) return;
+    // Every later wrench on "Π_i" (the plane of a and n1, which holds the anchor's wrenches):
+    // then all six wrenches of any {i, l, m} lie in one plane, no such triple is FC, and (c) has
+    // nothing to propose. (Not a shortcut only: the structure sorts the runs on Π_i by a wrench
+    // off it, and there is none.)
+    if (std::none_of(ang_.begin(), ang_.end(), [](const Ang& e) { return e.x != 0; })) return;
     if constexpr (kExactSigns) {
       if (c_sweep_ != CSweepMode::scan) return cones_tree(A);
     }
