@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <climits>
 #include <csignal>
+#include <pthread.h>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -227,14 +228,25 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)), os_(nullptr) 
     std::string templ = dir + "." + cut(base, static_cast<std::size_t>(name_max) - suffix.size() - 1) + suffix;
     std::vector<char> buf(templ.begin(), templ.end());
     buf.push_back('\0');
+    // SIGINT and SIGTERM are held back from this thread while the temporary is created and
+    // registered: a signal between the two would leave it behind (seen under ThreadSanitizer,
+    // which delivers a pending signal as the open() returns).
+    sigset_t hold, before;
+    sigemptyset(&hold);
+    sigaddset(&hold, SIGINT);
+    sigaddset(&hold, SIGTERM);
+    ::pthread_sigmask(SIG_BLOCK, &hold, &before);
     fd_ = ::mkostemp(buf.data(), O_CLOEXEC);
+    const int err = errno;
+    if (fd_ >= 0) {
+      tmp_ = buf.data();
+      slot_ = register_temporary(tmp_);
+    }
+    ::pthread_sigmask(SIG_SETMASK, &before, nullptr);
     if (fd_ < 0) {
-      const int err = errno;
       throw OutputError("cannot write '" + path_ + "': cannot create a temporary file in '" +
                         (dir.empty() ? std::string(".") : dir) + "': " + std::strerror(err));
     }
-    tmp_ = buf.data();
-    slot_ = register_temporary(tmp_);
   }
   buf_ = new FdStreamBuf(fd_, path_, own == 1);
   os_.rdbuf(buf_);
