@@ -174,20 +174,20 @@ TEST_CASE("shards: consecutive, covering every anchor once, about equal cost, an
       CAPTURE(n);
       CAPTURE(N);
       std::uint32_t at = 0;
-      double worst = 0, total = 0, biggest = 0;
+      std::uint64_t worst = 0, total = 0, biggest = 0;
       for (std::uint32_t a = 0; a < n; ++a) total += anchor_cost(n, a), biggest = std::max(biggest, anchor_cost(n, a));
       for (std::uint32_t k = 0; k < N; ++k) {
         const AnchorRange r = shard_anchors(n, k, N);
         REQUIRE(r.begin == at);
         REQUIRE(r.end >= r.begin);
-        double c = 0;
+        std::uint64_t c = 0;
         for (std::uint32_t a = r.begin; a < r.end; ++a) c += anchor_cost(n, a);
         worst = std::max(worst, c);
         at = r.end;
       }
       CHECK(at == n);
       // No shard exceeds its share by more than one anchor's cost.
-      CHECK(worst <= total / N + biggest + 1e-9 * total);
+      CHECK(worst <= total / N + biggest + 1);
     }
   }
   // The concatenation of shard outputs is the whole output.

@@ -81,21 +81,22 @@ std::uint64_t enumerate_triples(const std::vector<const K*>& kernels, BufferedSi
   const auto n = static_cast<std::uint32_t>(kernels.front()->contacts());
   const std::uint32_t first = opt.anchors.end ? opt.anchors.begin : 0;
   const std::uint32_t last = opt.anchors.end ? std::min(opt.anchors.end, n) : n;
-  double cost_total = 0;
+  std::uint64_t cost_total = 0;
   for (std::uint32_t a = first; a < last; ++a) cost_total += anchor_cost(n, a);
   Engine<K> lead(*kernels.front(), opt.case_b);
   lead.set_c_sweep(opt.c_sweep);
   lead.fc_pairs();
   const auto t0 = std::chrono::steady_clock::now();
   std::uint64_t triples = 0;
-  double cost_done = 0;
+  std::uint64_t cost_done = 0;
 
   if (kernels.size() == 1 || last - first < 2) {
     for (std::uint32_t a = first; a < last; ++a) {
       lead.anchor_fc_triples(a, sink);
       if (sink.bytes.size() >= opt.flush_bytes) write(sink.bytes), sink.bytes.clear();
       cost_done += anchor_cost(n, a);
-      if (opt.progress) opt.progress(a + 1 - first, cost_done, cost_total, sink.triples);
+      if (opt.progress)
+        opt.progress(a + 1 - first, static_cast<double>(cost_done), static_cast<double>(cost_total), sink.triples);
     }
     if (!sink.bytes.empty()) write(sink.bytes), sink.bytes.clear();
     triples = sink.triples;
@@ -177,7 +178,8 @@ std::uint64_t enumerate_triples(const std::vector<const K*>& kernels, BufferedSi
         pool.push_back(std::move(buf));
       }
       cv.notify_all();
-      if (opt.progress) opt.progress(a + 1 - first, cost_done, cost_total, triples);
+      if (opt.progress)
+        opt.progress(a + 1 - first, static_cast<double>(cost_done), static_cast<double>(cost_total), triples);
     }
   } catch (...) {
     join();

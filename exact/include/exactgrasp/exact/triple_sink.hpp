@@ -59,7 +59,7 @@ struct AnchorRange {
 // The engine's cost model for anchor i of n (docs/engine.md, "Cost"): anchor i sorts and sweeps
 // the m = n − 1 − i contacts above it and may own up to C(m, 2) triples, so its work is taken as
 // m² + 16 m · bit_width(m + 1) units (bit_width(x) = ⌊lg x⌋ + 1). Shards and progress estimates are cut by it.
-double anchor_cost(std::uint32_t n, std::uint32_t i);
+std::uint64_t anchor_cost(std::uint32_t n, std::uint32_t i);
 
 // Shard k of N (0 <= k < N) of the anchors 0 … n − 1: consecutive ranges of about equal cost,
 // which together cover every anchor once, in order (so shard outputs concatenate to the whole).
