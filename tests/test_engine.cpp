@@ -465,6 +465,16 @@ TEST_CASE("(c) by halfplane range reporting: an anchor whose later wrenches all 
     CHECK(got.empty());
     CHECK(e.stats.proposed[EngineStats::kCone] == 0);
   }
+  // Just off that boundary: contact 4 moved by 2^-60 either way, so its wrenches leave Π_1 and
+  // anchor 1's (c) runs again; the structure must still agree with the scan and the brute force.
+  const Q tiny = Q(1) / Q(mpz_class(1) << 60);
+  for (const Q& d : {tiny, Q(-tiny)})
+    for (int axis = 0; axis < 2; ++axis) {
+      ContactSet t = s;
+      (axis == 0 ? t.contacts[4].p.x : t.contacts[4].p.y) += d;
+      const Triples want_t = brute(t);
+      check_c_modes(t, nullptr, &want_t);
+    }
 }
 
 TEST_CASE("(c) by halfplane range reporting: many wrenches on the anchor plane, long runs of equal direction") {
