@@ -148,6 +148,113 @@ TEST_CASE("margin: positive iff FC; attained by its direction; separating for no
   CHECK(negative > 0);
 }
 
+namespace {
+
+// An independent exact margin: the same LP (min over the cube's faces {v_c = ±1} of
+// max_k -v.w_k/|w_k|_1), solved by enumerating every vertex of each face's epigraph
+// {s >= g_k(x, y), |x| <= 1, |y| <= 1} as three independent tight constraints (Cramer's rule)
+// and keeping the feasible ones: no shortcut shared with verify.cpp.
+Q margin_by_vertices(const std::vector<Wrench>& w) {
+  struct Row { Q a, b, c, rhs; };  // a x + b y + c s = rhs
+  std::optional<Q> best;
+  for (int c = 0; c < 3; ++c)
+    for (int sigma : {1, -1}) {
+      std::vector<Row> rows;
+      std::vector<std::array<Q, 3>> g;  // g_k(x, y) = g0 + gx x + gy y
+      for (const auto& x : w) {
+        const Q n = l1(x);
+        const Q u[3] = {x.x / n, x.y / n, x.t / n};
+        g.push_back({-sigma * u[c], -u[(c + 1) % 3], -u[(c + 2) % 3]});
+        rows.push_back({g.back()[1], g.back()[2], Q(-1), -g.back()[0]});  // s = g_k
+      }
+      for (int e : {-1, 1}) rows.push_back({Q(1), Q(0), Q(0), Q(e)}), rows.push_back({Q(0), Q(1), Q(0), Q(e)});
+      for (std::size_t p = 0; p < rows.size(); ++p)
+        for (std::size_t q = p + 1; q < rows.size(); ++q)
+          for (std::size_t r = q + 1; r < rows.size(); ++r) {
+            const Row &A = rows[p], &B = rows[q], &C = rows[r];
+            const auto det3 = [](const Q& a1, const Q& b1, const Q& c1, const Q& a2, const Q& b2, const Q& c2,
+                                 const Q& a3, const Q& b3, const Q& c3) {
+              return Q(a1 * (b2 * c3 - b3 * c2) - b1 * (a2 * c3 - a3 * c2) + c1 * (a2 * b3 - a3 * b2));
+            };
+            const Q D = det3(A.a, A.b, A.c, B.a, B.b, B.c, C.a, C.b, C.c);
+            if (sgn(D) == 0) continue;
+            const Q x = det3(A.rhs, A.b, A.c, B.rhs, B.b, B.c, C.rhs, C.b, C.c) / D;
+            const Q y = det3(A.a, A.rhs, A.c, B.a, B.rhs, B.c, C.a, C.rhs, C.c) / D;
+            const Q s = det3(A.a, A.b, A.rhs, B.a, B.b, B.rhs, C.a, C.b, C.rhs) / D;
+            if (abs(x) > 1 || abs(y) > 1) continue;
+            bool feasible = true;
+            for (const auto& gk : g) feasible &= s >= gk[0] + gk[1] * x + gk[2] * y;
+            if (feasible && (!best || s < *best)) best = s;
+          }
+    }
+  return *best;
+}
+
+// Two or three frictionless contacts on one line of action (wrenches of rank 1): on the boundary,
+// margin exactly 0, whichever way the normals are scaled.
+ContactSet on_one_line(std::initializer_list<std::array<int, 4>> contacts) {
+  ContactSet s;
+  for (const auto& [x, y, nx, ny] : contacts) s.contacts.push_back(contact_from_normal({Q(x), Q(y)}, {Q(nx), Q(ny)}, Q(0)));
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("margin: rank-deficient grasps (one line of action) are on the boundary, margin 0") {
+  // Found by a random search: contacts 0 and 2 face each other along (3, 1) through (-12, -6);
+  // the LP's edge candidates were solved at x = e/den instead of x = e, so the minimum, attained
+  // only on the square's edges, was missed: margin 1/60, "force closure".
+  const ContactSet s = on_one_line({{-12, -6, -9, -3}, {-9, -5, -9, -3}, {-12, -6, 6, 2}, {-3, -3, 6, 2}});
+  for (const Grasp& g : std::vector<Grasp>{{0, 2}, {0, 3}, {1, 2}, {1, 3}, {0, 1, 2}, {0, 2, 3}}) {
+    CAPTURE(format_grasp(g));
+    Wrench v;
+    CHECK(grasp_margin(s, g, &v) == 0);
+    CHECK_FALSE(positively_spans(grasp_wrenches(s, g)));
+    CHECK_FALSE(explain_grasp(s, g).fc);
+  }
+  // Three on a line through the origin and off it, normals of several lengths.
+  for (const auto& t : {on_one_line({{0, 0, 1, 0}, {1, 0, -2, 0}, {2, 0, 3, 0}}),
+                        on_one_line({{0, 1, 1, 2}, {1, 3, -2, -4}, {2, 5, 3, 6}}),
+                        on_one_line({{5, -7, 0, 1}, {5, 2, 0, -7}, {5, 9, 0, 3}})}) {
+    CHECK(grasp_margin(t, {0, 1, 2}) == 0);
+    CHECK(grasp_margin(t, {0, 1}) == 0);
+    CHECK(grasp_margin(t, {1, 2}) == 0);
+  }
+}
+
+TEST_CASE("margin: equal to an independent vertex enumeration on every fuzz family and on lines of action") {
+  fuzz::Rng rng(11);
+  std::size_t grasps = 0, zero = 0;
+  std::vector<ContactSet> sets;
+  for (const auto& f : fuzz::families())
+    for (int k = 0; k < 2; ++k) sets.push_back(fuzz::generate(f, rng, {3, 5}).set);
+  for (int k = 0; k < 30; ++k) {  // random lines of action, normals of both senses and lengths
+    const int dx = static_cast<int>(rng.below(4)) + 1, dy = static_cast<int>(rng.below(7)) - 3;
+    const int px = static_cast<int>(rng.below(9)) - 4, py = static_cast<int>(rng.below(9)) - 4;
+    ContactSet s;
+    for (int c = 0; c < 4; ++c) {
+      const int t = static_cast<int>(rng.below(7)) - 3, m = (rng.below(2) ? 1 : -1) * (static_cast<int>(rng.below(3)) + 1);
+      s.contacts.push_back(contact_from_normal({Q(px + t * dx), Q(py + t * dy)}, {Q(m * dx), Q(m * dy)}, Q(0)));
+    }
+    sets.push_back(s);
+  }
+  for (const auto& set : sets)
+    for (std::uint32_t i = 0; i < set.size(); ++i)
+      for (std::uint32_t j = i + 1; j < set.size(); ++j)
+        for (std::uint32_t k = j; k < set.size(); ++k) {
+          const Grasp g = k == j ? Grasp{i, j} : Grasp{i, j, k};
+          const auto w = grasp_wrenches(set, g);
+          const Q d = grasp_margin(set, g);
+          CAPTURE(format_grasp(g));
+          CHECK(d == margin_by_vertices(w));
+          CHECK((sgn(d) > 0) == positively_spans(w));
+          ++grasps;
+          zero += sgn(d) == 0;
+        }
+  CHECK(grasps > 1000);
+  CHECK(zero > 50);
+}
+
 TEST_CASE("explanations: the boundary, exact zeros, a cone edge through a contact") {
   const ContactSet set = box5();
   // 1 2 3 (tests/test_cli.cpp): v = (2,-2,1), zero on c1's left edge, both of c2's edges, c3's left edge.

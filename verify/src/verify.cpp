@@ -346,7 +346,8 @@ std::size_t for_each_candidate(const std::vector<std::array<T, 3>>& u, S&& same,
               // References, not a structured binding: clang 14 cannot capture one in a lambda.
               const auto& p = d(k, l);
               const T &db = p[0], &dg = p[1], &da = p[2];
-              emit(idx, same(k, l, b), [&]() -> T { return dg; }, [&]() -> T { return T(e); },
+              // x = e = (e dg) / dg, y = (da - db e) / dg.
+              emit(idx, same(k, l, b), [&]() -> T { return dg; }, [&]() -> T { return dg * T(e); },
                    [&]() -> T { return da - db * T(e); });
             }
             ++idx;
@@ -354,8 +355,9 @@ std::size_t for_each_candidate(const std::vector<std::array<T, 3>>& u, S&& same,
             if (want(idx)) {
               const auto& p = d(k, l);
               const T &db = p[0], &dg = p[1], &da = p[2];
+              // x = (da - dg e) / db, y = e = (e db) / db.
               emit(idx, same(k, l, a), [&]() -> T { return db; }, [&]() -> T { return da - dg * T(e); },
-                   [&]() -> T { return T(e); });
+                   [&]() -> T { return db * T(e); });
             }
             ++idx;
           }
