@@ -22,33 +22,35 @@ std::string grasp_text(const Grasp& g) {
 
 int cmd_check(Args& args) {
   args.flag("--pairs");
+  args.flag("--triples");
   args.flag("--complete");
   args.parse();
   args.expect_positionals(2, 3, "CONTACTS CERTIFICATES [GRASPS]");
   const bool complete = args.has("--complete");
   if (args.positionals().size() == 3 && !complete)
     throw UsageError("a grasp list (GRASPS) is compared with a complete proof only: add --complete");
+  if (args.has("--pairs") && args.has("--triples")) throw UsageError("--pairs and --triples exclude each other");
   const ContactSet set = read_contact_file(args.positionals()[0]);
   const std::string& path = args.positionals()[1];
   const auto certs = read_certificates(read_file(path), path, set.size());
-  // The arity: --pairs 2, --complete 3, otherwise that of the first grasp (2 or 3); every grasp
-  // has it (a cover lists any number of contacts).
-  std::size_t arity = args.has("--pairs") ? 2 : complete ? 3 : 0;
+  // What is claimed comes from the user, never from the file: triples (the default, --triples)
+  // or pairs (--pairs). Every grasp has that arity (a cover lists any number of contacts).
+  const std::size_t arity = args.has("--pairs") ? 2 : 3;
   std::map<Grasp, std::size_t> first_line;
   std::string repeated;
   for (const auto& c : certs) {
     if (c.cover) continue;
-    if (arity == 0 && (c.grasp.size() == 2 || c.grasp.size() == 3)) arity = c.grasp.size();
     if (c.grasp.size() != arity)
       throw InputError(Where{path, c.line, 1, "grasp"},
                        "a grasp of " + std::to_string(c.grasp.size()) + " contact(s); expected " +
-                           (arity == 2 ? "2 (pairs)" : arity == 3 ? "3 (triples; --pairs for pairs)" : "2 or 3"));
+                           (arity == 2 ? "2 (--pairs)" : "3 (triples, the default; --pairs for pairs)"));
     Grasp g = c.grasp;
     std::sort(g.begin(), g.end());
     auto [at, fresh] = first_line.emplace(g, c.line);
     if (!fresh) repeated += "repeated" + grasp_text(g) + ": lines " + std::to_string(at->second) + ", " +
                             std::to_string(c.line) + "\n";
   }
+  const std::string about = claim_text(set, arity);
   if (complete) {
     std::vector<std::pair<Grasp, std::size_t>> list;
     if (args.positionals().size() == 3)
@@ -60,22 +62,25 @@ int cmd_check(Args& args) {
     if (r.fails > r.failures.size()) std::cout << "... and " << r.fails - r.failures.size() << " more failures\n";
     std::cout << "grasps " << r.grasps << " proved fc " << r.fc << " not-fc " << r.not_fc << "\n";
     if (!r.incomplete.empty())
-      std::cout << "incomplete: " << r.incomplete << "\n";
+      std::cout << "incomplete: " << r.incomplete << " (about " << about << ")\n";
     else
-      std::cout << "complete" << (list.empty() && args.positionals().size() < 3 ? "" : ": the grasp list is exactly the FC set") << "\n";
+      std::cout << "complete" << (list.empty() && args.positionals().size() < 3 ? "" : ": the grasp list is exactly the FC set")
+                << " (about " << about << ")\n";
     return r.fails || !r.incomplete.empty() ? 1 : 0;
   }
+  // Every line through the standalone checker's core (proofcheck/check_core.c).
+  const std::vector<std::string> why = check_certificates(set, certs, arity);
   std::size_t fails = 0;
   std::string report;
   for (std::size_t k = 0; k < certs.size(); ++k) {
-    const std::string why = check_certificate(set, certs[k]);
-    if (why.empty()) continue;
+    if (why[k].empty()) continue;
     ++fails;
-    report += (certs[k].cover ? "fails cover" : "fails") + grasp_text(certs[k].grasp) + ": " + why + "\n";
+    report += (certs[k].cover ? "fails cover" : "fails") + grasp_text(certs[k].grasp) + ": " + why[k] + "\n";
   }
   std::cout << "certificates " << certs.size() << " hold " << certs.size() - fails << " fail " << fails << "\n"
             << report << repeated;
   if (certs.empty()) std::cout << "no certificates: nothing is proved\n";
+  std::cout << "about " << about << "\n";  // the last line: what the verdict is about
   return fails || certs.empty() ? 1 : 0;
 }
 

@@ -3,6 +3,7 @@
 
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 enum { FC = 1, NOT_FC = 2, COVERED = 4, LISTED = 8 }; /* how a grasp is proved (complete mode) */
 
@@ -13,6 +14,18 @@ struct egc {
   mpz_t (*w)[3];       /* the 2n primitive wrenches */
   unsigned char *mark; /* complete mode: flags per grasp, by rank */
   unsigned long long grasps, fc, not_fc;
+  /* Complete mode: what the covers cost. A cover repeating an earlier cover's normal or contact
+   * list is refused on sight (open-addressing tables of indices into `seen` and `lists`), and once
+   * a cover fails (nothing new, or a grasp also proved FC) every later cover is refused on sight,
+   * so no cover is marked that proves nothing: the marking work is the sum of C(m, arity) over
+   * covers each of which proves a grasp no earlier line did. fresh / again count the grasps the
+   * covers proved for the first time and again. */
+  mpz_t (*seen)[3];
+  size_t seen_n, *slot, slots;              /* slot[k]: 0 empty, else index + 1 into seen */
+  unsigned long *lists;                     /* every cover's m and contacts, one after another */
+  size_t lists_n, lists_cap, *lslot, lslots; /* lslot[k]: 0 empty, else offset + 1 into lists */
+  int stopped;                              /* a cover failed: later ones are refused unmarked */
+  unsigned long long fresh, again;
   mpz_t s[3], t, u; /* scratch */
   char msg[200];
 };
@@ -59,7 +72,8 @@ void egc_free(egc *c) {
   if (!c) return;
   for (unsigned long k = 0; k < 2 * c->n; ++k) mpz_clears(c->w[k][0], c->w[k][1], c->w[k][2], NULL);
   mpz_clears(c->s[0], c->s[1], c->s[2], c->t, c->u, NULL);
-  free(c->w), free(c->mark), free(c);
+  for (size_t k = 0; k < c->seen_n; ++k) mpz_clears(c->seen[k][0], c->seen[k][1], c->seen[k][2], NULL);
+  free(c->seen), free(c->slot), free(c->lists), free(c->lslot), free(c->w), free(c->mark), free(c);
 }
 
 const mpz_t *egc_wrench(const egc *c, unsigned long k) { return (const mpz_t *)c->w[k]; }
@@ -138,7 +152,7 @@ independent:
   return NULL;
 }
 
-/* Marks every grasp of a cover's ascending contacts; fails if none was new or one is FC. */
+/* Marks every grasp of a cover's ascending contacts; fails if none was new or if one is FC. */
 static const char *mark_cover(egc *c, const unsigned long *ct, size_t m) {
   unsigned long g[3];
   unsigned long long fresh = 0;
@@ -148,16 +162,88 @@ static const char *mark_cover(egc *c, const unsigned long *ct, size_t m) {
         g[0] = ct[a], g[1] = ct[b], g[2] = ct[d];
         unsigned char *f = &c->mark[rank_of(c, g)];
         if (*f & FC) return say(c, "the grasp %lu %lu ... is proved both FC and not FC", g[0], g[1]);
-        fresh += !(*f & (NOT_FC | COVERED));
+        if (*f & (NOT_FC | COVERED))
+          ++c->again;
+        else
+          ++fresh, ++c->fresh;
         *f |= COVERED;
       }
-  return fresh ? NULL : "every grasp of the cover is already proved not FC (a repeated or redundant line)";
+  return fresh ? NULL : "every grasp of the cover is already proved not FC (a redundant line)";
+}
+
+/* Complete mode: 1 if an earlier cover listed exactly the contacts ct[0..m) (a repeated line
+ * with another normal), else records them and returns 0; -1 if out of memory. */
+static int list_seen_before(egc *c, const unsigned long *ct, size_t m) {
+  size_t h = m;
+  for (size_t k = 0; k < m; ++k) h = h * 1000003u + ct[k];
+  if (2 * (c->lists_n + 1) > c->lslots || c->lists_n + m + 1 > c->lists_cap) { /* grow both */
+    size_t cap = 2 * (c->lists_cap + m + 1), slots = c->lslots ? 2 * c->lslots : 64;
+    unsigned long *lists = realloc(c->lists, cap * sizeof *lists);
+    if (!lists) return -1;
+    c->lists = lists, c->lists_cap = cap;
+    if (2 * (c->lists_n + 1) > c->lslots) {
+      size_t *lslot = calloc(slots, sizeof *lslot);
+      if (!lslot) return -1;
+      for (size_t k = 0; k < c->lslots; ++k) /* rehash the offsets */
+        if (c->lslot[k]) {
+          const unsigned long *e = c->lists + c->lslot[k] - 1;
+          size_t g = e[0];
+          for (size_t j = 0; j < e[0]; ++j) g = g * 1000003u + e[1 + j];
+          while (lslot[g % slots]) ++g;
+          lslot[g % slots] = c->lslot[k];
+        }
+      free(c->lslot), c->lslot = lslot, c->lslots = slots;
+    }
+  }
+  for (;; ++h) {
+    const size_t at = c->lslot[h % c->lslots];
+    if (!at) break;
+    const unsigned long *e = c->lists + at - 1;
+    if (e[0] == m && !memcmp(e + 1, ct, m * sizeof *ct)) return 1;
+  }
+  c->lslot[h % c->lslots] = c->lists_n + 1;
+  c->lists[c->lists_n] = m;
+  memcpy(c->lists + c->lists_n + 1, ct, m * sizeof *ct);
+  c->lists_n += m + 1;
+  return 0;
+}
+
+/* Complete mode: 1 if the primitive normal v was the normal of an earlier cover (the same plane,
+ * so the same maximal contact list: a repeated line), else records it and returns 0; -1 if out of
+ * memory. */
+static int seen_before(egc *c, mpz_srcptr v) {
+  if (2 * (c->seen_n + 1) > c->slots) { /* grow: keep the table at most half full */
+    size_t slots = c->slots ? 2 * c->slots : 64, *slot = calloc(slots, sizeof *slot);
+    mpz_t(*seen)[3] = realloc(c->seen, slots / 2 * sizeof *seen);
+    if (!slot || !seen) return free(slot), c->seen = seen ? seen : c->seen, -1;
+    c->seen = seen;
+    free(c->slot), c->slot = slot, c->slots = slots;
+    for (size_t k = 0; k < c->seen_n; ++k) { /* rehash */
+      size_t h = 0;
+      for (int j = 0; j < 3; ++j) h = h * 1000003u + mpz_fdiv_ui(c->seen[k][j], 4294967291u);
+      while (c->slot[h % c->slots]) ++h;
+      c->slot[h % c->slots] = k + 1;
+    }
+  }
+  size_t h = 0;
+  for (int j = 0; j < 3; ++j) h = h * 1000003u + mpz_fdiv_ui(v + j, 4294967291u);
+  for (;; ++h) {
+    const size_t k = c->slot[h % c->slots];
+    if (!k) break;
+    if (!mpz_cmp(c->seen[k - 1][0], v) && !mpz_cmp(c->seen[k - 1][1], v + 1) && !mpz_cmp(c->seen[k - 1][2], v + 2))
+      return 1;
+  }
+  mpz_t *e = c->seen[c->seen_n];
+  mpz_init_set(e[0], v), mpz_init_set(e[1], v + 1), mpz_init_set(e[2], v + 2);
+  c->slot[h % c->slots] = ++c->seen_n;
+  return 0;
 }
 
 const char *egc_not_fc(egc *c, mpz_srcptr v, const unsigned long *ct, size_t m, int cover) {
   unsigned long sg[3];
   if (!mpz_sgn(v) && !mpz_sgn(v + 1) && !mpz_sgn(v + 2)) return "the normal is the zero vector";
   if (!cover && (m != c->arity || !sorted(c, ct, sg))) return "a contact index is repeated or out of range";
+  if (cover && m < c->arity) return "the cover has fewer contacts than a grasp: it proves nothing";
   for (size_t k = 0; k < m; ++k) {
     if (ct[k] >= c->n || (cover && k && ct[k] <= ct[k - 1])) return "the contacts are not ascending and in range";
     for (int e = 0; e < 2; ++e) {
@@ -181,6 +267,17 @@ const char *egc_not_fc(egc *c, mpz_srcptr v, const unsigned long *ct, size_t m, 
    * its closed side, proving some grasp no earlier line proved. */
   mpz_gcd(c->u, v, v + 1), mpz_gcd(c->u, c->u, v + 2);
   if (mpz_cmp_ui(c->u, 1)) return "the normal is not primitive (its components have a common factor)";
+  if (c->stopped) return "refused on sight: an earlier cover failed (it proved nothing new, or a grasp also proved FC)";
+  switch (seen_before(c, v)) {
+    case 1: return "the same cover (normal) as an earlier line: a repeated line";
+    case -1: return "out of memory";
+    default: break;
+  }
+  switch (list_seen_before(c, ct, m)) {
+    case 1: return "the same contacts as an earlier cover: a repeated line";
+    case -1: return "out of memory";
+    default: break;
+  }
   long zero = -1, second = 0;
   size_t p = 0;
   for (unsigned long k = 0; k < 2 * c->n; ++k) {
@@ -203,8 +300,9 @@ const char *egc_not_fc(egc *c, mpz_srcptr v, const unsigned long *ct, size_t m, 
       return say(c, "contact %lu has both wrenches on the normal's side but is not listed", ci, 0);
   }
   if (!second) return "the normal is not on the planes of two independent wrenches";
-  if (m < c->arity) return "the cover has fewer contacts than a grasp: it proves nothing";
-  return mark_cover(c, ct, m);
+  const char *why = mark_cover(c, ct, m);
+  if (why) c->stopped = 1;
+  return why;
 }
 
 const char *egc_listed(egc *c, const unsigned long *g) {
@@ -245,4 +343,8 @@ const char *egc_finish(egc *c, int have_list) {
 
 void egc_counts(const egc *c, unsigned long long *grasps, unsigned long long *fc, unsigned long long *not_fc) {
   *grasps = c->grasps, *fc = c->fc, *not_fc = c->not_fc;
+}
+
+void egc_work(const egc *c, unsigned long long *fresh, unsigned long long *again) {
+  *fresh = c->fresh, *again = c->again;
 }

@@ -8,7 +8,11 @@
  *           three basis wrenches are independent: the grasp is force closure;
  *   not fc  contacts c: v != 0 and v.ŵ >= 0 for both wrenches of every listed contact: no grasp
  *           of those contacts is force closure.
- * Complete mode also counts: every grasp of `arity` contacts is proved exactly one way. */
+ * Complete mode also counts: every grasp of `arity` contacts is proved exactly one way. A cover of
+ * fewer than `arity` contacts proves nothing and fails; in complete mode a cover repeating an
+ * earlier one's normal or contact list fails on sight, and after a cover that fails (nothing new,
+ * or a grasp also proved FC) every later cover fails on sight: only covers that each prove a new
+ * grasp are ever marked (a copied or padded proof costs nothing beyond its first bad line). */
 #ifndef EXACTGRASP_CHECK_CORE_H
 #define EXACTGRASP_CHECK_CORE_H
 #include <stddef.h>
@@ -40,7 +44,8 @@ const char *egc_fc(egc *c, const unsigned long *g, const unsigned long basis[3],
 /* A not-FC line: normal v and m distinct contacts. cover == 0: the line is one grasp (m = arity).
  * cover != 0 in complete mode: v must be primitive and lie on the planes of two independent
  * wrenches of the set, the list must be every contact whose two wrenches have v.ŵ >= 0, and
- * some grasp of it must not be proved already. */
+ * some grasp of it must not be proved already, its normal and its list must differ from every
+ * earlier cover's, and no earlier cover may have failed. A cover of m < arity fails. */
 const char *egc_not_fc(egc *c, mpz_srcptr v, const unsigned long *contacts, size_t m, int cover);
 
 /* Complete mode: a grasp of the list being compared with the proof (distinct, any order). */
@@ -52,6 +57,9 @@ const char *egc_finish(egc *c, int have_list);
 
 /* Counts after egc_finish: grasps of the arity, proved FC, proved not FC. */
 void egc_counts(const egc *c, unsigned long long *grasps, unsigned long long *fc, unsigned long long *not_fc);
+
+/* Complete mode: grasps the covers proved for the first time, and again. */
+void egc_work(const egc *c, unsigned long long *fresh, unsigned long long *again);
 
 /* The primitive wrench k (0 .. 2n - 1), for --echo. */
 const mpz_t *egc_wrench(const egc *c, unsigned long k);

@@ -2,17 +2,22 @@
  * exactgrasp"). A strict reader of the canonical text form (docs/formats.md, "Proofs") feeding
  * check_core.c. C and GMP only.
  *
- *   exactgrasp-check [--echo] [--complete] CONTACTS PROOF [GRASPS]
+ *   exactgrasp-check [--echo] [--complete] [--triples | --pairs] [--max-input BYTES] CONTACTS PROOF [GRASPS]
+ *
+ * What is claimed comes from the user, never from the proof: the arity (--triples, the default, or
+ * --pairs) and the contact set (CONTACTS, named in the verdict by its size and SHA-256). A proof
+ * whose header states another arity or contact count proves something else and is refused.
  *
  * Exit status: 0 every line holds (and, with --complete, every grasp is proved exactly one way
  * and GRASPS, if given, is exactly the FC set); 1 otherwise, or no line at all without
- * --complete; 2 unreadable or malformed input, or bad usage. */
+ * --complete, or a proof of another claim; 2 unreadable or malformed input, or bad usage. */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "check_core.h"
+#include "sha256.h"
 
 #define MAX_LINE (1u << 20)
 #define MAX_SHOWN 100
@@ -21,9 +26,13 @@ typedef struct {
   FILE *f;
   const char *name;
   unsigned long line;
+  unsigned long long bytes; /* read so far: at most max_input */
+  eg_sha256 *digest;        /* if not NULL, every byte read goes into it */
   char *buf, *pos; /* the current line and the next unread field */
   int last_newline_optional; /* grasp lists come from other tools */
 } Input;
+
+static unsigned long long max_input = 1ull << 30; /* --max-input, as the other commands' default */
 
 static void die(const Input *in, const char *what) {
   fprintf(stderr, "exactgrasp-check: %s:%lu: %s\n", in->name, in->line, what);
@@ -31,7 +40,8 @@ static void die(const Input *in, const char *what) {
 }
 
 static void open_input(Input *in, const char *name) {
-  in->name = name, in->line = 0, in->last_newline_optional = 0, in->f = fopen(name, "rb"), in->buf = malloc(MAX_LINE);
+  in->name = name, in->line = 0, in->bytes = 0, in->digest = NULL, in->last_newline_optional = 0;
+  in->f = fopen(name, "rb"), in->buf = malloc(MAX_LINE);
   if (!in->f) die(in, strerror(errno));
   if (!in->buf) die(in, "out of memory");
 }
@@ -41,7 +51,13 @@ static int next_line(Input *in) {
   size_t n = 0;
   int ch;
   ++in->line;
-  while ((ch = getc(in->f)) != EOF && ch != '\n') {
+  while ((ch = getc(in->f)) != EOF) {
+    if (++in->bytes > max_input) die(in, "the input is larger than --max-input (default 1 GiB)");
+    if (in->digest) {
+      const unsigned char b = (unsigned char)ch;
+      eg_sha256_add(in->digest, &b, 1);
+    }
+    if (ch == '\n') break;
     if (ch == 0) die(in, "NUL byte");
     if (n + 1 >= MAX_LINE) die(in, "line longer than 1 MiB");
     in->buf[n++] = (char)ch;
@@ -113,17 +129,40 @@ static void ascending(Input *in, const unsigned long *g, size_t m) {
 }
 
 static int usage(void) {
-  fputs("usage: exactgrasp-check [--echo] [--complete] CONTACTS PROOF [GRASPS]\n", stderr);
+  fputs("usage: exactgrasp-check [--echo] [--complete] [--triples | --pairs] [--max-input BYTES] CONTACTS PROOF [GRASPS]\n"
+        "  --triples (default) / --pairs: what the proof must be about; a proof of the other arity is refused\n"
+        "  --max-input BYTES: refuse an input file longer than this (suffix K, M, G; default 1G)\n"
+        "  A repeated cover (the same normal or contacts) is refused on sight, and so is every cover\n"
+        "  after one that fails: only covers that each prove a new grasp are marked.\n",
+        stderr);
   return 2;
+}
+
+/* --max-input's value: digits with an optional K, M or G (powers of 1024); 0 if malformed. */
+static unsigned long long size_arg(const char *s) {
+  unsigned long long v = 0;
+  if (!*s || strspn(s, "0123456789") == 0 || strspn(s, "0123456789") > 15) return 0;
+  for (; *s >= '0' && *s <= '9'; ++s) v = 10 * v + (unsigned long long)(*s - '0');
+  if (*s) {
+    const char *u = strchr("KMG", *s);
+    if (!u || s[1]) return 0;
+    v <<= 10 * (unsigned)(u - "KMG" + 1);
+  }
+  return v;
 }
 
 int main(int argc, char **argv) {
   int echo = 0, complete = 0, pos = 0;
+  unsigned claimed = 3; /* the arity the user claims: --triples (default) or --pairs */
   const char *path[3] = {NULL, NULL, NULL};
   for (int a = 1; a < argc; ++a) {
     if (!strcmp(argv[a], "--echo")) echo = 1;
     else if (!strcmp(argv[a], "--complete")) complete = 1;
-    else if (argv[a][0] == '-' && argv[a][1]) return usage();
+    else if (!strcmp(argv[a], "--triples")) claimed = 3;
+    else if (!strcmp(argv[a], "--pairs")) claimed = 2;
+    else if (!strcmp(argv[a], "--max-input")) {
+      if (++a == argc || !(max_input = size_arg(argv[a]))) return usage();
+    } else if (argv[a][0] == '-' && argv[a][1]) return usage();
     else if (pos < 3) path[pos++] = argv[a];
     else return usage();
   }
@@ -136,14 +175,28 @@ int main(int argc, char **argv) {
   const unsigned long n = index_of(&pr, need(&pr, "expected the number of contacts"), 1ul << 20, "expected N < 2^20");
   no_more(&pr);
   if (arity < 2) die(&pr, "expected arity 2 or 3");
+  if (arity != claimed) {
+    printf("refused: the proof is about %s (header 'p %u %lu'), but %s are claimed (%s)\n",
+           arity == 2 ? "pairs" : "triples", arity, n, claimed == 2 ? "pairs" : "triples",
+           claimed == 2 ? "--pairs" : "--triples, the default; --pairs for pairs");
+    return 1;
+  }
   static egc *c;
   c = egc_new(n, arity, complete);
+  if (!c && complete) {
+    char why[160];
+    snprintf(why, sizeof why, "a complete proof of %lu contacts needs one byte per grasp of %u: no memory for that", n, arity);
+    die(&pr, why);
+  }
   if (!c) die(&pr, "out of memory");
   if (echo) printf("p %u %lu\n", arity, n);
 
   static mpq_t q[6];
   for (int k = 0; k < 6; ++k) mpq_init(q[k]);
+  static eg_sha256 contacts_digest;
+  eg_sha256_init(&contacts_digest);
   open_input(&ct, path[0]);
+  ct.digest = &contacts_digest;
   for (unsigned long i = 0; next_line(&ct); ++i) {
     if (i >= n) die(&ct, "more contacts than the proof's header says");
     for (int k = 0; k < 6; ++k) rational(&ct, need(&ct, "expected x y lx ly rx ry"), q[k]);
@@ -163,6 +216,11 @@ int main(int argc, char **argv) {
     break;
   }
   if (ct.line <= n) die(&ct, "fewer contacts than the proof's header says");
+  char digest[65];
+  eg_sha256_hex(&contacts_digest, digest);
+  /* What the verdict is about, from the user's side: the claimed arity and the contact file read. */
+  char about[160];
+  snprintf(about, sizeof about, " %s of %lu contacts, sha256 %s", claimed == 2 ? "pairs" : "triples", n, digest);
 
   static mpz_t z[9];
   for (int k = 0; k < 9; ++k) mpz_init(z[k]);
@@ -212,6 +270,7 @@ int main(int argc, char **argv) {
   printf("certificates %llu hold %llu fail %llu\n", lines, lines - fails, fails);
   if (!complete) {
     if (lines == 0) printf("no certificates: nothing is proved\n");
+    printf("about%s\n", about); /* the last line: what the verdict is about */
     return fails || lines == 0 ? 1 : 0;
   }
   if (path[2]) {
@@ -238,7 +297,7 @@ int main(int argc, char **argv) {
   unsigned long long all, fc, not_fc;
   egc_counts(c, &all, &fc, &not_fc);
   printf("grasps %llu proved fc %llu not-fc %llu\n", all, fc, not_fc);
-  if (why) printf("incomplete: %s\n", why);
-  else printf("complete%s\n", path[2] ? ": the grasp list is exactly the FC set" : "");
+  if (why) printf("incomplete: %s (about%s)\n", why, about);
+  else printf("complete%s (about%s)\n", path[2] ? ": the grasp list is exactly the FC set" : "", about);
   return fails || why ? 1 : 0;
 }

@@ -98,6 +98,25 @@ inline bool contains(const std::string& hay, const std::string& needle) {
   return hay.find(needle) != std::string::npos;
 }
 
+// A checker's output without what its verdict is about (the last line "about triples of N
+// contacts, sha256 X" of `check`, the " (about ...)" of the complete/incomplete verdict): the
+// tests that compare the rest exactly; the about text has tests of its own (test_proof).
+inline std::string no_about(std::string out) {
+  std::string r;
+  std::size_t at = 0;
+  while (at < out.size()) {
+    std::size_t end = out.find('\n', at);
+    if (end == std::string::npos) end = out.size();
+    std::string line = out.substr(at, end - at);
+    at = end + 1;
+    if (line.rfind("about ", 0) == 0) continue;
+    const auto p = line.find(" (about ");
+    if (p != std::string::npos && line.back() == ')') line.erase(p);
+    r += line + "\n";
+  }
+  return r;
+}
+
 inline bool starts_with(const std::string& s, const std::string& prefix) {
   return s.compare(0, prefix.size(), prefix) == 0;
 }

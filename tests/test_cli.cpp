@@ -597,7 +597,7 @@ TEST_CASE("certify then check: a round trip, to stdout and with -o") {
   CHECK(r.out.empty());
   CHECK(dir.read("certs.jsonl") == golden("box5.certs.jsonl"));
   r = expect(dir, {"check", "box5.txt", "certs.jsonl"}, 0);
-  CHECK(r.out == "certificates 10 hold 10 fail 0\n");
+  CHECK(no_about(r.out) == "certificates 10 hold 10 fail 0\n");
   CHECK(r.err.empty());
   // The certificates' verdicts are enumerate's: the FC ones are exactly the golden triples.
   std::string fc;
@@ -615,13 +615,13 @@ TEST_CASE("certify then check: a round trip, to stdout and with -o") {
   {  // pairs
     r = expect(dir, {"certify", "--pairs", "box5.txt", "-o", "pairs.jsonl"}, 0);
     CHECK(dir.read("pairs.jsonl") == golden("box5.pair-certs.jsonl"));
-    CHECK(expect(dir, {"check", "box5.txt", "pairs.jsonl"}, 0).out == "certificates 10 hold 10 fail 0\n");
+    CHECK(no_about(expect(dir, {"check", "--pairs", "box5.txt", "pairs.jsonl"}, 0).out) == "certificates 10 hold 10 fail 0\n");
   }
   {  // the demo set: every one of its 220 triples
     dir.copy("cli/demo.txt", "demo.txt");
     expect(dir, {"certify", "demo.txt", "-o", "demo.jsonl"}, 0);
     CHECK(count_lines(dir.read("demo.jsonl")) == 220);
-    CHECK(expect(dir, {"check", "demo.txt", "demo.jsonl"}, 0).out == "certificates 220 hold 220 fail 0\n");
+    CHECK(no_about(expect(dir, {"check", "demo.txt", "demo.jsonl"}, 0).out) == "certificates 220 hold 220 fail 0\n");
   }
   {  // the grasps of a list, in its order, duplicates kept
     dir.copy("cli/box5.theirs", "theirs.txt");
@@ -633,7 +633,7 @@ TEST_CASE("certify then check: a round trip, to stdout and with -o") {
     CHECK(contains(lines[2], "\"fc\":false,\"grasp\":[1,2,3]"));
     CHECK(lines[4] == lines[2]);
     dir.write("some.jsonl", r.out);
-    CHECK(expect(dir, {"check", "box5.txt", "some.jsonl"}, 0).out ==
+    CHECK(no_about(expect(dir, {"check", "box5.txt", "some.jsonl"}, 0).out) ==
           "certificates 5 hold 5 fail 0\nrepeated 1 2 3: lines 3, 5\n");
   }
   {  // certificates of one set do not prove anything about another
@@ -646,7 +646,7 @@ TEST_CASE("certify then check: a round trip, to stdout and with -o") {
     r = expect(dir, {"check", "moved.txt", "certs.jsonl"}, 1);
     CHECK(first_line(r.out) == "certificates 10 hold 5 fail 5");
     CHECK_FALSE(contains(r.out, "\nfails 0 1 2: "));
-    CHECK(contains(r.out, "\nfails 2 3 4: sum of lambda*w is (0, 0, -2), not 0\n"));
+    CHECK(contains(r.out, "\nfails 2 3 4: sum of lambda*w is not 0\n"));
   }
 }
 
@@ -655,7 +655,7 @@ TEST_CASE("check: tampered certificates fail, exit 1, golden report") {
   dir.copy("cli/box5.txt", "box5.txt");
   dir.copy("cli/box5.tampered.jsonl", "t.jsonl");
   Result r = expect(dir, {"check", "box5.txt", "t.jsonl"}, 1);
-  CHECK(r.out == golden("box5.check-tampered.out"));
+  CHECK(no_about(r.out) == golden("box5.check-tampered.out"));
   CHECK(first_line(r.out) == "certificates 10 hold 8 fail 2");
   CHECK(r.err.empty());
   // Claims about the wrong verdict fail too: "not FC" for the FC triple 012 with its
@@ -665,14 +665,14 @@ TEST_CASE("check: tampered certificates fail, exit 1, golden report") {
             "{\"basis\":[0,1,2],\"fc\":true,\"grasp\":[0,1,3],\"lambda\":[\"1\",\"1\",\"1\",\"1\",\"2\",\"2\"]}\n"
             "{\"fc\":false,\"grasp\":[0,2,3],\"normal\":[\"0\",\"2\",\"-2\"]}\n");
   r = expect(dir, {"check", "box5.txt", "lies.jsonl"}, 1);
-  const auto lines = lines_of(r.out);
+  const auto lines = lines_of(no_about(r.out));
   REQUIRE(lines.size() == 3);
   CHECK(lines[0] == "certificates 3 hold 1 fail 2");  // the third is 023's normal, doubled: it holds
   CHECK(starts_with(lines[1], "fails 0 1 2: "));
   CHECK(starts_with(lines[2], "fails 0 1 3: "));
   // An empty certificate file proves nothing: exit 1, and it says so (it used to "hold", exit 0).
   dir.write("none.jsonl", "");
-  CHECK(expect(dir, {"check", "box5.txt", "none.jsonl"}, 1).out ==
+  CHECK(no_about(expect(dir, {"check", "box5.txt", "none.jsonl"}, 1).out) ==
         "certificates 0 hold 0 fail 0\nno certificates: nothing is proved\n");
 }
 
@@ -700,7 +700,7 @@ TEST_CASE("demo: exit 0, and its numbers are what the other commands say about i
   CHECK(number_before(d.out, " certificates (FC") == all);
   CHECK(number_after(d.out, "independent checker: ") == all);
   expect(dir, {"certify", "demo.txt", "-o", "certs.jsonl"}, 0);
-  CHECK(expect(dir, {"check", "demo.txt", "certs.jsonl"}, 0).out ==
+  CHECK(no_about(expect(dir, {"check", "demo.txt", "certs.jsonl"}, 0).out) ==
         "certificates " + std::to_string(all) + " hold " + std::to_string(all) + " fail 0\n");
 
   // The floating-point peer it diffs: the same numbers through the commands it names.
@@ -752,7 +752,7 @@ TEST_CASE("the contact set printed in docs/formats.md is accepted") {
   CHECK(r.out.empty());  // two contacts: no triple
   r = expect(dir, {"certify", "--pairs", "spec.json", "-o", "c.jsonl"}, 0);
   CHECK(contains(dir.read("c.jsonl"), "\"fc\":false,\"grasp\":[0,1]"));
-  CHECK(expect(dir, {"check", "spec.json", "c.jsonl"}, 0).out == "certificates 1 hold 1 fail 0\n");
+  CHECK(no_about(expect(dir, {"check", "--pairs", "spec.json", "c.jsonl"}, 0).out) == "certificates 1 hold 1 fail 0\n");
 }
 
 // ---- once known bugs, now fixed: kept as regression tests ------------------------------------

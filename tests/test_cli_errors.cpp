@@ -523,7 +523,7 @@ TEST_CASE("a certificate may hold JSON numbers beyond double range") {
   const Result r = run_in(dir, {"check", "box5.txt", "c.jsonl"});
   CLI_REQUIRE_CLEAN(r);
   CHECK_MESSAGE(r.status == 0, r);
-  CHECK(r.out == "certificates 2 hold 2 fail 0\nrepeated 0 1 3: lines 1, 2\n");
+  CHECK(no_about(r.out) == "certificates 2 hold 2 fail 0\nrepeated 0 1 3: lines 1, 2\n");
 }
 
 TEST_CASE("an error message does not echo a 1 MB certificate number") {

@@ -17,6 +17,7 @@
 #include "exactgrasp/verify/certificate_io.hpp"
 #include "exactgrasp/verify/checker.hpp"
 #include "exactgrasp/verify/prover.hpp"
+#include "sha256.h"
 
 using namespace exactgrasp;
 using cli_test::contains;
@@ -231,30 +232,30 @@ TEST_CASE("exactgrasp check: wrong arity, repeats, out of range and empty files 
   };
   auto r = run("");
   CHECK(r.status == 1);
-  CHECK(r.out == "certificates 0 hold 0 fail 0\nno certificates: nothing is proved\n");
+  CHECK(cli_test::no_about(r.out) == "certificates 0 hold 0 fail 0\nno certificates: nothing is proved\n");
   r = run("\n\n");
   CHECK(r.status == 1);
   r = run(R"({"fc":false,"grasp":[1],"normal":["0","1","0"]})" "\n");
   CHECK(r.status == 2);
   CHECK(contains(r.err, "c.jsonl:1"));
-  CHECK(contains(r.err, "a grasp of 1 contact(s); expected 2 or 3"));
+  CHECK(contains(r.err, "a grasp of 1 contact(s); expected 3 (triples, the default; --pairs for pairs)"));
   r = run(c012 + "\n" + R"({"fc":false,"grasp":[0,1,2,3],"normal":["0","1","0"]})" "\n");
   CHECK(r.status == 2);
   CHECK(contains(r.err, "c.jsonl:2"));
   CHECK(contains(r.err, "a grasp of 4 contact(s); expected 3"));
   r = run(c012 + "\n", {"--pairs"});
   CHECK(r.status == 2);
-  CHECK(contains(r.err, "expected 2 (pairs)"));
+  CHECK(contains(r.err, "expected 2 (--pairs)"));
   r = run(R"({"fc":false,"grasp":[0,1,7],"normal":["0","1","0"]})" "\n");
   CHECK(r.status == 2);
   CHECK(contains(r.err, "7 is out of range"));
   r = run(c012 + "\n" + c012 + "\n");
   CHECK(r.status == 0);
-  CHECK(r.out == "certificates 2 hold 2 fail 0\nrepeated 0 1 2: lines 1, 2\n");
+  CHECK(cli_test::no_about(r.out) == "certificates 2 hold 2 fail 0\nrepeated 0 1 2: lines 1, 2\n");
   // --complete: the same file is not a proof of box5's ten triples.
   r = run(c012 + "\n", {"--complete"});
   CHECK(r.status == 1);
-  CHECK(contains(r.out, "incomplete: grasp 0 1 3 is not proved (no line proves it FC or not FC)\n"));
+  CHECK(contains(r.out, "incomplete: grasp 0 1 3 is not proved (no line proves it FC or not FC) (about triples of 5 contacts, sha256 "));
   r = run(c012 + "\n" + c012 + "\n", {"--complete"});
   CHECK(r.status == 1);
   CHECK(contains(r.out, "fails line 2: the grasp is proved FC twice\n"));
@@ -271,7 +272,7 @@ TEST_CASE("certify --complete, check --complete and exactgrasp-check on the same
   REQUIRE(r.status == 0);
   r = cli_test::run_in(dir, {"check", "--complete", "box5.txt", "p.jsonl", "fc.txt"});
   CHECK(r.status == 0);
-  CHECK(r.out == "certificates 10 hold 10 fail 0\ngrasps 10 proved fc 4 not-fc 6\n"
+  CHECK(cli_test::no_about(r.out) == "certificates 10 hold 10 fail 0\ngrasps 10 proved fc 4 not-fc 6\n"
                  "complete: the grasp list is exactly the FC set\n");
   r = cli_test::run_in(dir, {"certify", "--complete", "--canonical", "--contacts-out", "box5.can", "box5.txt", "-o", "p.txt"});
   REQUIRE(r.status == 0);
@@ -281,7 +282,7 @@ TEST_CASE("certify --complete, check --complete and exactgrasp-check on the same
   CHECK(contains(proof, "\nf 0 1 2 0 1 2 1 1 1 1 2 2\n"));  // the hand-derived certificate of 012
   r = run_checker(dir, {"--complete", "box5.can", "p.txt", "fc.txt"});
   CHECK(r.status == 0);
-  CHECK(r.out == "certificates 10 hold 10 fail 0\ngrasps 10 proved fc 4 not-fc 6\n"
+  CHECK(cli_test::no_about(r.out) == "certificates 10 hold 10 fail 0\ngrasps 10 proved fc 4 not-fc 6\n"
                  "complete: the grasp list is exactly the FC set\n");
   // --echo prints what was parsed: the contacts, their primitive wrenches, every line.
   r = run_checker(dir, {"--echo", "box5.can", "p.txt"});
@@ -384,5 +385,244 @@ TEST_CASE("exactgrasp-check: a strict reader, clear errors, never a vacuous succ
   dir.write("p.txt", "p 3 3\nf 0 1 2 0 1 2 1 1 1 1 2 2\n");
   r = run_checker(dir, {"--complete", "c.txt", "p.txt"});
   CHECK(r.status == 0);
-  CHECK(contains(r.out, "grasps 1 proved fc 1 not-fc 0\ncomplete\n"));
+  CHECK(contains(r.out, "grasps 1 proved fc 1 not-fc 0\ncomplete (about triples of 3 contacts, sha256 "));
+}
+
+// ---- What is claimed comes from the user (issue 26.1–26.3) ------------------------------------
+
+TEST_CASE("sha256: the FIPS 180-4 examples and sha256sum of a canonical contact file") {
+  const auto hex = [](const std::string& text, std::size_t repeat = 1) {
+    eg_sha256 s;
+    eg_sha256_init(&s);
+    for (std::size_t k = 0; k < repeat; ++k) eg_sha256_add(&s, text.data(), text.size());
+    char out[65];
+    eg_sha256_hex(&s, out);
+    return std::string(out);
+  };
+  CHECK(hex("") == "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  CHECK(hex("abc") == "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  CHECK(hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq") ==
+        "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  CHECK(hex("a", 1000000) == "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+  // Block boundaries: 55, 56, 63, 64 and 65 bytes (the padding's three cases).
+  CHECK(hex(std::string(55, 'x')) != hex(std::string(56, 'x')));
+  cli_test::TempDir dir;
+  const auto sha256sum = [&](const std::string& name) {  // coreutils' digest of a file in dir
+    const std::string cmd = "sha256sum '" + (dir.path() / name).string() + "'";
+    FILE* f = ::popen(cmd.c_str(), "r");
+    REQUIRE(f != nullptr);
+    char buf[65] = {0};
+    const std::size_t got = std::fread(buf, 1, 64, f);
+    ::pclose(f);
+    return std::string(buf, got);
+  };
+  dir.copy("cli/box5.txt", "box5.txt");
+  const ContactSet set = read_contact_file((dir.path() / "box5.txt").string());
+  dir.write("box5.can", Prover::canonical_contacts(set));
+  CHECK(sha256sum("box5.can") == contacts_sha256(set));
+  for (std::size_t n : {55u, 56u, 63u, 64u, 65u, 119u, 120u}) {
+    dir.write("x.bin", std::string(n, 'q'));
+    CHECK(sha256sum("x.bin") == hex(std::string(n, 'q')));
+  }
+}
+
+TEST_CASE("both checkers: the arity is the user's claim; a proof about pairs does not prove triples") {
+  // Three contacts whose only FC grasp is the triple {0, 1, 2}; no pair is FC.
+  cli_test::TempDir dir;
+  dir.write("t.txt", "0 0 1 0 1/2\n1 0 -1 0 1/2\n0 1 0 -1 1/2\n");
+  REQUIRE(cli_test::run_in(dir, {"enumerate", "t.txt"}).out == "0 1 2\n");
+  REQUIRE(cli_test::run_in(dir, {"enumerate", "--pairs", "t.txt"}).out == "0 1\n");
+  dir.write("t3.txt", "0 0 1 0 1/2\n1 0 -1 0 1/2\n0 1 0 -1 1/2\n3 3 1 1 0\n");  // a 4th, frictionless, off to the side
+  REQUIRE(cli_test::run_in(dir, {"certify", "--pairs", "--complete", "--canonical", "--contacts-out", "c.txt",
+                                 "t3.txt", "-o", "pairs.txt"}).status == 0);
+  REQUIRE(cli_test::run_in(dir, {"certify", "--pairs", "--complete", "t3.txt", "-o", "pairs.jsonl"}).status == 0);
+  REQUIRE(cli_test::run_in(dir, {"enumerate", "t3.txt", "-o", "fc3.txt"}).status == 0);
+  dir.write("none.txt", "");
+  // The forgery: a complete proof about pairs plus an empty triple list. Refused, exit 1.
+  auto r = run_checker(dir, {"--complete", "c.txt", "pairs.txt", "none.txt"});
+  CHECK(r.status == 1);
+  CHECK(cli_test::starts_with(r.out, "refused: the proof is about pairs (header 'p 2 4'), but triples are claimed"));
+  CHECK_FALSE(contains(r.out, "complete"));
+  r = run_checker(dir, {"--complete", "--triples", "c.txt", "pairs.txt"});
+  CHECK(r.status == 1);
+  CHECK(contains(r.out, "refused: "));
+  // Claimed as pairs it is a proof about pairs, and the verdict says so: arity, n, digest.
+  const std::string digest = contacts_sha256(read_contact_file((dir.path() / "c.txt").string()));
+  r = run_checker(dir, {"--complete", "--pairs", "c.txt", "pairs.txt"});
+  CHECK(r.status == 0);
+  CHECK(contains(r.out, "\ncomplete (about pairs of 4 contacts, sha256 " + digest + ")\n"));
+  // exactgrasp check --complete: the same claim from the user; the JSON proof's pairs are refused.
+  r = cli_test::run_in(dir, {"check", "--complete", "t3.txt", "pairs.jsonl", "none.txt"});
+  CHECK(r.status == 2);
+  CHECK(contains(r.err, "a grasp of 2 contact(s); expected 3 (triples, the default; --pairs for pairs)"));
+  r = cli_test::run_in(dir, {"check", "--complete", "--pairs", "t3.txt", "pairs.jsonl"});
+  CHECK(r.status == 0);
+  CHECK(contains(r.out, "\ncomplete (about pairs of 4 contacts, sha256 " + digest + ")\n"));
+  // Without --complete too, and the last line says what the verdict is about.
+  r = cli_test::run_in(dir, {"check", "t3.txt", "pairs.jsonl"});
+  CHECK(r.status == 2);
+  r = cli_test::run_in(dir, {"check", "--pairs", "t3.txt", "pairs.jsonl"});
+  CHECK(r.status == 0);
+  CHECK(cli_test::lines_of(r.out).back() == "about pairs of 4 contacts, sha256 " + digest);
+  CHECK(cli_test::run_in(dir, {"check", "--pairs", "--triples", "t3.txt", "pairs.jsonl"}).status == 2);
+  // The true claim about triples checks, and names its arity.
+  REQUIRE(cli_test::run_in(dir, {"certify", "--complete", "--canonical", "t3.txt", "-o", "triples.txt"}).status == 0);
+  r = run_checker(dir, {"--complete", "c.txt", "triples.txt", "fc3.txt"});
+  CHECK(r.status == 0);
+  CHECK(contains(r.out, "complete: the grasp list is exactly the FC set (about triples of 4 contacts, sha256 " + digest + ")\n"));
+  r = run_checker(dir, {"c.txt", "triples.txt"});
+  CHECK(r.status == 0);
+  CHECK(cli_test::lines_of(r.out).back() == "about triples of 4 contacts, sha256 " + digest);
+  // The contact count is the contact file's: a header naming another count is refused (exit 2).
+  std::string p = dir.read("triples.txt");
+  dir.write("h5.txt", "p 3 5" + p.substr(p.find('\n')));
+  dir.write("h3.txt", "p 3 3" + p.substr(p.find('\n')));
+  CHECK(contains(run_checker(dir, {"--complete", "c.txt", "h5.txt"}).err, "fewer contacts than the proof's header says"));
+  CHECK(run_checker(dir, {"--complete", "c.txt", "h3.txt"}).status == 2);
+  // Another contact set (contact 3 moved): the digest differs, and the proof does not check.
+  dir.write("c2.txt", cli_test::lines_of(dir.read("c.txt"))[0] + "\n" + cli_test::lines_of(dir.read("c.txt"))[1] + "\n" +
+                          cli_test::lines_of(dir.read("c.txt"))[2] + "\n4 3 1 1 1 1\n");
+  r = run_checker(dir, {"--complete", "c2.txt", "triples.txt", "fc3.txt"});
+  CHECK_FALSE(contains(r.out, digest));
+}
+
+TEST_CASE("covers: vacuous ones prove nothing, repeated ones are refused on sight, overlap is bounded") {
+  cli_test::TempDir dir;
+  dir.copy("cli/box5.txt", "box5.txt");
+  const ContactSet box = read_contact_file((dir.path() / "box5.txt").string());
+  dir.write("c.txt", Prover::canonical_contacts(box));
+  // A cover of 0, 1 or 2 contacts proves no triple: it fails (both checkers, both modes).
+  for (const std::string line : {"s 0 0 1 0", "s 0 0 1 1 3", "s 0 0 1 2 0 1"}) {
+    dir.write("p.txt", "p 3 5\n" + line + "\n");
+    auto r = run_checker(dir, {"c.txt", "p.txt"});
+    CHECK(r.status == 1);
+    CHECK(contains(r.out, "proves nothing"));
+    CHECK(contains(r.out, "certificates 1 hold 0 fail 1"));
+  }
+  dir.write("v.jsonl", R"({"contacts":[0,1],"fc":false,"normal":["0","1","0"]})" "\n");
+  auto r = cli_test::run_in(dir, {"check", "box5.txt", "v.jsonl"});
+  CHECK(r.status == 1);
+  CHECK(contains(r.out, "fails cover 0 1: the cover has fewer contacts than a grasp: it proves nothing"));
+  Certificate vac;
+  vac.cover = true, vac.grasp = {0, 1}, vac.normal = Wrench{Q(0), Q(1), Q(0)};
+  CHECK(check_certificates(box, {vac}, 3)[0] == "the cover has fewer contacts than a grasp: it proves nothing");
+  CHECK(check_certificates(box, {vac}, 2)[0].empty() == check_certificate(box, vac).empty());
+  // A set where every contact pushes up (normals (0, 4), mu 1/4: integer edges) at x = 0 .. 39: no grasp is FC,
+  // and many planes through two wrenches support all 80: distinct covers of all 40 contacts.
+  ContactSet up;
+  for (int x = 0; x < 40; ++x) up.contacts.push_back(contact_from_normal({Q(x), Q(x * x % 7)}, {Q(0), Q(4)}, Q(1, 4)));
+  const auto w = boundary_wrenches(up);
+  std::vector<Certificate> covers;
+  for (std::size_t a = 0; a < w.size() && covers.size() < 6; ++a)
+    for (std::size_t b = a + 1; b < w.size() && covers.size() < 6; ++b) {
+      Wrench v = cross(w[a], w[b]);
+      if (is_zero(v)) continue;
+      bool pos = true, neg = true;
+      for (const auto& x : w) pos &= sgn(dot(v, x)) >= 0, neg &= sgn(dot(v, x)) <= 0;
+      if (!pos && !neg) continue;
+      if (!pos) v = Q(-1) * v;
+      Certificate c;
+      c.cover = true, c.normal = v;
+      for (std::uint32_t k = 0; k < up.size(); ++k) c.grasp.push_back(k);
+      bool fresh = check_certificates(up, {c}, 3)[0].empty();
+      for (const auto& o : covers) fresh &= sgn(cross(o.normal, v).x) != 0 || sgn(cross(o.normal, v).y) != 0 ||
+                                            sgn(cross(o.normal, v).t) != 0;  // another plane
+      if (fresh) covers.push_back(c);
+    }
+  REQUIRE(covers.size() >= 4);
+  // One cover proves all C(40, 3) = 9880 triples; the same cover again is refused on sight (its
+  // normal was seen), before any marking.
+  std::vector<Certificate> repeated(30, covers[0]);
+  CompleteCheck cc = check_complete(up, repeated, 3, nullptr);
+  CHECK(cc.incomplete.empty());
+  CHECK(cc.fails == 29);
+  CHECK(cc.covered_fresh == 9880);
+  CHECK(cc.covered_again == 0);
+  REQUIRE_FALSE(cc.failures.empty());
+  CHECK(contains(cc.failures[0], "the same cover (normal) as an earlier line: a repeated line"));
+  // Distinct covers (other normals) of the same contacts: refused on sight as repeated lists.
+  cc = check_complete(up, covers, 3, nullptr);
+  CHECK(cc.fails == covers.size() - 1);
+  CHECK(cc.covered_again == 0);
+  CHECK(contains(cc.failures.back(), "the same contacts as an earlier cover: a repeated line"));
+  // A cover that is not maximal fails on its own (no marking); the repeated lists after it too.
+  Certificate sub = covers[0];
+  sub.grasp.pop_back();
+  cc = check_complete(up, {covers[1], sub, covers[2], covers[3]}, 3, nullptr);
+  CHECK(cc.fails == 3);
+  CHECK(cc.covered_fresh == 9880);
+  CHECK(cc.covered_again == 0);
+  CHECK(contains(cc.failures[0], "not listed"));
+  // 300 copies (the issue's attack): one cover's work, the rest refused on sight.
+  std::vector<Certificate> copies(300, covers[0]);
+  cc = check_complete(up, copies, 3, nullptr);
+  CHECK(cc.fails == 299);
+  CHECK(cc.covered_fresh + cc.covered_again == 9880);
+  std::string proof = "p 3 40\n";
+  for (const auto& c : covers) {  // the normals are integer (cross products of integer wrenches)
+    ProofLine l;
+    l.kind = ProofLine::cover;
+    l.contacts = c.grasp;
+    mpz_class g = 0;
+    for (const Q* q : {&c.normal.x, &c.normal.y, &c.normal.t}) {
+      REQUIRE(q->get_den() == 1);
+      mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), q->get_num_mpz_t());
+    }
+    l.normal = {c.normal.x.get_num() / g, c.normal.y.get_num() / g, c.normal.t.get_num() / g};
+    proof += Prover::canonical_line(l) + "\n";
+  }
+  dir.write("up.txt", Prover::canonical_contacts(up));
+  dir.write("up.proof", proof);
+  r = run_checker(dir, {"--complete", "up.txt", "up.proof"});
+  CHECK(r.status == 1);
+  CHECK(contains(r.out, "the same contacts as an earlier cover: a repeated line"));
+  std::string rep = "p 3 40\n";
+  for (int k = 0; k < 300; ++k) rep += cli_test::lines_of(proof)[1] + "\n";
+  dir.write("rep.proof", rep);
+  r = run_checker(dir, {"--complete", "up.txt", "rep.proof"});
+  CHECK(r.status == 1);
+  CHECK(contains(r.out, "certificates 300 hold 1 fail 299"));
+  CHECK(contains(r.out, "a repeated line"));
+  // A cover proving nothing new (each of its triples already proved by an `n` line with the same
+  // normal) fails, and every cover after it is refused unmarked, valid or not.
+  REQUIRE(cli_test::run_in(dir, {"certify", "--complete", "--canonical", "box5.txt", "-o", "b.proof"}).status == 0);
+  std::vector<std::string> fl, sl;
+  for (const auto& l : cli_test::lines_of(dir.read("b.proof"))) (l[0] == 's' ? sl : fl).push_back(l);
+  REQUIRE(sl.size() >= 2);
+  std::istringstream in(sl[0]);
+  std::string kind, v0, v1, v2;
+  std::size_t m = 0;
+  in >> kind >> v0 >> v1 >> v2 >> m;
+  std::vector<std::string> ct(m);
+  for (auto& x : ct) in >> x;
+  REQUIRE(m >= 3);
+  std::string tampered;
+  for (const auto& l : fl) tampered += l + "\n";
+  for (std::size_t a = 0; a < m; ++a)
+    for (std::size_t b = a + 1; b < m; ++b)
+      for (std::size_t d = b + 1; d < m; ++d)
+        tampered += "n " + v0 + " " + v1 + " " + v2 + " " + ct[a] + " " + ct[b] + " " + ct[d] + "\n";
+  for (const auto& l : sl) tampered += l + "\n";
+  dir.write("t.proof", tampered);
+  r = run_checker(dir, {"--complete", "c.txt", "t.proof"});
+  CHECK(r.status == 1);
+  CHECK(contains(r.out, "every grasp of the cover is already proved not FC (a redundant line)"));
+  CHECK(contains(r.out, "refused on sight: an earlier cover failed"));
+}
+
+TEST_CASE("exactgrasp-check --max-input: an endless or oversized input is refused at the limit") {
+  cli_test::TempDir dir;
+  dir.write("c.txt", "0 0 1 1 1 -1\n1 0 -1 1 -1 -1\n0 1 1 -1 -1 -1\n");
+  dir.write("p.txt", "p 3 3\nf 0 1 2 0 1 2 1 1 1 1 2 2\n");
+  std::string comments;
+  for (int k = 0; k < 40000; ++k) comments += "# a comment line of a grasp list\n";  // ~1.3 MB
+  dir.write("g.txt", comments);
+  auto r = run_checker(dir, {"--complete", "--max-input", "1M", "c.txt", "p.txt", "g.txt"});
+  CHECK(r.status == 2);
+  CHECK(contains(r.err, "g.txt:"));
+  CHECK(contains(r.err, "larger than --max-input"));
+  r = run_checker(dir, {"--complete", "--max-input", "2M", "c.txt", "p.txt", "g.txt"});
+  CHECK(r.status != 2);
+  CHECK(run_checker(dir, {"--max-input", "12X", "c.txt", "p.txt"}).status == 2);
+  CHECK(run_checker(dir, {"--max-input", "20", "c.txt", "p.txt"}).status == 2);  // the contacts alone are longer
 }

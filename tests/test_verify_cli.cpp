@@ -113,7 +113,7 @@ TEST_CASE("verify --json, --certificates (checked), --draw, --max-explained") {
   CHECK(j["differences"][2]["kind"] == "missing");
   // Certificates: one per grasp of truth ∪ reported (4 FC + 2 extras), all hold.
   CHECK(count_lines_of(dir.read("certs.jsonl")) == 6);
-  CHECK(expect(dir, {"check", "box5.txt", "certs.jsonl"}, 0).out == "certificates 6 hold 6 fail 0\n");
+  CHECK(no_about(expect(dir, {"check", "box5.txt", "certs.jsonl"}, 0).out) == "certificates 6 hold 6 fail 0\n");
   // One picture per difference.
   for (const std::string f : {"extra-0-1-3.svg", "extra-1-2-3.svg", "missing-1-3-4.svg"}) {
     REQUIRE(fs::exists(dir.path() / "pics" / f));

@@ -48,15 +48,13 @@ std::string check_certificate(const ContactSet& set, const Certificate& cert) {
 }  // namespace exactgrasp
 
 #include "check_core.h"
+#include "sha256.h"
+#include "exactgrasp/exact/error.hpp"
+#include "exactgrasp/verify/prover.hpp"
 
 namespace exactgrasp {
 
 namespace {
-
-struct Core {
-  egc* c;
-  ~Core() { egc_free(c); }
-};
 
 // The primitive integers of a positive multiple of q[0..n) (lcm of denominators, then gcd).
 std::vector<mpz_class> integers(const std::vector<Q>& q) {
@@ -72,70 +70,119 @@ std::vector<mpz_class> integers(const std::vector<Q>& q) {
   return z;
 }
 
-}  // namespace
 
-CompleteCheck check_complete(const ContactSet& set, const std::vector<Certificate>& certs, std::size_t arity,
-                             const std::vector<std::pair<Grasp, std::size_t>>* list) {
-  CompleteCheck r;
-  Core core{egc_new(set.size(), static_cast<unsigned>(arity), 1)};
-  if (!core.c) throw std::runtime_error("check --complete: too many contacts or out of memory");
-  std::vector<Wrench> raw;  // the wrenches as read, to rescale lambda to the core's wrenches
-  for (std::size_t i = 0; i < set.size(); ++i) {
-    const Contact& k = set.contacts[i];
-    mpq_class q[6] = {k.p.x, k.p.y, k.left.x, k.left.y, k.right.x, k.right.y};
-    __mpq_struct m[6];
-    for (int j = 0; j < 6; ++j) m[j] = *q[j].get_mpq_t();
-    if (const char* why = egc_contact(core.c, i, m)) throw std::runtime_error(std::string("check --complete: ") + why);
-    raw.push_back(wrench_of(k.left, k.p));
-    raw.push_back(wrench_of(k.right, k.p));
+class CoreChecker {
+ public:
+  CoreChecker(const ContactSet& set, std::size_t arity, bool complete)
+      : set_(set), arity_(arity), c_(egc_new(set.size(), static_cast<unsigned>(arity), complete ? 1 : 0)) {
+    if (!c_)
+      throw InputError(Where{set.source, 0, 0, "contacts"},
+                       complete ? "a complete proof of " + std::to_string(set.size()) +
+                                      " contacts needs one byte per grasp of " + std::to_string(arity) +
+                                      ": no memory for that"
+                                : std::string("no memory for the checker"));
+    for (std::size_t i = 0; i < set.size(); ++i) {
+      const Contact& k = set.contacts[i];
+      mpq_class q[6] = {k.p.x, k.p.y, k.left.x, k.left.y, k.right.x, k.right.y};
+      __mpq_struct m[6];
+      for (int j = 0; j < 6; ++j) m[j] = *q[j].get_mpq_t();
+      if (const char* why = egc_contact(c_, i, m)) throw std::runtime_error(std::string("check: ") + why);
+      raw_.push_back(wrench_of(k.left, k.p));
+      raw_.push_back(wrench_of(k.right, k.p));
+    }
   }
-  auto fail = [&](std::size_t line, const char* why) {
-    if (++r.fails <= 100) r.failures.push_back("fails line " + std::to_string(line) + ": " + why);
-  };
-  for (const auto& cert : certs) {
-    ++r.certificates;
+  ~CoreChecker() { egc_free(c_); }
+  CoreChecker(const CoreChecker&) = delete;
+  CoreChecker& operator=(const CoreChecker&) = delete;
+
+  // One certificate line: nullptr if it holds, else why not (valid until the next call).
+  const char* line(const Certificate& cert) {
     std::vector<unsigned long> g(cert.grasp.begin(), cert.grasp.end());
-    const char* why = nullptr;
     bool in_range = true;
-    for (auto c : cert.grasp) in_range &= c < set.size();
-    if (!cert.cover && g.size() != arity) {
-      why = "the grasp has the wrong number of contacts";
-    } else if (!in_range) {
-      why = "a contact index is out of range";
-    } else if (cert.fc) {
+    for (auto c : cert.grasp) in_range &= c < set_.size();
+    if (!cert.cover && g.size() != arity_) return "the grasp has the wrong number of contacts";
+    if (!in_range) return "a contact index is out of range";
+    if (cert.fc) {
+      if (cert.lambda.size() != 2 * arity_) return "lambda does not have one entry per boundary wrench";
       std::vector<Q> hat;  // λ_k w_k = (λ_k w_k / ŵ_k) ŵ_k, per component any nonzero one
       for (std::size_t k = 0; k < cert.lambda.size(); ++k) {
         const std::size_t wi = 2 * cert.grasp[k / 2] + k % 2;
-        const mpz_t* p = egc_wrench(core.c, wi);
+        const mpz_t* p = egc_wrench(c_, wi);
         const int j = mpz_sgn(p[0]) ? 0 : mpz_sgn(p[1]) ? 1 : 2;
-        const Q& w = j == 0 ? raw[wi].x : j == 1 ? raw[wi].y : raw[wi].t;
+        const Q& w = j == 0 ? raw_[wi].x : j == 1 ? raw_[wi].y : raw_[wi].t;
         hat.push_back(cert.lambda[k] * w / Q(mpz_class(p[j])));
       }
       auto z = integers(hat);
       const unsigned long basis[3] = {cert.basis[0], cert.basis[1], cert.basis[2]};
       std::vector<__mpz_struct> zz(z.size());
       for (std::size_t k = 0; k < z.size(); ++k) zz[k] = *z[k].get_mpz_t();
-      why = egc_fc(core.c, g.data(), basis, zz.data());
-    } else {
-      auto v = integers({cert.normal.x, cert.normal.y, cert.normal.t});
-      __mpz_struct vv[3];
-      for (int k = 0; k < 3; ++k) vv[k] = *v[k].get_mpz_t();
-      why = egc_not_fc(core.c, vv, g.data(), g.size(), cert.cover);
+      return egc_fc(c_, g.data(), basis, zz.data());
     }
-    if (why) fail(cert.line, why);
+    auto v = integers({cert.normal.x, cert.normal.y, cert.normal.t});
+    __mpz_struct vv[3];
+    for (int k = 0; k < 3; ++k) vv[k] = *v[k].get_mpz_t();
+    return egc_not_fc(c_, vv, g.data(), g.size(), cert.cover);
+  }
+  egc* core() { return c_; }
+
+ private:
+  const ContactSet& set_;
+  std::size_t arity_;
+  egc* c_;
+  std::vector<Wrench> raw_;  // the wrenches as read, to rescale lambda to the core's wrenches
+};
+
+}  // namespace
+
+std::string contacts_sha256(const ContactSet& set) {
+  const std::string text = Prover::canonical_contacts(set);
+  eg_sha256 s;
+  eg_sha256_init(&s);
+  eg_sha256_add(&s, text.data(), text.size());
+  char hex[65];
+  eg_sha256_hex(&s, hex);
+  return hex;
+}
+
+std::string claim_text(const ContactSet& set, std::size_t arity) {
+  return std::string(arity == 2 ? "pairs" : "triples") + " of " + std::to_string(set.size()) + " contacts, sha256 " +
+         contacts_sha256(set);
+}
+
+std::vector<std::string> check_certificates(const ContactSet& set, const std::vector<Certificate>& certs,
+                                            std::size_t arity) {
+  CoreChecker core(set, arity, false);
+  std::vector<std::string> out;
+  out.reserve(certs.size());
+  for (const auto& cert : certs) {
+    const char* why = core.line(cert);
+    out.emplace_back(why ? why : "");
+  }
+  return out;
+}
+
+CompleteCheck check_complete(const ContactSet& set, const std::vector<Certificate>& certs, std::size_t arity,
+                             const std::vector<std::pair<Grasp, std::size_t>>* list) {
+  CompleteCheck r;
+  CoreChecker core(set, arity, true);
+  for (const auto& cert : certs) {
+    ++r.certificates;
+    if (const char* why = core.line(cert))
+      if (++r.fails <= 100) r.failures.push_back("fails line " + std::to_string(cert.line) + ": " + why);
   }
   if (list)
     for (const auto& [grasp, line] : *list) {
       std::vector<unsigned long> g(grasp.begin(), grasp.end());
-      if (const char* why = egc_listed(core.c, g.data())) {
+      if (const char* why = egc_listed(core.core(), g.data())) {
         r.incomplete = "grasp list line " + std::to_string(line) + ": " + why;
         return r;
       }
     }
-  if (const char* why = egc_finish(core.c, list != nullptr)) r.incomplete = why;
+  if (const char* why = egc_finish(core.core(), list != nullptr)) r.incomplete = why;
   unsigned long long all, fc, nf;
-  egc_counts(core.c, &all, &fc, &nf);
+  egc_counts(core.core(), &all, &fc, &nf);
   r.grasps = all, r.fc = fc, r.not_fc = nf;
+  egc_work(core.core(), &r.covered_fresh, &r.covered_again);
   return r;
 }
 

@@ -126,7 +126,9 @@ struct Margin {
 Margin margin(const ContactSet& set, const Grasp& grasp);
 
 // A proof that the grasp is, or is not, FC (certify in oracle.hpp, after checked_grasp), and the
-// independent checker's verdict on one: "" if it holds, else why not.
+// standalone checker's verdict on one (proofcheck/check_core.c for 2 and 3 contacts; a cover is
+// checked as proving triples, and one of fewer than 3 contacts proves nothing): "" if it holds,
+// else why not.
 Certificate certificate(const ContactSet& set, const Grasp& grasp);
 std::string check(const ContactSet& set, const Certificate& cert);
 

@@ -24,5 +24,5 @@ cd "$here/../cli"
 skeleton() { grep -E '^(missing|extra|duplicate)'; }
 { "$bin" verify box5.txt box5.theirs || test $? -eq 1; } | skeleton > ../golden/box5.verify-theirs.skeleton
 { "$bin" verify --pairs box5.txt box5.pairs-theirs || test $? -eq 1; } | skeleton > ../golden/box5.verify-pairs-theirs.skeleton
-"$bin" check box5.txt box5.tampered.jsonl > ../golden/box5.check-tampered.out || test $? -eq 1
+{ "$bin" check box5.txt box5.tampered.jsonl || test $? -eq 1; } | grep -v "^about " > ../golden/box5.check-tampered.out  # the about line: tested in test_proof
 echo "regenerated; now review: git diff -- $(realpath --relative-to="$(git rev-parse --show-toplevel)" "$here")"

@@ -1,8 +1,9 @@
-// The certificate checker: deliberately small and independent of the oracle.
-//
-// Trusting a verdict needs trusting only this file's .cpp (about 60 lines), the contact-set
-// reader, the wrench formula w = (f_x, f_y, p_x f_y − p_y f_x) and GMP. It re-derives the
-// grasp's boundary wrenches and checks, with exact rationals:
+// The certificate checkers. Every verdict of `exactgrasp check` (with and without --complete) and
+// of the library's check() comes from the standalone checker's core, proofcheck/check_core.c (C
+// and GMP only): trusting it needs trusting check_core.c, the contact-set reader and GMP.
+// check_certificate below is a second, independent checker in C++ rationals, kept as a
+// differential test of the core (tests/test_checker.cpp, the libFuzzer proofs harness). It
+// re-derives the grasp's boundary wrenches and checks, with exact rationals:
 //   fc: true  — one λ > 0 per wrench, Σ λ·w = 0, and det of the three basis wrenches ≠ 0;
 //   fc: false — v ≠ 0 and v·w ≥ 0 for every wrench.
 #pragma once
@@ -29,7 +30,22 @@ struct CompleteCheck {
   std::vector<std::string> failures;  // "fails line L: why", at most the first 100
   std::uint64_t grasps = 0, fc = 0, not_fc = 0;
   std::string incomplete;  // "" iff every grasp is proved exactly one way (and the list matches)
+  // The covers' marking work: grasps proved by a cover for the first time, and again (only covers
+  // that each prove a new grasp are marked: a repeated or later cover is refused on sight).
+  unsigned long long covered_fresh = 0, covered_again = 0;
 };
+
+// Every certificate through the core (not complete mode): "" for each that holds, else why not.
+// `arity` is what the user claims (2 or 3): a grasp of another size fails, a cover of fewer
+// contacts proves nothing and fails.
+std::vector<std::string> check_certificates(const ContactSet& set, const std::vector<Certificate>& certs,
+                                            std::size_t arity);
+
+// The SHA-256 of the set's canonical contact text (Prover::canonical_contacts, what
+// `certify --contacts-out` writes and exactgrasp-check reads): `sha256sum` of that file.
+std::string contacts_sha256(const ContactSet& set);
+// What a verdict is about: "triples of N contacts, sha256 HEX" (arity 2: "pairs").
+std::string claim_text(const ContactSet& set, std::size_t arity);
 
 // Checks a whole proof with the standalone checker's core (proofcheck/check_core.c, GMP only):
 // every certificate, and that each grasp of `arity` contacts is proved FC or not FC exactly one
