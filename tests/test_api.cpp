@@ -2,6 +2,11 @@
 // the internals they wrap, boundaries exactly and 2^-60 off, and the errors.
 #include <doctest/doctest.h>
 
+#include <cstdlib>
+#include <set>
+
+#include "exactgrasp/fuzz/engines.hpp"
+
 #include <algorithm>
 #include <functional>
 #include <limits>
@@ -267,4 +272,65 @@ TEST_CASE("verify: the planner options (tolerance band, subset, margins, one-bas
   CHECK(fromcsv.counts.agree == 1);
   o.index_base = 2;
   CHECK(error_of([&] { verify(s, theirs, o); }).find("from 0 or from 1") != std::string::npos);
+}
+
+// ---- Everything said about one grasp agrees (issue 26.0) -------------------------------------
+
+TEST_CASE("agree: margin > 0 iff explain iff the certificate iff the checker iff the engines, every family") {
+  fuzz::Engines engines = fuzz::all_engines();
+  fuzz::Rng rng(26);
+  std::size_t cases = 0;
+  const bool sanitized = std::getenv("EXACTGRASP_SANITIZED") != nullptr;
+  for (const auto& f : fuzz::families())
+    for (int k = 0; k < (sanitized ? 1 : 3); ++k) {
+      const fuzz::Generated gen = fuzz::generate(f, rng, {3, 6});
+      fuzz::CaseContext c(gen.set);
+      CAPTURE(f.name);
+      const fuzz::Difference d = fuzz::compare(fuzz::PairSpec{"agree", "brute"}, engines, c);
+      CHECK(c.answers.at("agree").status == fuzz::Answer::Status::ok);
+      CHECK(c.answers.at("agree").message == "");
+      CHECK_FALSE(d.any());
+      // The library's calls (api) say the same for every triple and pair.
+      const fuzz::Answer& a = c.answers.at("agree");
+      std::set<std::vector<std::uint32_t>> fc;
+      for (const auto& t : a.triples) fc.insert({t[0], t[1], t[2]});
+      for (const auto& p : a.pairs) fc.insert({p[0], p[1]});
+      const auto n = static_cast<std::uint32_t>(gen.set.size());
+      for (std::uint32_t i = 0; i < n; ++i)
+        for (std::uint32_t j = i + 1; j < n; ++j)
+          for (std::uint32_t l = j; l < n; ++l) {
+            const Grasp g = l == j ? Grasp{i, j} : Grasp{i, j, l};
+            const bool want = fc.count(g) > 0;
+            CHECK(is_force_closure(gen.set, g) == want);
+            CHECK((sgn(margin(gen.set, g).value) > 0) == want);
+            const Certificate cert = certificate(gen.set, g);
+            CHECK(cert.fc == want);
+            CHECK(check(gen.set, cert) == "");
+          }
+      ++cases;
+    }
+  CHECK(cases >= fuzz::families().size());
+}
+
+TEST_CASE("the line-of-action family: rank-deficient grasps on the boundary, margin exactly 0") {
+  fuzz::Rng rng(5);
+  const fuzz::Family* f = fuzz::find_family("line-of-action");
+  REQUIRE(f != nullptr);
+  REQUIRE(fuzz::find_family("near-line-of-action") != nullptr);
+  std::size_t zero = 0;
+  for (int k = 0; k < 20; ++k) {
+    const fuzz::Generated gen = fuzz::generate(*f, rng, {3, 5});
+    REQUIRE(gen.roles.size() >= 2);
+    for (std::size_t a = 0; a + 1 < gen.roles.size(); ++a) {
+      const std::uint32_t i = gen.roles[a] / 2, j = gen.roles[a + 1] / 2;
+      // Two frictionless contacts (two wrenches) are never FC; with mu = 2^-40 facing ones are.
+      if (!(gen.set.contacts[i].left == gen.set.contacts[i].right) || !(gen.set.contacts[j].left == gen.set.contacts[j].right))
+        continue;
+      const Grasp g = {std::min(i, j), std::max(i, j)};
+      const Margin m = margin(gen.set, g);
+      CHECK(sgn(m.value) <= 0);
+      zero += sgn(m.value) == 0;
+    }
+  }
+  CHECK(zero > 0);
 }

@@ -278,7 +278,7 @@ TEST_CASE("outside commands: agreement, crash, timeout, unparsable output") {
     const Generated c = campaign_case({}, 3, index, g);
     const std::string scratch = make_scratch_dir();
     CaseContext ctx(c.set, scratch);
-    const Difference d = compare(parse_pairs("cmd:exact", e)[0], e, ctx);
+    const fuzz::Difference d = compare(parse_pairs("cmd:exact", e)[0], e, ctx);
     remove_tree(scratch);
     return d;
   };
@@ -286,16 +286,16 @@ TEST_CASE("outside commands: agreement, crash, timeout, unparsable output") {
     CHECK_FALSE(run(bin + " enumerate {contacts}", 30, i).any());
     CHECK_FALSE(run(bin + " enumerate --engine brute {contacts.txt}", 30, i).any());
   }
-  const Difference crash = run("kill -SEGV $$", 10, 0);
+  const fuzz::Difference crash = run("kill -SEGV $$", 10, 0);
   CHECK(crash.status == Answer::Status::failed);
   CHECK(crash.message.find("exit status 139") != std::string::npos);
   const auto t0 = std::chrono::steady_clock::now();
-  const Difference slow = run("sleep 5", 0.2, 0);
+  const fuzz::Difference slow = run("sleep 5", 0.2, 0);
   CHECK(slow.status == Answer::Status::timeout);
   CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(3));
-  const Difference junk = run("echo '0 1 x'", 10, 0);
+  const fuzz::Difference junk = run("echo '0 1 x'", 10, 0);
   CHECK(junk.status == Answer::Status::unparsable);
-  const Difference wrong = run("echo '0 1 2'", 10, 5);
+  const fuzz::Difference wrong = run("echo '0 1 2'", 10, 5);
   CHECK(wrong.any());
   // A campaign against a wrong command is a strict failure, and shrinking works on it.
   e.add("cmd", command_engine("true", 10), false);
@@ -328,3 +328,4 @@ TEST_CASE("corpus files are written atomically and canonically") {
     files += std::ifstream(dir.path + "/sub/dir/" + name + ext).good();
   CHECK(files == 4);
 }
+

@@ -17,7 +17,7 @@ using namespace exactgrasp;
 using fuzz::Generated;
 
 // Update (with the value the test prints) only when a generator is changed on purpose.
-#define GOLDEN_HASH "5ea4c2d00ede00cb"
+#define GOLDEN_HASH "767a8a0c777770af"  // with the line-of-action family (issue 26)
 
 namespace {
 
@@ -103,6 +103,16 @@ bool predicate(const Generated& g, int* key = nullptr) {
   } else if (f == "mu0") {
     ok = !r.empty();
     for (auto x : r) ok = ok && g.set.contacts[contact(x)].left == g.set.contacts[contact(x)].right;
+    k = ok ? 0 : 1;
+  } else if (f == "line-of-action") {
+    // Every role's wrench has another role's on its line of action (parallel in R^3), and the
+    // contacts of the roles carry normals along that line (w_l parallel to w_r).
+    ok = r.size() >= 2;
+    for (auto x : r) {
+      bool partner = false;
+      for (auto y : r) partner |= contact(y) != contact(x) && parallel(w[x], w[y]);
+      ok = ok && partner && parallel(w[x], w[x ^ 1u]);
+    }
     k = ok ? 0 : 1;
   } else {
     ok = r.empty();  // grid-sampled and generic families carry no roles

@@ -533,6 +533,28 @@ Generated make_mu0(Rng& g, const GenOptions& o) {
   return b.finish("mu0", 0, false);
 }
 
+// Rank-deficient grasps: two or more contacts on one line of action (p + t d), their normals along
+// ±d, frictionless, normals of several lengths and both senses, so
+// wrenches of rank 1 and 2 where the margin LP's minimum lies on a face's edge (issue 26.0);
+// half the time a second such line. The near copy moves the last contact off its line.
+Generated make_line_of_action(Rng& g, const GenOptions& o) {
+  Builder b{g, o, {}, {}, -1};
+  const int lines = g.below(2) == 0 ? 1 : 2;
+  for (int l = 0; l < lines; ++l) {
+    const Vec2 p = small_point(g), d = small_dir(g);
+    const std::size_t m = 2 + g.below(3);
+    const Q mu(0);
+    for (std::size_t k = 0; k < m; ++k) {
+      const Q t(g.between(-3, 3)), s(g.between(1, 3) * (g.below(2) ? 1 : -1));
+      const auto id = b.add(contact_from_normal({p.x + t * d.x, p.y + t * d.y}, {s * d.x, s * d.y}, mu));
+      b.roles.push_back(2 * id);
+      b.moved = id;
+      b.out.line = d;
+    }
+  }
+  return b.finish("line-of-action");
+}
+
 // Picks `n` of the contacts of a set (in order), at random.
 void take_subset(Builder& b, const ContactSet& s, std::size_t n) {
   std::vector<std::size_t> idx(s.size());
@@ -708,6 +730,8 @@ const std::vector<Family>& families() {
         F("duplicates", "duplicate contacts (same point and cone, scaled edges, or another cone)", "w_cl, w_dl",
          make_duplicates),
         F("mu0", "frictionless contacts (mu = 0, the fan a ray)", "w_cl of each frictionless contact", make_mu0),
+        F("line-of-action", "rank-deficient grasps: contacts on one line of action, normals along it (margin 0 on a face's edge)",
+          "w_cl of each contact on a line", make_line_of_action),
         F("rectangle", "grid-sampled rectangle, axis-aligned normals, rational mu", "", make_rectangle),
         F("lshape", "grid-sampled L-shape", "", make_lshape),
         F("polygon", "rational points on a convex polygon with integer vertices", "", make_polygon),

@@ -9,8 +9,11 @@
 
 #include "exactgrasp/fast/double_brute.hpp"
 #include "exactgrasp/fast/fast_engine.hpp"
+#include "exactgrasp/exact/oracle.hpp"
 #include "exactgrasp/fuzz/differential.hpp"
+#include "exactgrasp/verify/checker.hpp"
 #include "exactgrasp/verify/grasp_list.hpp"
+#include "exactgrasp/verify/verify.hpp"
 #include "exactgrasp/verify/report_reader.hpp"
 
 namespace exactgrasp::fuzz {
@@ -37,6 +40,48 @@ inline EngineFn double_brute_engine(double tolerance) {
     a.has_pairs = true;
     return a;
   };
+}
+
+// Everything exactgrasp says about one grasp, for every triple and pair: the exact margin's sign,
+// explain's verdict, the certificate's verdict and the standalone checker's core on it. They must
+// agree (else the Answer failed, naming the grasp and what each said); the FC set they agree on is
+// the answer, compared with the engines' ("agree:brute", docs/fuzzing.md).
+inline Answer agreement(const ContactSet& set) {
+  Answer a;
+  a.has_pairs = true;
+  const auto n = static_cast<std::uint32_t>(set.size());
+  std::vector<Certificate> certs[2];
+  std::vector<Grasp> grasps[2];
+  std::vector<char> margin_fc[2], explain_fc[2];
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t j = i + 1; j < n; ++j)
+      for (std::uint32_t k = j; k < n; ++k) {
+        const Grasp g = k == j ? Grasp{i, j} : Grasp{i, j, k};
+        const int s = k == j ? 0 : 1;
+        grasps[s].push_back(g);
+        margin_fc[s].push_back(sgn(grasp_margin(set, g)) > 0);
+        explain_fc[s].push_back(explain_grasp(set, g).fc);
+        certs[s].push_back(certify(set, g));
+      }
+  for (int s = 0; s < 2; ++s) {
+    const std::vector<std::string> held = check_certificates(set, certs[s], s == 0 ? 2 : 3);
+    for (std::size_t x = 0; x < grasps[s].size(); ++x) {
+      const bool m = margin_fc[s][x], e = explain_fc[s][x], c = certs[s][x].fc, ok = held[x].empty();
+      if (m != e || m != c || !ok) {
+        a.status = Answer::Status::failed;
+        a.message = "grasp " + format_grasp(grasps[s][x]) +
+                    ": margin " + (m ? "> 0" : "<= 0") + ", explain " + (e ? "FC" : "not FC") + ", certificate " +
+                    (c ? "FC" : "not FC") + (ok ? "" : " (the checker refuses it: " + held[x] + ")");
+        return a;
+      }
+      if (!m) continue;
+      if (s == 0)
+        a.pairs.push_back({grasps[s][x][0], grasps[s][x][1]});
+      else
+        a.triples.push_back({grasps[s][x][0], grasps[s][x][1], grasps[s][x][2]});
+    }
+  }
+  return a;
 }
 
 // Seconds as a person writes them: "10", "2.5", "0.001".
@@ -103,6 +148,7 @@ inline Engines all_engines(double tolerance = 0) {
   Engines e;
   e.add("fast", fast_engine(tolerance), false);
   e.add("double-brute", double_brute_engine(tolerance), false);
+  e.add("agree", [](CaseContext& c) { return agreement(c.set()); }, true);
   return e;
 }
 
