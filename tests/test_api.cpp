@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "exactgrasp/exactgrasp.hpp"
+#include "exactgrasp/fast/double_range.hpp"
 
 using namespace exactgrasp;
 
@@ -108,6 +109,59 @@ TEST_CASE("fc_triples: every engine through one call, vector and callback alike"
     for (const auto& [i, j, k] : exact) CHECK(is_force_closure(g.set, {k, i, j}));
   }
   CHECK(error_of([] { engine_from_name("exakt"); }).find("unknown engine 'exakt'") != std::string::npos);
+}
+
+TEST_CASE("the double engines refuse what a double cannot hold, in every call, as enumerate does") {
+  // A frictionless contact at (x, 0) with normal (0, 1): its wrench is (0, 1, x), so x is the torque
+  // component exactly (the fixture of test_reliability's double_range_problem test).
+  const auto at_x = [](const Q& x) {
+    return contact_set({contact(0, 0, 1, 0, 1), contact(x, 0, 0, 1, 0), contact(0, 1, 0, -1, 1)});
+  };
+  const Q edge(mpz_class(1) << 340);
+  for (int side : {-1, 0, 1}) {
+    CAPTURE(side);
+    const ContactSet s = at_x(edge + side * kTiny);  // 2^340 exactly and 2^-60 to either side
+    const auto problem = fast::double_range_problem(s);
+    REQUIRE(problem.has_value() == (side > 0));
+    for (EngineKind e : {EngineKind::fast, EngineKind::double_brute}) {
+      const EnumerateOptions o{e};
+      const std::vector<std::function<void()>> calls = {
+          [&] { fc_triples(s, o); },
+          [&] { fc_triples(s, [](std::uint32_t, std::uint32_t, std::uint32_t) {}, o); },
+          [&] { fc_pairs(s, o); },
+          [&] { fc_pairs(s, [](std::uint32_t, std::uint32_t) {}, o); },
+          [&] { check_enumeration(s, o); }};
+      for (const auto& call : calls) CHECK(error_of(call) == (problem ? InputError(problem->where, problem->message).what() : ""));
+    }
+    // The exact engines have no such limit.
+    CHECK(fc_triples(s) == fc_triples(s, EnumerateOptions{EngineKind::brute}));
+    CHECK(error_of([&] { fc_pairs(s); }).empty());
+  }
+  const ContactSet huge = at_x(Q(mpz_class("1" + std::string(400, '0'))));  // 1e400
+  CHECK(error_of([&] { fc_pairs(huge, EnumerateOptions{EngineKind::double_brute}); }).find("too large for the double engines") !=
+        std::string::npos);
+  // A NaN tolerance is an error, not the default; a negative one is the default (documented).
+  const ContactSet s = at_x(Q(1));
+  for (EngineKind e : {EngineKind::fast, EngineKind::double_brute, EngineKind::exact}) {
+    CHECK(error_of([&] { fc_triples(s, EnumerateOptions{e, std::numeric_limits<double>::quiet_NaN()}); }) ==
+          "<code>: tolerance: the tolerance is NaN (give a number >= 0, or < 0 for the default)");
+    CHECK(error_of([&] { fc_pairs(s, EnumerateOptions{e, std::numeric_limits<double>::quiet_NaN()}); }).find("NaN") !=
+          std::string::npos);
+  }
+  CHECK(fc_triples(s, EnumerateOptions{EngineKind::fast, -1}) == fc_triples(s, EnumerateOptions{EngineKind::fast}));
+}
+
+TEST_CASE("contact_set: two contacts with one id are the reader's error") {
+  const auto two = [](const std::string& a, const std::string& b) {
+    return contact_set({contact(0, 0, 1, 0, 1, a), contact(1, 0, -1, 0, 1, b)});
+  };
+  CHECK(error_of([&] { two("a", "a"); }) ==
+        "<code>: id: the id 'a' is already the id of contact 0: ids name contacts and must be unique");
+  CHECK(error_of([&] { two("a", "b"); }).empty());
+  CHECK(error_of([&] { two("", ""); }).empty());  // no id is not an id
+  // The same message as the reader's for the same contacts in a file.
+  CHECK(error_of([] { read_contacts("x y nx ny mu id\n0 0 1 0 1 a\n1 0 -1 0 1 a\n", "f.txt"); }).find(
+            "the id 'a' is already the id of contact 0: ids name contacts and must be unique") != std::string::npos);
 }
 
 TEST_CASE("generate: deterministic, and unknown families named") {

@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "exactgrasp/exact/exact_engine.hpp"
+#include "exactgrasp/fast/double_range.hpp"
 #include "exactgrasp/fast/fast_engine.hpp"
 #include "exactgrasp/fuzz/corpus.hpp"
 
@@ -76,6 +77,7 @@ ContactSet contact_set(std::vector<Contact> contacts, std::string source) {
   ContactSet set;
   set.contacts = std::move(contacts);
   set.source = std::move(source);
+  check_unique_ids(set);
   return set;
 }
 
@@ -92,8 +94,16 @@ EngineKind engine_from_name(std::string_view name) {
                    "unknown engine '" + std::string(name) + "' (expected exact, fast, brute or double-brute)");
 }
 
+void check_enumeration(const ContactSet& set, const EnumerateOptions& options) {
+  if (std::isnan(options.tolerance))
+    throw InputError(field(kCode, "tolerance"), "the tolerance is NaN (give a number >= 0, or < 0 for the default)");
+  if (options.engine != EngineKind::fast && options.engine != EngineKind::double_brute) return;
+  if (const auto problem = fast::double_range_problem(set)) throw InputError(problem->where, problem->message);
+}
+
 void fc_triples(const ContactSet& set, const std::function<void(std::uint32_t, std::uint32_t, std::uint32_t)>& out,
                 const EnumerateOptions& options) {
+  check_enumeration(set, options);
   switch (options.engine) {
     case EngineKind::exact: return exact_fc_triples(WrenchTable(set), out, options.stats);
     case EngineKind::brute: return for_each_fc_triple(WrenchTable(set), out);
@@ -111,6 +121,7 @@ std::vector<Triple> fc_triples(const ContactSet& set, const EnumerateOptions& op
 }
 
 std::vector<Pair> fc_pairs(const ContactSet& set, const EnumerateOptions& options) {
+  check_enumeration(set, options);
   switch (options.engine) {
     case EngineKind::exact: return exact_fc_pairs(WrenchTable(set), options.stats);
     case EngineKind::brute: return fc_pairs(WrenchTable(set));

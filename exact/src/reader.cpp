@@ -316,7 +316,11 @@ ContactSet read_contacts(std::string_view text, const std::string& name, const R
     json = c == ext[k];
   }
   ContactSet set = json ? read_contacts_json(text, name, options) : read_contacts_text(text, name, options);
-  // Ids name contacts (verify --ids, draw labels): two contacts with one id are an error.
+  check_unique_ids(set);
+  return set;
+}
+
+void check_unique_ids(const ContactSet& set) {
   std::unordered_map<std::string_view, std::size_t> ids;
   for (std::size_t k = 0; k < set.size(); ++k) {
     const Contact& c = set.contacts[k];
@@ -329,7 +333,6 @@ ContactSet read_contacts(std::string_view text, const std::string& name, const R
                               std::to_string(it->second) + ": ids name contacts and must be unique");
     }
   }
-  return set;
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -74,6 +74,8 @@ Contact contact_edges(Number x, Number y, Number lx, Number ly, Number rx, Numbe
 Contact contact(const Vec2& p, const Vec2& normal, const Q& mu, const Where& where, std::string id = {});
 Contact contact_edges(const Vec2& p, Vec2 left, Vec2 right, const Where& where, std::string id = {});
 
+// The contacts as a set; two contacts with one (nonempty) id are an InputError, as in a file
+// (check_unique_ids, exact/reader.hpp).
 ContactSet contact_set(std::vector<Contact> contacts, std::string source = "<code>");
 // A contact file of any format the command line reads: read_contact_file (exact/reader.hpp).
 
@@ -94,9 +96,16 @@ EngineKind engine_from_name(std::string_view name);
 
 struct EnumerateOptions {
   EngineKind engine = EngineKind::exact;
-  double tolerance = -1;          // fast / double_brute only; < 0: the engine's default
+  double tolerance = -1;          // fast / double_brute only; < 0: the engine's default; NaN: an InputError
   EngineStats* stats = nullptr;   // exact / fast: the engine's counters
 };
+
+// Whether options.engine can answer for `set`: an InputError if the tolerance is NaN, or if the
+// engine is a double one (fast, double_brute) and a boundary-wrench component of `set` lies
+// outside what a double can compute with (fast::double_range_problem: the refusal of `enumerate
+// --engine fast|double-brute`, with its message; the answer could be garbage). fc_triples and
+// fc_pairs call it before they run; a caller driving an engine itself calls it first.
+void check_enumeration(const ContactSet& set, const EnumerateOptions& options);
 
 // Every FC triple i < j < k once, in lexicographic order: to `out`, or as a vector.
 void fc_triples(const ContactSet& set, const std::function<void(std::uint32_t, std::uint32_t, std::uint32_t)>& out,

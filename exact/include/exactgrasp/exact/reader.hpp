@@ -89,6 +89,11 @@ ContactSet read_contacts_json(std::string_view text, const std::string& name,
 ContactSet read_contacts_text(std::string_view text, const std::string& name,
                               const ReadOptions& options = {});
 
+// Ids name contacts (verify --ids, draw labels): the first contact whose nonempty id an earlier
+// contact already has is an InputError at that contact's `where`, field "id" (read_contacts, and
+// the API's contact_set for sets built in code or from Python).
+void check_unique_ids(const ContactSet& set);
+
 // Whole file into memory, byte for byte; InputError (line 0) if it is missing, a directory or
 // cannot be read. Read in chunks: a NUL byte is an InputError as soon as its chunk arrives, and
 // so is an input longer than max_input_bytes() (never read an endless stream such as /dev/zero
