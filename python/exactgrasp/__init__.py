@@ -9,6 +9,7 @@ binary value: ``0.1`` is 3602879701896397/36028797018963968, not 1/10 — pass `
 
 Bad input raises ``InputError`` (a ``ValueError``) with the message the command line prints.
 """
+import builtins as _builtins
 import math as _math
 import numbers as _numbers
 import os as _os
@@ -28,24 +29,49 @@ __all__ = [
 ]
 
 
+# The readers' limit on one number's text (exact/reader.hpp kMaxNumberLength) and the bits beyond
+# which an integer certainly has more digits than that (2^b > 10^100000 for b > 332192.81).
+_MAX_NUMBER_LENGTH = 100000
+_MAX_BITS = 332193
+
+
+def _int_text(i, where):
+    """An integer's decimal digits, whatever its size up to the readers' limit: str() is refused
+    beyond int_max_str_digits (4300 by default), a Decimal's str() is not."""
+    i = int(i)
+    if i.bit_length() > _MAX_BITS:
+        raise InputError(f"<python>: {where}: expected a number: integer, decimal or fraction n/d, got an "
+                         f"integer of more than {_MAX_NUMBER_LENGTH} digits (the limit is {_MAX_NUMBER_LENGTH} characters)")
+    return str(i) if i.bit_length() <= 2000 else str(_Decimal(i))  # 2000 bits: < 640 digits, the least limit
+
+
 def _text(v, where):
-    """One number as exact text of the file grammar."""
+    """One number as exact text of the file grammar (read, with its limits, by the C++ reader)."""
     if isinstance(v, str):
         return v
     if isinstance(v, (bool, _np.bool_)):
         raise TypeError(f"{where}: a bool is not a number")
     if isinstance(v, _numbers.Integral):
-        return str(int(v))
-    if isinstance(v, Fraction):
-        return f"{v.numerator}/{v.denominator}"
-    if isinstance(v, (float, _np.floating, _Decimal)):
-        finite = v.is_finite() if isinstance(v, _Decimal) else _math.isfinite(float(v))
-        if not finite:
+        return _int_text(v, where)
+    if isinstance(v, _Decimal):
+        if not v.is_finite():
             raise InputError(f"<python>: {where}: {v} is not a finite number")
-        f = Fraction(v)  # the exact binary (or decimal) value
+        # Its digits and exponent (no power of ten is computed here): the reader refuses an
+        # exponent beyond +-100000 or a text of more than 100000 characters, as in a file.
+        sign, digits, exponent = v.as_tuple()
+        text = "".join(map(str, digits))
+        if exponent < 0 and -exponent <= len(text):  # 1.5, not 15e-1: a point costs one character
+            text = f"{text[:exponent]}.{text[exponent:]}"
+        elif exponent != 0:
+            text = f"{text}e{exponent}"
+        return ("-" if sign else "") + text
+    if isinstance(v, (float, _np.floating)):
+        if not _math.isfinite(float(v)):
+            raise InputError(f"<python>: {where}: {v} is not a finite number")
+        f = Fraction(float(v))  # the exact binary value
         return f"{f.numerator}/{f.denominator}"
-    if isinstance(v, _numbers.Rational):
-        return f"{v.numerator}/{v.denominator}"
+    if isinstance(v, _numbers.Rational):  # Fraction among them
+        return f"{_int_text(v.numerator, where)}/{_int_text(v.denominator, where)}"
     raise TypeError(f"{where}: {type(v).__name__} is not a number (use int, Fraction, str or float)")
 
 
@@ -63,6 +89,11 @@ def _rows(name, a, n, width):
     return [_np.asarray(r, dtype=object).reshape(-1).tolist() for r in arr]
 
 
+# The field names of the C++ side's messages (module.cpp contacts_from_text).
+_NORMAL_FIELDS = ("p[0]", "p[1]", "n[0]", "n[1]", "mu")
+_EDGE_FIELDS = ("p[0]", "p[1]", "edges[0][0]", "edges[0][1]", "edges[1][0]", "edges[1][1]")
+
+
 def contacts(positions, normals=None, mu=None, *, edges=None, ids=None, source="<python>"):
     """A contact set from arrays: positions (n, 2) with normals (n, 2) and mu (n,) (or one mu for
     all), or positions with explicit cone edges (n, 2, 2) ([c][0] left, [c][1] right).
@@ -77,7 +108,7 @@ def contacts(positions, normals=None, mu=None, *, edges=None, ids=None, source="
             raise InputError("<python>: give normals and mu, or edges, not both")
         e = _rows("edges", edges, n, (2, 2))
         for c in range(n):
-            rows.append([_text(v, f"contacts[{c}]") for v in pos[c] + e[c]])
+            rows.append([_text(v, f"contacts[{c}].{f}") for v, f in zip(pos[c] + e[c], _EDGE_FIELDS)])
     else:
         if normals is None or mu is None:
             raise InputError("<python>: contacts need normals and mu (or edges)")
@@ -87,9 +118,11 @@ def contacts(positions, normals=None, mu=None, *, edges=None, ids=None, source="
         else:
             mus = _rows("mu", mu, n, ())
         for c in range(n):
-            rows.append([_text(v, f"contacts[{c}]") for v in pos[c] + nn[c] + mus[c]])
+            rows.append([_text(v, f"contacts[{c}].{f}") for v, f in zip(pos[c] + nn[c] + mus[c], _NORMAL_FIELDS)])
     id_list = [] if ids is None else [str(i) for i in ids]
-    return _core._contacts_from_text(rows, id_list, source)
+    if ids is not None and len(id_list) != n:
+        raise InputError(f"<python>: ids: one id per contact: {n} contacts, {len(id_list)} ids")
+    return _core._contacts_from_text(rows, id_list, source)  # repeated ids: the reader's error
 
 
 def read(path, *, as_double=False):
@@ -113,7 +146,9 @@ def _as_contacts(c):
 
 
 def _tol(tolerance):
-    return -1.0 if tolerance is None else float(tolerance)
+    """None (the engine's default) or the tolerance as exact text, which the C++ side reads as
+    `enumerate --tolerance T` does: a number >= 0 (nan, inf and negatives are errors)."""
+    return None if tolerance is None else _text(tolerance, "tolerance")
 
 
 def _threads(threads):
@@ -157,8 +192,14 @@ def fc_pairs(contacts, engine="exact", *, tolerance=None, callback=None):
     return None
 
 
-def _grasp(g):
-    return [int(i) for i in _np.asarray(g).reshape(-1).tolist()]
+def _grasp(g, name="grasp"):
+    """A grasp's contact indices as Python ints. Only integers (int, numpy integer) are indices: a
+    float (even 1.0), a bool or anything else is a TypeError naming `name` and the index."""
+    items = _np.asarray(g, dtype=object).reshape(-1).tolist()
+    for k, x in _builtins.enumerate(items):
+        if isinstance(x, (bool, _np.bool_)) or not isinstance(x, _numbers.Integral):
+            raise TypeError(f"{name}: index {k + 1}: a contact index is an integer, got {type(x).__name__} {x!r}")
+    return [int(x) for x in items]
 
 
 def is_force_closure(contacts, grasp):
@@ -201,14 +242,16 @@ def certify(contacts, grasps=None, *, pairs=False):
         else:
             grasps = [(i, j, k) for i in range(n) for j in range(i + 1, n) for k in range(j + 1, n)]
         return [_core._certificate(c, list(g)) for g in grasps]
-    arr = _np.asarray(grasps)
+    arr = _np.asarray(grasps, dtype=object)
     if arr.ndim == 1:
         return _core._certificate(c, _grasp(arr))
-    return [_core._certificate(c, _grasp(g)) for g in arr]
+    return [_core._certificate(c, _grasp(g, f"grasps[{r}]")) for r, g in _builtins.enumerate(arr)]
 
 
 class CheckReport:
-    """The checker's verdict on certificates: `total`, `held`, `failures` [(grasp, why)], `ok`."""
+    """The checker's verdict on certificates: `total`, `held`, `failures` [(grasp, why)], `ok`
+    (as `exactgrasp check`'s exit status 0: at least one certificate and none fails — no
+    certificates prove nothing), `message` ("no certificates: nothing is proved" then, else None)."""
 
     def __init__(self, total, failures):
         self.total = total
@@ -217,13 +260,18 @@ class CheckReport:
 
     @property
     def ok(self):
-        return not self.failures
+        return self.total > 0 and not self.failures
+
+    @property
+    def message(self):
+        return "no certificates: nothing is proved" if self.total == 0 else None
 
     def __bool__(self):
         return self.ok
 
     def __repr__(self):
-        return f"<exactgrasp.CheckReport certificates {self.total} hold {self.held} fail {len(self.failures)}>"
+        text = f"<exactgrasp.CheckReport certificates {self.total} hold {self.held} fail {len(self.failures)}"
+        return text + (f": {self.message}>" if self.message else ">")
 
 
 def check(contacts, certificates):

@@ -17,10 +17,10 @@
 #include <string_view>
 #include <memory>
 #include <new>
+#include <optional>
 
 #include "exactgrasp/exact/exact_engine.hpp"
 #include "exactgrasp/exactgrasp.hpp"
-#include "exactgrasp/fast/double_range.hpp"
 #include "exactgrasp/fast/fast_engine.hpp"
 #include "exactgrasp/verify/grasp_writer.hpp"
 
@@ -29,11 +29,13 @@ using namespace exactgrasp;
 
 namespace {
 
-// An exact rational as a fractions.Fraction (no double on the way).
+// An exact rational as a fractions.Fraction (no double on the way). The integers cross in hex:
+// Python limits decimal text <-> int conversions (int_max_str_digits, 4300 digits by default),
+// not power-of-two bases, and the readers accept 100,000 digits.
 py::object to_fraction(const Q& q) {
   static py::object fraction = py::module_::import("fractions").attr("Fraction");
   const auto as_int = [](const mpz_class& z) {
-    PyObject* o = PyLong_FromString(z.get_str().c_str(), nullptr, 10);
+    PyObject* o = PyLong_FromString(z.get_str(16).c_str(), nullptr, 16);
     if (!o) throw py::error_already_set();
     return py::reinterpret_steal<py::object>(o);
   };
@@ -140,13 +142,18 @@ void require_int32_indices(const ContactSet& set) {
     throw InputError(Where{set.source, 0, 0, ""}, "more than 2^31 - 1 contacts do not fit int32 indices");
 }
 
-EnumerateOptions enumerate_options(const std::string& engine, double tolerance) {
+// The engine and its tolerance: none (the engine's default), or exact text read as `enumerate
+// --tolerance T` reads T (a number of the file grammar, >= 0, then its nearest double).
+EnumerateOptions enumerate_options(const std::string& engine, const std::optional<std::string>& tolerance) {
   EnumerateOptions o;
   o.engine = engine_from_name(engine);
-  if (tolerance >= 0 && o.engine != EngineKind::fast && o.engine != EngineKind::double_brute)
-    throw InputError(Where{"<python>", 0, 0, "tolerance"},
-                     "tolerance applies to the floating-point engines only (fast, double-brute)");
-  o.tolerance = tolerance;
+  if (!tolerance) return o;
+  const Where at{"<python>", 0, 0, "tolerance"};
+  if (o.engine != EngineKind::fast && o.engine != EngineKind::double_brute)
+    throw InputError(at, "tolerance applies to the floating-point engines only (fast, double-brute)");
+  const Q q = parse_rational(*tolerance, at);
+  if (sgn(q) < 0) throw InputError(at, "a tolerance must be >= 0, got " + to_text(q));
+  o.tolerance = q.get_d();
   return o;
 }
 
@@ -204,15 +211,14 @@ class ArraySink final : public BufferedSink {
 // fc_triples / enumerate: the exact and fast engines through the command line's enumeration
 // driver (exact_enumerate / fast_enumerate, as `enumerate --threads T`); brute and double-brute
 // on one thread, as the command line runs them.
-py::array_t<std::int32_t> triples_array(const ContactSet& set, const std::string& engine, double tolerance,
-                                        unsigned threads) {
+py::array_t<std::int32_t> triples_array(const ContactSet& set, const std::string& engine,
+                                        const std::optional<std::string>& tolerance, unsigned threads) {
   require_int32_indices(set);
   const EnumerateOptions o = enumerate_options(engine, tolerance);
   if (threads < 1 || threads > 1024)
     throw InputError(Where{"<python>", 0, 0, "threads"}, "threads: expected an integer from 1 to 1024, got " +
                                                              std::to_string(threads));
-  if (o.engine == EngineKind::fast)  // never a garbage answer: the command line's range check
-    if (const auto problem = fast::double_range_problem(set)) throw InputError(problem->where, problem->message);
+  check_enumeration(set, o);  // never a garbage answer: the command line's range check (fc_pairs does it too)
   const std::uint64_t n = set.size();
   const std::uint64_t all = n < 3 ? 0 : n * (n - 1) / 2 * (n - 2) / 3;  // C(n, 3), exactly
   IndexBuffer buf(16384, static_cast<std::size_t>(3 * all + 3));  // 64 KiB start: a multiple of the page size
@@ -225,8 +231,8 @@ py::array_t<std::int32_t> triples_array(const ContactSet& set, const std::string
       if (o.engine == EngineKind::exact)
         exact_enumerate(WrenchTable(set), threads, sink, write, eo, o.stats);
       else
-        fast::fast_enumerate(set, tolerance >= 0 ? tolerance : fast::kDefaultTolerance, threads, sink, write, eo,
-                             o.stats);
+        fast::fast_enumerate(set, o.tolerance >= 0 ? o.tolerance : fast::kDefaultTolerance, threads, sink, write,
+                             eo, o.stats);
     } else {
       fc_triples(set, [&](std::uint32_t i, std::uint32_t j, std::uint32_t k) { buf.push3(i, j, k); }, o);
     }
@@ -234,11 +240,10 @@ py::array_t<std::int32_t> triples_array(const ContactSet& set, const std::string
   return buf.release(3);
 }
 
-py::array_t<std::int32_t> pairs_array(const ContactSet& set, const std::string& engine, double tolerance) {
+py::array_t<std::int32_t> pairs_array(const ContactSet& set, const std::string& engine,
+                                      const std::optional<std::string>& tolerance) {
   require_int32_indices(set);
   const EnumerateOptions o = enumerate_options(engine, tolerance);
-  if (o.engine == EngineKind::fast)
-    if (const auto problem = fast::double_range_problem(set)) throw InputError(problem->where, problem->message);
   std::vector<Pair> pairs;
   {
     py::gil_scoped_release release;

@@ -5,6 +5,8 @@ PYTHONPATH must reach build/python.
 """
 import contextlib
 import glob
+import sys
+from decimal import Decimal
 import io
 import json
 import os
@@ -110,7 +112,9 @@ def test_corpus_verify_and_certify_against_cli(path, tmp_path):
     out = tmp_path / "certs.jsonl"
     out.write_text(cli("certify", path).stdout)
     rep = eg.check(c, str(out))
-    assert rep.ok and rep.total == len(allt) and rep.held == len(allt)
+    assert rep.total == len(allt) and rep.held == len(allt)
+    # ok as the CLI's exit status: a set of fewer than 3 contacts has no triple, and no proof.
+    assert rep.ok == bool(allt) == (cli("check", path, str(out), check=False).returncode == 0)
 
 
 # ---- verify's planner options against `exactgrasp verify --json` ------------------------------
@@ -378,19 +382,177 @@ def test_read_errors_are_the_cli_messages(name, tmp_path):
     assert str(e.value) == r.stderr[len(prefix):].rstrip("\n")
 
 
-def test_fast_engine_refuses_what_a_double_cannot_hold_as_the_cli(tmp_path):
+@pytest.mark.parametrize("engine", ["fast", "double-brute"])
+@pytest.mark.parametrize("x", ["1e400", "1e-400"])
+def test_double_engines_refuse_what_a_double_cannot_hold_as_the_cli(engine, x, tmp_path):
     path = tmp_path / "huge.txt"
-    path.write_text("0 0 1 0 1\n1e400 0 -1 0 1\n0 1 0 -1 1\n")
-    r = cli("enumerate", "--engine", "fast", str(path), check=False)
+    path.write_text(f"0 0 1 0 1\n{x} 0 -1 0 1\n0 1 0 -1 1\n")
+    r = cli("enumerate", "--engine", engine, str(path), check=False)
     assert r.returncode == 2
     want = r.stderr[len("exactgrasp enumerate: "):].rstrip("\n")
+    assert "for the double engines" in want
     c = eg.read(path)
-    for call in (lambda: eg.enumerate(c, "fast"), lambda: eg.fc_triples(c, "fast", threads=2),
-                 lambda: eg.fc_pairs(c, "fast")):
+    for call in (lambda: eg.enumerate(c, engine), lambda: eg.fc_triples(c, engine, threads=2),
+                 lambda: eg.fc_pairs(c, engine), lambda: eg.enumerate(c, engine, pairs=True, tolerance=0),
+                 lambda: eg.fc_triples(c, engine, callback=lambda i, j, k: None)):
         with pytest.raises(ValueError) as e:
             call()
         assert str(e.value) == want
     assert len(eg.fc_triples(c)) == len(cli_grasps("enumerate", str(path)))  # exact: no limit
+    assert rows(eg.fc_pairs(c, "brute")) == cli_grasps("enumerate", "--pairs", str(path))
+
+
+# A frictionless contact at (x, 0) with normal (0, 1): its wrench is (0, 1, x), x exactly the torque.
+@pytest.mark.parametrize("x, refused", [(2 ** 340, False), (2 ** 340 + Fraction(TINY), True),
+                                        (2 ** 340 - Fraction(TINY), False)])
+def test_double_range_exactly_on_its_boundary(x, refused):
+    c = eg.contacts([[0, 0], [x, 0], [0, 1]], [[1, 0], [0, 1], [0, -1]], [1, 0, 1])
+    for engine in ("fast", "double-brute"):
+        for call in (lambda: eg.enumerate(c, engine), lambda: eg.fc_pairs(c, engine)):
+            if refused:
+                with pytest.raises(eg.InputError, match=r"contacts\[1\]: contact 1: .* too large for the double"):
+                    call()
+            else:
+                call()
+
+
+def test_grasp_indices_are_integers_only():
+    c = eg.contacts([[0, 0], [1, 0], [0, 1]], [[1, 0], [-1, 0], [0, -1]], 1)
+    assert eg.is_force_closure(c, [0, 1, 2])
+    for bad, what in (([0.9, 1, 2], "float 0.9"), ([0, 1.0, 2], "float 1.0"), ([0, 1, True], "bool True"),
+                      (np.array([0.0, 1.0, 2.0]), "float 0.0"), ([Fraction(0), 1, 2], "Fraction"),
+                      (np.array([False, True]), "bool False"), (["0", 1, 2], "str '0'")):
+        k = next(i for i, v in enumerate(np.asarray(bad, dtype=object).tolist())
+                 if isinstance(v, bool) or not isinstance(v, int)) + 1
+        for call in (eg.is_force_closure, eg.margin, eg.certify):
+            with pytest.raises(TypeError, match=re.escape(f"grasp: index {k}: a contact index is an integer, got {what}")):
+                call(c, bad)
+    with pytest.raises(TypeError, match=re.escape("grasps[1]: index 3: a contact index is an integer, got float 2.5")):
+        eg.certify(c, [[0, 1, 2], [0, 1, 2.5]])
+    # Integers of every kind are indices: the same answer.
+    for good in ([0, 1, 2], (2, 0, 1), np.array([0, 1, 2], dtype=np.uint8), [np.int64(0), np.int32(1), 2]):
+        assert eg.is_force_closure(c, good) and eg.certify(c, good).grasp == (0, 1, 2)
+        assert eg.margin(c, good).exact == eg.margin(c, [0, 1, 2]).exact
+
+
+def test_repeated_ids_are_the_readers_error(tmp_path):
+    path = tmp_path / "ids.txt"
+    path.write_text("x y nx ny mu id\n0 0 1 0 1 a\n1 0 -1 0 1 a\n")
+    r = cli("enumerate", str(path), check=False)
+    assert r.returncode == 2
+    reason = r.stderr.rstrip("\n").split(":3:1: id: ", 1)[1]
+    assert reason == "the id 'a' is already the id of contact 0: ids name contacts and must be unique"
+    with pytest.raises(eg.InputError) as e:
+        eg.contacts([[0, 0], [1, 0]], [[1, 0], [-1, 0]], 1, ids=["a", "a"])
+    assert str(e.value) == "<python>: contacts[1].id: " + reason
+    with pytest.raises(eg.InputError, match=r"contacts\[1\]\.id: the id '7' is already"):
+        eg.contacts([[0, 0], [1, 0]], [[1, 0], [-1, 0]], 1, ids=[7, "7"])
+    with pytest.raises(eg.InputError, match=r"<python>: ids: one id per contact: 2 contacts, 1 ids"):
+        eg.contacts([[0, 0], [1, 0]], [[1, 0], [-1, 0]], 1, ids=["a"])
+    with pytest.raises(eg.InputError, match=r"2 contacts, 3 ids"):
+        eg.contacts([[0, 0], [1, 0]], [[1, 0], [-1, 0]], 1, ids=["a", "b", "c"])
+    assert eg.contacts([[0, 0], [1, 0]], [[1, 0], [-1, 0]], 1, ids=["a", "b"]).ids() == ["a", "b"]
+    assert eg.contacts([[0, 0], [1, 0]], [[1, 0], [-1, 0]], 1, ids=["", ""]).ids() == ["", ""]  # no id twice
+
+
+def test_check_of_no_certificates_proves_nothing_as_the_cli(tmp_path):
+    c = antipodal(Fraction(0))
+    empty = tmp_path / "none.jsonl"
+    empty.write_text("")
+    contacts = tmp_path / "c.txt"
+    contacts.write_text(c.text())
+    r = cli("check", str(contacts), str(empty), check=False)
+    assert r.returncode == 1
+    said = r.stdout.splitlines()[-1]
+    assert said == "no certificates: nothing is proved"
+    for certificates in ([], (), str(empty)):
+        rep = eg.check(c, certificates)
+        assert not rep.ok and not rep and rep.total == 0 and rep.failures == []
+        assert rep.message == said and said in repr(rep)
+    one = eg.check(c, eg.certify(c, [0, 1]))
+    assert one.ok and one.total == 1 and one.message is None
+
+
+# An integer of d digits without str(int) (limited to 4300 digits by default): exact arithmetic.
+def digits(d):
+    return 10 ** (d - 1) + 7
+
+
+@pytest.mark.parametrize("text, value", [
+    ("1e100000", 10 ** 100000), ("1e-100000", Fraction(1, 10 ** 100000)), ("-25e-100000", Fraction(-25, 10 ** 100000)),
+    ("1e100001", None), ("1e-100001", None), ("0e999999", None), ("1e100000000", None), ("-1E+100000000", None),
+], ids=lambda v: v if isinstance(v, str) else "")
+def test_decimal_exponent_is_the_readers_limit(text, value, tmp_path):
+    """A Decimal is read as its digits and exponent by the file grammar: the exponent limit of a
+    file (+-100000, whatever the mantissa), refused before any power of ten is computed."""
+    t0 = time.perf_counter()
+    if value is None:
+        path = tmp_path / "c.txt"
+        path.write_text(f"{text} 0 1 0 1\n")
+        r = cli("enumerate", str(path), check=False)
+        assert r.returncode == 2
+        reason = r.stderr.rstrip("\n").split("field 1 (x): ", 1)[1]
+        with pytest.raises(eg.InputError) as e:
+            eg.contacts([[Decimal(text), 0]], [[1, 0]], 1)
+        assert str(e.value).startswith("<python>: contacts[0].p[0]: expected a number")
+        assert "whose exponent is beyond +-100000" in str(e.value) and "whose exponent is beyond +-100000" in reason
+    else:
+        assert eg.contacts([[Decimal(text), 0]], [[1, 0]], 1).exact()[0][0] == value
+    assert time.perf_counter() - t0 < 5
+
+
+@pytest.mark.parametrize("length, ok", [(100000, True), (100001, False)])
+def test_long_numbers_are_the_readers_limit(length, ok):
+    """100,000 characters at most, as in a file: an int, a negative one, a Decimal and a Fraction
+    of that many characters' text alike."""
+    for v in (digits(length), -digits(length - 1), Decimal(digits(length)), Fraction(1, digits(length - 2))):
+        if ok:
+            assert eg.contacts([[v, 0]], [[1, 0]], 1).exact()[0][0] == Fraction(v)
+        else:
+            with pytest.raises(eg.InputError, match=r"contacts\[0\]\.p\[0\]: expected a number.*100000"):
+                eg.contacts([[v, 0]], [[1, 0]], 1)
+    with pytest.raises(eg.InputError, match=r"more than 100000 digits"):
+        eg.contacts([[10 ** 200000, 0]], [[1, 0]], 1)
+
+
+def test_a_5000_digit_number_is_exact_both_ways():
+    """Python converts between int and decimal text only up to int_max_str_digits (4300 by
+    default); a valid 5,000-digit number crosses in both directions, exactly."""
+    big = digits(5000)
+    assert eg.parse("1" + "0" * 4998 + "7 0 1 0 1\n").exact()[0][0] == big  # text in, Fraction out
+    third = Fraction(1, 3 ** 10000)  # a 4,772-digit denominator
+    c = eg.contacts([[big, third], [0, 1]], [[1, 0], [-1, 0]], [Fraction(big, 3), 1])  # ints and Fractions in
+    x, y, lx, ly, rx, ry = c.exact()[0]
+    assert (x, y) == (big, third)
+    assert {(lx, ly), (rx, ry)} == {(1, Fraction(big, 3)), (1, -Fraction(big, 3))}
+    assert eg.parse(c.text()).exact() == c.exact()
+    m = eg.margin(c, [0, 1])
+    assert isinstance(m.exact, Fraction) and m.exact == eg.margin(eg.parse(c.text()), [0, 1]).exact
+
+
+@pytest.mark.parametrize("tolerance", [float("nan"), float("inf"), -float("inf"), -1, -1.0, "-1e-9",
+                                       -Fraction(TINY), np.float64("nan"), "inf", "nan"])
+def test_tolerance_nan_inf_negative_are_errors(tolerance):
+    c = eg.read(CORPUS[0])
+    for call in (lambda: eg.enumerate(c, "fast", tolerance=tolerance),
+                 lambda: eg.fc_triples(c, "double-brute", tolerance=tolerance),
+                 lambda: eg.fc_pairs(c, "fast", tolerance=tolerance)):
+        with pytest.raises(eg.InputError, match=r"^<python>: tolerance: "):
+            call()
+
+
+@pytest.mark.parametrize("tolerance", [0, -0.0, Fraction(TINY), "1e-12", 1e-9, "1e400", 10 ** 400, Decimal("1e-3")])
+def test_tolerance_is_read_as_the_cli_reads_it(tolerance):
+    """The CLI's --tolerance: any number >= 0 of the grammar (so 0 exactly and 2^-60 above it,
+    not 2^-60 below), then its nearest double; nan and inf are not numbers."""
+    path = next(p for p in CORPUS if os.path.basename(p).startswith("generic-7751"))
+    c = eg.read(path)
+    t = tolerance if isinstance(tolerance, str) else eg._text(tolerance, "tolerance")
+    for engine in ("fast", "double-brute"):
+        assert rows(eg.enumerate(c, engine, tolerance=tolerance)) == \
+            cli_grasps("enumerate", "--engine", engine, "--tolerance", t, path)
+        assert rows(eg.enumerate(c, engine, pairs=True, tolerance=tolerance)) == \
+            cli_grasps("enumerate", "--engine", engine, "--pairs", "--tolerance", t, path)
 
 
 def test_missing_file_is_the_cli_message(tmp_path):
