@@ -717,6 +717,22 @@ def test_the_gil_is_released_during_enumeration():
 
 # ---- The documentation's example ----------------------------------------------------------------
 
+def test_readme_python_one_liner_prints_what_it_says():
+    """README.md's one-liner, run as written (from the repository, with this build's module): it
+    prints the non-empty list of FC triples the comment under it states, box5's golden triples."""
+    with open(os.path.join(SOURCE, "README.md")) as f:
+        readme = f.read()
+    found = re.findall(r'^PYTHONPATH=build/python /usr/bin/python3 -c "(.*)"\n# (\[.*?\]):', readme, re.M)
+    assert len(found) == 1, "README.md has one Python one-liner followed by its output"
+    code, stated = found[0]
+    r = subprocess.run([sys.executable, "-c", code], cwd=SOURCE, capture_output=True, text=True,
+                       env={**os.environ, "PYTHONPATH": os.environ.get("PYTHONPATH", os.path.join(SOURCE, "build", "python"))})
+    assert r.returncode == 0, r.stderr
+    assert r.stdout == stated + "\n"
+    with open(os.path.join(SOURCE, "tests", "data", "golden", "box5.triples")) as f:
+        golden = [list(map(int, line.split())) for line in f if line.strip()]
+    assert golden and json.loads(stated) == golden
+
 def test_docs_python_example_runs(tmp_path, monkeypatch):
     with open(os.path.join(SOURCE, "docs", "python.md")) as f:
         doc = f.read()
