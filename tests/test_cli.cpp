@@ -36,6 +36,8 @@
 
 #include "cli_support.hpp"
 #include "exactgrasp/exact/reader.hpp"
+#include "exactgrasp/fuzz/corpus.hpp"
+#include "exactgrasp/fuzz/generators.hpp"
 
 using namespace cli_test;
 
@@ -782,4 +784,79 @@ TEST_CASE("a failed write to stdout is an error, not success") {
     CHECK_MESSAGE(r.status != 0, r);
     CHECK_MESSAGE(!r.err.empty(), r);
   }
+}
+
+// ---- Everything the command line says about one grasp agrees (issue 26.0) --------------------
+
+TEST_CASE("CLI: margin > 0 iff enumerate lists it iff explain says FC iff its certificate, every family") {
+  TempDir dir;
+  exactgrasp::fuzz::Rng rng(2626);
+  std::size_t grasps = 0, explained = 0;
+  for (const auto& f : exactgrasp::fuzz::families()) {
+    if (f.near && f.name != "near-line-of-action" && f.name != "near-mu0") continue;
+    CAPTURE(f.name);
+    const auto gen = exactgrasp::fuzz::generate(f, rng, {3, 6});
+    dir.write("s.txt", exactgrasp::fuzz::canonical_text(gen.set));
+    const std::size_t n = gen.set.size();
+    for (const bool pairs : {false, true}) {
+      std::vector<std::string> p = {"--pairs"};
+      if (!pairs) p.clear();
+      const auto with = [&](std::vector<std::string> a) {
+        a.insert(a.begin() + 1, p.begin(), p.end());
+        return a;
+      };
+      const std::string fc = expect(dir, with({"enumerate", "s.txt"}), 0).out;
+      std::string all;
+      std::vector<std::string> list;
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = i + 1; j < n; ++j)
+          for (std::size_t k = pairs ? n : j + 1; k < (pairs ? n + 1 : n); ++k) {
+            std::string g = std::to_string(i) + " " + std::to_string(j) + (pairs ? "" : " " + std::to_string(k));
+            all += g + "\n";
+            list.push_back(g);
+          }
+      dir.write("all.txt", all);
+      // margin, for every grasp: positive exactly on enumerate's lines.
+      const auto margins = lines_of(expect(dir, with({"margin", "--grasps", "all.txt", "s.txt"}), 0).out);
+      REQUIRE(margins.size() == list.size() + 1);  // and the ranking line
+      std::string positive;
+      for (std::size_t x = 0; x < list.size(); ++x) {
+        REQUIRE(starts_with(margins[x], "listed " + list[x] + "  margin "));
+        const std::string m = margins[x].substr(("listed " + list[x] + "  margin ").size());
+        if (m[0] != '0' && m[0] != '-') positive += list[x] + "\n";
+      }
+      CHECK(positive == fc);
+      // certify every grasp, check: every certificate holds, the FC ones are enumerate's.
+      expect(dir, with({"certify", "s.txt", "-o", "c.jsonl"}), 0);
+      CHECK(expect(dir, with({"check", "s.txt", "c.jsonl"}), 0).status == 0);
+      std::string certified;
+      for (const auto& line : lines_of(dir.read("c.jsonl"))) {
+        if (!contains(line, "\"fc\":true")) continue;
+        const auto at = line.find("\"grasp\":[") + 9;
+        std::string g = line.substr(at, line.find(']', at) - at);
+        std::replace(g.begin(), g.end(), ',', ' ');
+        certified += g + "\n";
+      }
+      CHECK(certified == fc);
+      // explain (triples), on the first FC grasp and the first other one: its verdict, and a case
+      // condition naming it force closure exactly when it is.
+      bool seen_fc = pairs, seen_not = pairs;
+      for (const auto& g : list) {
+        const bool is_fc = contains("\n" + fc, "\n" + g + "\n");
+        if ((is_fc && seen_fc) || (!is_fc && seen_not)) continue;
+        (is_fc ? seen_fc : seen_not) = true;
+        std::vector<std::string> a = {"explain", "s.txt"};
+        std::istringstream in(g);
+        for (std::string x; in >> x;) a.push_back(x);
+        const std::string out = expect(dir, a, 0).out;
+        CAPTURE(out);
+        CHECK(contains(first_line(out), is_fc ? ": force closure" : ": not force closure"));
+        CHECK(contains(out, "is force closure") == is_fc);
+        ++explained;
+      }
+      grasps += list.size();
+    }
+  }
+  CHECK(grasps > 300);
+  CHECK(explained > 30);
 }

@@ -744,3 +744,35 @@ def test_docs_python_example_runs(tmp_path, monkeypatch):
         with contextlib.redirect_stdout(out):
             exec(compile(code, "docs/python.md", "exec"), {"__name__": "__docs__"})
         assert out.getvalue() == expected
+
+
+# ---- Everything said about one grasp agrees (issue 26.0) --------------------------------------
+
+@pytest.mark.parametrize("family", [f for f in eg.families() if not f.startswith("near-")] + ["near-line-of-action"])
+def test_margin_verdict_certificate_agree_on_every_family(family):
+    # margin > 0 iff FC (the exact engine's triples and pairs) iff is_force_closure iff the
+    # certificate says FC, and the checker accepts every certificate; for every triple and pair.
+    for seed in (1, 2):
+        c = eg.generate(family, seed, min_n=3, max_n=6).contacts
+        n = len(c)
+        triples = {tuple(int(x) for x in t) for t in eg.fc_triples(c)}
+        pairs = {tuple(int(x) for x in p) for p in eg.fc_pairs(c)}
+        grasps = [(i, j) for i in range(n) for j in range(i + 1, n)]
+        grasps += [(i, j, k) for i in range(n) for j in range(i + 1, n) for k in range(j + 1, n)]
+        for g in grasps:
+            want = g in (pairs if len(g) == 2 else triples)
+            assert (eg.margin(c, list(g)).exact > 0) == want, (family, seed, g)
+            assert eg.is_force_closure(c, list(g)) == want, (family, seed, g)
+            cert = eg.certify(c, list(g))
+            assert cert.fc == want, (family, seed, g)
+            assert eg.check(c, cert).ok, (family, seed, g)
+
+
+def test_margin_rank_deficient_line_of_action_is_zero():
+    # Two frictionless contacts facing each other on the line through (-12, -6) along (3, 1):
+    # not FC, margin exactly 0 (it was 1/60, "force closure", before issue 26's fix).
+    c = eg.contacts([[-12, -6], [-9, -5], [-12, -6], [-3, -3]],
+                            [[-9, -3], [-9, -3], [6, 2], [6, 2]], [0, 0, 0, 0])
+    for g in ([0, 2], [0, 3], [1, 2], [1, 3], [0, 1, 2]):
+        assert eg.margin(c, g).exact == 0
+        assert not eg.is_force_closure(c, g)
