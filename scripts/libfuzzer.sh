@@ -15,7 +15,11 @@ if command -v ccache >/dev/null; then
   export CMAKE_C_COMPILER_LAUNCHER="${CMAKE_C_COMPILER_LAUNCHER:-ccache}"
   export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(pwd)}"
 fi
-CC=clang-14 CXX=clang++-14 cmake -S . -B build-libfuzzer -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+# -O1 without debug info and without NDEBUG (asserts stay on): the harnesses' clang build is what
+# a cold CI run waits for (RelWithDebInfo's -O2 -g made it ~15 of a cold run's 30-40 minutes);
+# libFuzzer finds the same inputs at -O1, and a crash is reproduced from its input, not a core.
+CC=clang-14 CXX=clang++-14 cmake -S . -B build-libfuzzer -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_CXX_FLAGS_RELEASE=-O1 -DCMAKE_C_FLAGS_RELEASE=-O1 -DEXACTGRASP_BUILD_PYTHON=OFF \
   -DEXACTGRASP_LIBFUZZER=ON >/dev/null
 cmake --build build-libfuzzer -j"$(nproc)" --target libfuzzer_readers libfuzzer_engines libfuzzer_proofs
 # Seeds: every small file of tests/data and tests/regression as it is (readers, engines), and for
