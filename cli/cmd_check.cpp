@@ -63,6 +63,8 @@ int cmd_check(Args& args) {
     std::cout << "grasps " << r.grasps << " proved fc " << r.fc << " not-fc " << r.not_fc << "\n";
     if (!r.incomplete.empty())
       std::cout << "incomplete: " << r.incomplete << " (about " << about << ")\n";
+    else if (r.fails)  // the lines that hold prove every grasp, but a failing line is no proof
+      std::cout << "not a proof: " << r.fails << " of its lines fail (about " << about << ")\n";
     else
       std::cout << "complete" << (list.empty() && args.positionals().size() < 3 ? "" : ": the grasp list is exactly the FC set")
                 << " (about " << about << ")\n";

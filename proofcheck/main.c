@@ -297,7 +297,9 @@ int main(int argc, char **argv) {
   unsigned long long all, fc, not_fc;
   egc_counts(c, &all, &fc, &not_fc);
   printf("grasps %llu proved fc %llu not-fc %llu\n", all, fc, not_fc);
+  /* A failing line makes the proof no proof, even if the lines that hold prove every grasp. */
   if (why) printf("incomplete: %s (about%s)\n", why, about);
+  else if (fails) printf("not a proof: %llu of its lines fail (about%s)\n", fails, about);
   else printf("complete%s (about%s)\n", path[2] ? ": the grasp list is exactly the FC set" : "", about);
   return fails || why ? 1 : 0;
 }

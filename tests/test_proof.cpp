@@ -583,6 +583,10 @@ TEST_CASE("covers: vacuous ones prove nothing, repeated ones are refused on sigh
   CHECK(r.status == 1);
   CHECK(contains(r.out, "certificates 300 hold 1 fail 299"));
   CHECK(contains(r.out, "a repeated line"));
+  // Every grasp is proved by the line that holds, but failing lines make it no proof: the verdict
+  // says so (it said "complete", exit 1), in both checkers.
+  CHECK(contains(r.out, "\nnot a proof: 299 of its lines fail (about triples of 40 contacts, sha256 "));
+  CHECK_FALSE(contains(r.out, "\ncomplete"));
   // A cover proving nothing new (each of its triples already proved by an `n` line with the same
   // normal) fails, and every cover after it is refused unmarked, valid or not.
   REQUIRE(cli_test::run_in(dir, {"certify", "--complete", "--canonical", "box5.txt", "-o", "b.proof"}).status == 0);
