@@ -166,10 +166,11 @@ Margin margin(const ContactSet& set, const Grasp& grasp) {
 
 Certificate certificate(const ContactSet& set, const Grasp& grasp) { return certify(set, checked_grasp(set, grasp)); }
 
-std::string check(const ContactSet& set, const Certificate& cert) {
-  // The standalone checker's core decides grasps of 2 and 3 contacts (a cover: of triples); it has
-  // no other arity, so a grasp of 1 or 4+ contacts goes to the C++ checker.
-  const std::size_t arity = cert.cover ? 3 : cert.grasp.size();
+std::string check(const ContactSet& set, const Certificate& cert, std::size_t claimed) {
+  // The standalone checker's core decides grasps of 2 and 3 contacts (a cover: of triples unless
+  // pairs are claimed); it has no other arity, so a grasp of 1 or 4+ contacts goes to the C++
+  // checker.
+  const std::size_t arity = claimed ? claimed : cert.cover ? 3 : cert.grasp.size();
   if (arity != 2 && arity != 3) return check_certificate(set, cert);
   for (auto c : cert.grasp)
     if (c >= set.size()) return "contact index " + std::to_string(c) + " is out of range";

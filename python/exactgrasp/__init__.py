@@ -274,21 +274,36 @@ class CheckReport:
         return text + (f": {self.message}>" if self.message else ">")
 
 
-def check(contacts, certificates):
-    """Re-check certificates with the small independent checker (as `exactgrasp check`): one
-    Certificate, a list of them, or the path of a JSON-lines file. Returns a CheckReport."""
+def check(contacts, certificates, *, pairs=None):
+    """Re-check certificates with the standalone checker's core (as `exactgrasp check`): one
+    Certificate, a list of them, or the path of a JSON-lines file. Returns a CheckReport.
+
+    What is claimed is yours, as on the command line: a file is checked as proving triples
+    (`pairs=True`: pairs), and so is a list with `pairs=False`/`True`; a grasp of another size is
+    an InputError naming it (the CLI's exit 2). With `pairs=None` (the default for Certificate
+    objects) each certificate is checked for the grasp it names."""
     c = _as_contacts(contacts)
+    where = "<python>"
     if isinstance(certificates, (str, _os.PathLike)):
         path = _os.fspath(certificates)
         text = _core._read_file(path).decode("utf-8", errors="surrogateescape")
         certs = _core._read_certificates(text, path, c)
+        where = path
+        if pairs is None:
+            pairs = False
     elif isinstance(certificates, Certificate):
         certs = [certificates]
     else:
         certs = list(certificates)
+    arity = 0 if pairs is None else (2 if pairs else 3)
+    for cert in certs:
+        if arity and not cert.cover and len(cert.grasp) != arity:
+            raise InputError(f"{where}: grasp {' '.join(map(str, cert.grasp))}: a grasp of {len(cert.grasp)} "
+                             f"contact(s); expected {arity} ("
+                             + ("pairs=True" if arity == 2 else "triples, the default; pairs=True for pairs") + ")")
     failures = []
     for cert in certs:
-        why = _core._check(c, cert)
+        why = _core._check(c, cert, arity)
         if why:
             failures.append((cert.grasp, why))
     return CheckReport(len(certs), failures)

@@ -382,6 +382,7 @@ PYBIND11_MODULE(_core, m) {
   py::class_<Certificate>(m, "Certificate", "A proof that a grasp is (fc) or is not force closure.")
       .def_property_readonly("grasp", [](const Certificate& c) { return py::tuple(py::cast(c.grasp)); })
       .def_readonly("fc", &Certificate::fc)
+      .def_readonly("cover", &Certificate::cover, "not fc: the grasp lists a cover's contacts (all its grasps).")
       .def_property_readonly("basis", [](const Certificate& c) { return py::tuple(py::cast(c.basis)); })
       .def_property_readonly("lambdas", [](const Certificate& c) { return fraction_list(c.lambda); },
                              "fc: one λ > 0 per boundary wrench with Σ λ w = 0.")
@@ -400,12 +401,12 @@ PYBIND11_MODULE(_core, m) {
     py::gil_scoped_release release;
     return certificate(s, grasp);
   });
-  m.def("_check", [](const ContactSet& s, const Certificate& c) {
+  m.def("_check", [](const ContactSet& s, const Certificate& c, std::size_t arity) {
     if (c.grasp.empty() || c.grasp.back() >= s.size())  // the reader's shape check, for hand-built ones
       throw InputError(kPython, "the certificate's grasp does not index this contact set");
     py::gil_scoped_release release;
-    return check(s, c);
-  });
+    return check(s, c, arity);
+  }, py::arg("contacts"), py::arg("certificate"), py::arg("arity") = 0);
   m.def("_read_certificates", [](const std::string& text, const std::string& name, const ContactSet& s) {
     return read_certificates(text, name, s.size());
   });

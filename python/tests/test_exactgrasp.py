@@ -463,7 +463,7 @@ def test_check_of_no_certificates_proves_nothing_as_the_cli(tmp_path):
     contacts.write_text(c.text())
     r = cli("check", str(contacts), str(empty), check=False)
     assert r.returncode == 1
-    said = r.stdout.splitlines()[-1]
+    said = r.stdout.splitlines()[-2]  # the last line says what the verdict is about
     assert said == "no certificates: nothing is proved"
     for certificates in ([], (), str(empty)):
         rep = eg.check(c, certificates)
@@ -646,8 +646,11 @@ def test_tampered_certificate_fails_the_checker():
         f.write(json.dumps(data) + "\n")
         name = f.name
     try:
-        rep = eg.check(c, name)
+        rep = eg.check(c, name, pairs=True)
         assert not rep.ok and rep.total == 1 and rep.failures[0][0] == (0, 1)
+        # The claim is the user's, as on the command line: a file proves triples unless pairs=True.
+        with pytest.raises(eg.InputError, match="a grasp of 2 contact"):
+            eg.check(c, name)
     finally:
         os.unlink(name)
 

@@ -139,7 +139,8 @@ Margin margin(const ContactSet& set, const Grasp& grasp);
 // checked as proving triples, and one of fewer than 3 contacts proves nothing): "" if it holds,
 // else why not.
 Certificate certificate(const ContactSet& set, const Grasp& grasp);
-std::string check(const ContactSet& set, const Certificate& cert);
+// `arity` is the claim (2 pairs, 3 triples; 0: the certificate's own grasp, a cover's triples).
+std::string check(const ContactSet& set, const Certificate& cert, std::size_t arity = 0);
 
 // ---- Verifying another tool's list ------------------------------------------------------------
 
