@@ -1,3 +1,5 @@
+#include <unistd.h>
+
 #include <charconv>
 #include <algorithm>
 #include <cstdlib>
@@ -72,6 +74,17 @@ std::uint64_t parse_size(const std::string& text, const std::string& option) {
       r.ptr != digits.data() + digits.size() || v == 0 || v > ~std::uint64_t{0} / unit)
     throw UsageError(option + " expects a positive size in bytes (e.g. 4096, 64M, 2G), got '" + text + "'");
   return v * unit;
+}
+
+MemoryLimit memory_limit(const Args& args) {
+  MemoryLimit m;
+  if (auto v = args.value("--max-memory")) {
+    m.bytes = parse_size(*v, "--max-memory");
+    m.from_option = true;
+  } else {
+    m.bytes = static_cast<std::uint64_t>(::sysconf(_SC_PHYS_PAGES)) * static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
+  }
+  return m;
 }
 
 }  // namespace exactgrasp::cli

@@ -49,6 +49,15 @@ class Args {
 // or G suffix (powers of 1024), positive and within 64 bits; else a UsageError naming `option`.
 std::uint64_t parse_size(const std::string& text, const std::string& option);
 
+// The memory a command may plan for: --max-memory S if given (parse_size), else the machine's
+// physical memory. `named()` says which, for messages.
+struct MemoryLimit {
+  std::uint64_t bytes = 0;
+  bool from_option = false;
+  const char* named() const { return from_option ? "--max-memory" : "physical memory"; }
+};
+MemoryLimit memory_limit(const Args& args);
+
 // An output file that appears only complete, written safely (exact/output_file.hpp,
 // docs/reliability.md): write through to devices and FIFOs, follow symbolic links, keep the mode.
 using AtomicFile = exactgrasp::OutputFile;

@@ -18,17 +18,44 @@ std::string grasp_text(const Grasp& g) {
   return s;
 }
 
+// check --complete keeps a byte per grasp (complete_check_bytes): the most contacts whose table
+// fits in --max-memory (default: physical memory) and in the core's 2^20, and why, for the reader
+// to refuse the first contact too many at its line, before the table is allocated.
+void complete_bound(const Args& args, std::size_t arity, ReadOptions& read) {
+  const MemoryLimit limit = memory_limit(args);
+  std::size_t lo = 0, hi = kCompleteMaxContacts;  // the largest n with bytes(n) <= limit, by bisection
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo + 1) / 2;
+    if (complete_check_bytes(mid, arity) <= limit.bytes) lo = mid;
+    else hi = mid - 1;
+  }
+  read.max_contacts = lo;
+  if (lo == kCompleteMaxContacts) {
+    read.max_contacts_reason = "check --complete takes at most 2^20 contacts (the checker's core)";
+    return;
+  }
+  read.max_contacts_reason = std::to_string(lo + 1) + " contacts would need " +
+                             std::to_string(complete_check_bytes(lo + 1, arity)) + " bytes for check --complete's table (a byte per " +
+                             (arity == 2 ? "pair, C(n, 2)" : "triple, C(n, 3)") + ", plus 1), more than the " + limit.named() +
+                             " of " + std::to_string(limit.bytes) + " bytes; raise --max-memory if the machine has more";
+}
+
 }  // namespace
 
 int cmd_check(Args& args) {
   args.flag("--pairs");
   args.flag("--complete");
+  args.option("--max-memory");
   args.parse();
   args.expect_positionals(2, 3, "CONTACTS CERTIFICATES [GRASPS]");
   const bool complete = args.has("--complete");
   if (args.positionals().size() == 3 && !complete)
     throw UsageError("a grasp list (GRASPS) is compared with a complete proof only: add --complete");
-  const ContactSet set = read_contact_file(args.positionals()[0]);
+  if (args.value("--max-memory") && !complete)
+    throw UsageError("--max-memory bounds the table of --complete: add --complete");
+  ReadOptions read;
+  if (complete) complete_bound(args, args.has("--pairs") ? 2 : 3, read);
+  const ContactSet set = read_contact_file(args.positionals()[0], read);
   const std::string& path = args.positionals()[1];
   const auto certs = read_certificates(read_file(path), path, set.size());
   // The arity: --pairs 2, --complete 3, otherwise that of the first grasp (2 or 3); every grasp

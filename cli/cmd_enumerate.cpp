@@ -200,8 +200,7 @@ struct MemoryBound {
 
 MemoryBound memory_bound(const Args& args, unsigned threads, bool pairs) {
   MemoryBound b;
-  if (auto m = args.value("--max-memory")) b.limit = parse_size(*m, "--max-memory");
-  else b.limit = static_cast<std::uint64_t>(::sysconf(_SC_PHYS_PAGES)) * static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
+  b.limit = memory_limit(args).bytes;
   b.per_n2 = pairs ? 0.125L : threads == 1 ? 1.25L : 0.125L + static_cast<long double>(threads) * 1.25L;
   return b;
 }
@@ -214,7 +213,7 @@ std::string memory_reason(const Args& args, const MemoryBound& b, bool pairs) {
                 "more than the %s of %llu bytes; use fewer --threads, --engine brute (no bitmaps, O(n^3) time), "
                 "or raise --max-memory",
                 b.max_contacts() + 1, b.per_n2 * m * m, pairs ? "" : ", 5n^2/4 per thread",
-                args.value("--max-memory") ? "--max-memory" : "physical memory", static_cast<unsigned long long>(b.limit));
+                memory_limit(args).named(), static_cast<unsigned long long>(b.limit));
   return msg;
 }
 

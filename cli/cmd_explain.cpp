@@ -19,7 +19,7 @@ int cmd_explain(Args& args) {
     const std::string& t = args.positionals()[static_cast<std::size_t>(1 + a)];
     const Where w{"<command line>", 0, 0, "contact index " + std::to_string(a + 1)};
     if (t.empty() || t.size() > 9 || t.find_first_not_of("0123456789") != std::string::npos)
-      throw InputError(w, "expected a 0-based contact index, got '" + t + "'");
+      throw InputError(w, "expected a 0-based contact index, got '" + quote_excerpt(t) + "'");
     const unsigned long v = std::stoul(t);
     if (v >= set.size())
       throw InputError(w, "contact index " + t + " is out of range (the set has " + std::to_string(set.size()) +

@@ -192,7 +192,7 @@ const std::vector<Command>& commands() {
        cmd_certify},
       {"check", "re-check certificates with nothing but exact arithmetic",
        "usage: exactgrasp check [--pairs] CONTACTS CERTIFICATES\n"
-       "       exactgrasp check --complete [--pairs] CONTACTS PROOF [GRASPS]\n\n"
+       "       exactgrasp check --complete [--pairs] [--max-memory S] CONTACTS PROOF [GRASPS]\n\n"
        "Re-derives each grasp's boundary wrenches from CONTACTS and checks each certificate\n"
        "exactly (the checker is independent of the oracle: verify/src/checker.cpp).\n"
        "Output: 'certificates N hold H fail F', then 'fails i j k: reason' per failure and\n"
@@ -201,7 +201,9 @@ const std::vector<Command>& commands() {
        "--complete: PROOF must prove every grasp of CONTACTS FC or not FC exactly one way\n"
        "(checked by proofcheck/'s core, as exactgrasp-check does); with GRASPS, the list must be\n"
        "exactly the proved-FC set. Then 'grasps G proved fc F not-fc N' and 'complete' or\n"
-       "'incomplete: grasp i j k ...' (the first problem).\n\n"
+       "'incomplete: grasp i j k ...' (the first problem). Its table takes a byte per grasp, C(n, 3)\n"
+       "(C(n, 2)) bytes: a CONTACTS whose table exceeds --max-memory S (e.g. 512M, 24G; default:\n"
+       "physical memory) is refused at its first contact too many, exit 2.\n\n"
        "Exit status: 0 iff every certificate holds (--complete: and the proof is complete);\n"
        "1 otherwise, or no certificate at all; 2 bad input or usage.\n",
        cmd_check},

@@ -114,7 +114,7 @@ json parse_json_exact(std::string_view text, const Where& where) {
     auto [l, c] = line_column(text, at == std::string_view::npos ? consumed : at);
     w.line = where.line ? where.line + l - 1 : l;
     w.column = c;
-    throw InputError(w, "duplicate key '" + sax.duplicate + "'");
+    throw InputError(w, "duplicate key '" + quote_excerpt(sax.duplicate, 64) + "'");
   }
   const std::size_t pos = sax.error_pos ? sax.error_pos - 1 : 0;
   auto [l, c] = line_column(text, pos);
@@ -124,7 +124,7 @@ json parse_json_exact(std::string_view text, const Where& where) {
   // nlohmann's text starts with "[json.exception.parse_error.101] parse error at line 1, column 5: "
   if (auto k = msg.find(": "); k != std::string::npos && msg.rfind("[json.exception", 0) == 0)
     msg = msg.substr(k + 2);
-  throw InputError(w, "invalid JSON: " + msg);
+  throw InputError(w, "invalid JSON: " + quote_excerpt(msg, 200));  // its "last read: '...'" quotes the input
 }
 
 Q json_rational(const nlohmann::json& v, const Where& where) {

@@ -101,6 +101,46 @@ std::string quote_excerpt(std::string_view text, std::size_t max_bytes) {
   return out;
 }
 
+std::string valid_utf8(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto b = static_cast<unsigned char>(text[i]);
+    if (b < 0x80U) {
+      out += static_cast<char>(b);
+      ++i;
+      continue;
+    }
+    // The well-formed sequences (Unicode Table 3-7): the length, and the range of the second
+    // byte (which excludes overlong forms, surrogates and code points above U+10FFFF).
+    std::size_t len = 0;
+    unsigned lo = 0x80U, hi = 0xBFU;
+    if (b >= 0xC2U && b <= 0xDFU) {
+      len = 2;
+    } else if (b >= 0xE0U && b <= 0xEFU) {
+      len = 3;
+      lo = b == 0xE0U ? 0xA0U : 0x80U;
+      hi = b == 0xEDU ? 0x9FU : 0xBFU;
+    } else if (b >= 0xF0U && b <= 0xF4U) {
+      len = 4;
+      lo = b == 0xF0U ? 0x90U : 0x80U;
+      hi = b == 0xF4U ? 0x8FU : 0xBFU;
+    }
+    // The longest prefix of a well-formed sequence (at least the lead byte) is one U+FFFD.
+    std::size_t k = 1;
+    while (len && k < len && i + k < text.size()) {
+      const auto c = static_cast<unsigned char>(text[i + k]);
+      if (k == 1 ? c < lo || c > hi : c < 0x80U || c > 0xBFU) break;
+      ++k;
+    }
+    if (len && k == len) out.append(text.substr(i, len));
+    else out += "\xEF\xBF\xBD";
+    i += k;
+  }
+  return out;
+}
+
 void reject_nul_bytes(std::string_view text, const std::string& name) {
   const std::size_t at = text.find('\0');
   if (at == std::string_view::npos) return;

@@ -1,6 +1,7 @@
 #include "exactgrasp/verify/certificate_io.hpp"
 
 #include "exactgrasp/exact/json_exact.hpp"
+#include "exactgrasp/exact/reader.hpp"
 
 namespace exactgrasp {
 
@@ -59,8 +60,9 @@ std::vector<Certificate> read_certificates(std::string_view text, const std::str
     Where at{name, line_no, 1, ""};
     const json j = parse_json_exact(line, at);
     if (!j.is_object()) throw InputError(at, "expected a JSON object per line");
+    // The key names the field; an unknown one is quoted as the contact reader quotes JSON keys.
     auto field = [&](const std::string& key) {
-      return Where{name, line_no, key_column(line, key), key};
+      return Where{name, line_no, key_column(line, key), quote_excerpt(key, 64)};
     };
     for (const auto& [key, value] : j.items())
       if (key != "grasp" && key != "fc" && key != "basis" && key != "lambda" && key != "normal" &&

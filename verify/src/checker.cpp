@@ -3,6 +3,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "exactgrasp/exact/error.hpp"
+
 namespace exactgrasp {
 
 std::string check_certificate(const ContactSet& set, const Certificate& cert) {
@@ -74,11 +76,24 @@ std::vector<mpz_class> integers(const std::vector<Q>& q) {
 
 }  // namespace
 
+std::uint64_t complete_check_bytes(std::size_t n, std::size_t arity) {
+  const std::uint64_t m = n;  // n < 2^21: n (n - 1) (n - 2) < 2^63
+  if (m < arity) return 1;
+  return (arity == 2 ? m * (m - 1) / 2 : m * (m - 1) * (m - 2) / 6) + 1;
+}
+
 CompleteCheck check_complete(const ContactSet& set, const std::vector<Certificate>& certs, std::size_t arity,
                              const std::vector<std::pair<Grasp, std::size_t>>* list) {
   CompleteCheck r;
+  const Where where{set.source, 0, 0, ""};
+  if (set.size() > kCompleteMaxContacts)
+    throw InputError(where, std::to_string(set.size()) + " contacts: check --complete takes at most " +
+                                std::to_string(kCompleteMaxContacts) + " (2^20)");
   Core core{egc_new(set.size(), static_cast<unsigned>(arity), 1)};
-  if (!core.c) throw std::runtime_error("check --complete: too many contacts or out of memory");
+  if (!core.c)
+    throw InputError(where, std::to_string(set.size()) + " contacts: out of memory for check --complete's table of " +
+                                std::to_string(complete_check_bytes(set.size(), arity)) + " bytes (a byte per " +
+                                (arity == 2 ? "pair" : "triple") + ")");
   std::vector<Wrench> raw;  // the wrenches as read, to rescale lambda to the core's wrenches
   for (std::size_t i = 0; i < set.size(); ++i) {
     const Contact& k = set.contacts[i];

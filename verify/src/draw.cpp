@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "exactgrasp/exact/oracle.hpp"
+#include "exactgrasp/exact/reader.hpp"
 
 namespace exactgrasp {
 namespace {
@@ -265,16 +266,24 @@ std::string arrow(const P2& a, const P2& b, const char* color, double width, con
 }  // namespace
 
 std::string xml_escape(const std::string& s) {
+  const std::string u = valid_utf8(s);
   std::string o;
-  for (char c : s) {
+  for (std::size_t k = 0; k < u.size(); ++k) {
+    const char c = u[k];
     switch (c) {
       case '&': o += "&amp;"; break;
       case '<': o += "&lt;"; break;
       case '>': o += "&gt;"; break;
       case '"': o += "&quot;"; break;
       default:
-        if (static_cast<unsigned char>(c) < 0x20) o += ' ';
-        else o += c;
+        if (static_cast<unsigned char>(c) < 0x20) {
+          o += ' ';
+        } else if (c == '\xEF' && k + 2 < u.size() && u[k + 1] == '\xBF' && (u[k + 2] == '\xBE' || u[k + 2] == '\xBF')) {
+          o += "\xEF\xBF\xBD";  // U+FFFE and U+FFFF are not XML characters
+          k += 2;
+        } else {
+          o += c;
+        }
     }
   }
   return o;

@@ -97,12 +97,12 @@ void ReportReader::init(const ContactSet& set) {
     for (std::size_t a = 0; a < format_.arity; ++a) {
       const std::string& c = format_.columns[a];
       if (all_digits(c)) {
-        if (c.size() > 9) throw InputError(Where{"--columns", 0, 0, "entry " + std::to_string(a + 1)}, "field number too large: " + c);
+        if (c.size() > 9) throw InputError(Where{"--columns", 0, 0, "entry " + std::to_string(a + 1)}, "field number too large: " + quote_excerpt(c));
         column_pos_[a] = std::stoul(c) - 1;
         column_label_[a] = "column " + c;
       } else {
         format_.header = true;  // a name needs the header line
-        column_label_[a] = "column ? (" + c + ")";
+        column_label_[a] = "column ? (" + quote_excerpt(c) + ")";
       }
     }
     for (std::size_t a = 0; a < format_.arity; ++a)
@@ -260,13 +260,16 @@ void ReportReader::header_line(const char* b, const char*) {
         ++hits;
       }
     if (hits == 0) {
+      // The first few names, each quoted: a header of thousands of columns is one short message.
+      constexpr std::size_t kShown = 8;
       std::string list;
-      for (const auto& s : names) list += (list.empty() ? "" : ", ") + quote_excerpt(s);
+      for (std::size_t k = 0; k < names.size() && k < kShown; ++k) list += (k ? ", " : "") + quote_excerpt(names[k]);
+      if (names.size() > kShown) list += ", ... (" + std::to_string(names.size()) + " columns)";
       fail(b, b, "header", "no column named '" + quote_excerpt(c) + "' in the header (its columns: " + list + ")");
     }
     if (hits > 1) fail(b, fields_[found].first, "header", "the header names more than one column '" + quote_excerpt(c) + "'");
     column_pos_[a] = found;
-    column_label_[a] = "column " + std::to_string(found + 1) + " (" + c + ")";
+    column_label_[a] = "column " + std::to_string(found + 1) + " (" + quote_excerpt(c) + ")";
   }
   max_column_ = column_pos_.empty() ? 0 : *std::max_element(column_pos_.begin(), column_pos_.end());
   for (std::size_t a = 0; a < column_pos_.size(); ++a)

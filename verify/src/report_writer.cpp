@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "exactgrasp/exact/oracle.hpp"
+#include "exactgrasp/exact/reader.hpp"
 #include "exactgrasp/verify/certificate_io.hpp"
 
 namespace exactgrasp {
@@ -20,7 +21,8 @@ void put_grasp(std::string& buf, const std::uint32_t* g, std::size_t arity, char
   }
 }
 
-std::string json_str(const std::string& s) { return nlohmann::json(s).dump(); }
+// A JSON string; names from the file system need not be UTF-8: ill-formed bytes become U+FFFD.
+std::string json_str(const std::string& s) { return nlohmann::json(valid_utf8(s)).dump(); }
 
 void flush_if_big(std::ostream& os, std::string& buf) {
   if (buf.size() > (1u << 16)) {

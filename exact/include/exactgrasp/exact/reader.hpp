@@ -140,4 +140,9 @@ void reject_nul_bytes(std::string_view text, const std::string& name);
 // user input in messages.
 std::string quote_excerpt(std::string_view text, std::size_t max_bytes = 40);
 
+// `text` as well-formed UTF-8: each ill-formed sequence (a stray or truncated byte, an overlong
+// form, a surrogate, beyond U+10FFFF) is replaced by one U+FFFD per maximal subpart (Unicode's
+// recommended practice). For writing names — file names, ids — into JSON, SVG and HTML.
+std::string valid_utf8(std::string_view text);
+
 }  // namespace exactgrasp

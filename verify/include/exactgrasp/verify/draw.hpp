@@ -36,7 +36,8 @@ struct DrawOptions {
   std::string id = "eg";                          // prefix of the SVG's internal ids (unique per page)
 };
 
-// Text for XML/HTML content and attribute values: & < > " escaped, control characters as spaces.
+// Text for XML/HTML content and attribute values: & < > " escaped, control characters as spaces,
+// well-formed UTF-8 of XML characters only (ill-formed bytes, U+FFFE and U+FFFF become U+FFFD).
 std::string xml_escape(const std::string& text);
 
 // A complete SVG document (UTF-8, no external references).

@@ -1,0 +1,171 @@
+// Issue 26's edges (docs/reliability.md): user input that made exit 3, messages that echoed user
+// text whole, pictures that were not well-formed XML, draw's quadratic label placement, -o onto a
+// file the user may not write, and explanation text running past the picture's right edge (the
+// browser half of that is in test_html_report.cpp).
+#include <doctest/doctest.h>
+
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <string>
+
+#include "cli_support.hpp"
+#include "exactgrasp/exact/reader.hpp"
+#include "exactgrasp/verify/checker.hpp"
+#include "exactgrasp/verify/draw.hpp"
+
+using namespace cli_test;
+
+namespace {
+
+// U+FFFD, the replacement character, in UTF-8.
+const std::string kFFFD = "\xEF\xBF\xBD";
+
+std::string repeat(const std::string& s, std::size_t times) {
+  std::string out;
+  for (std::size_t k = 0; k < times; ++k) out += s;
+  return out;
+}
+
+}  // namespace
+
+TEST_SUITE("exit 2, not 3, on user input") {
+  TEST_CASE("valid_utf8: each ill-formed sequence is one U+FFFD per maximal subpart; well-formed text is kept") {
+    using exactgrasp::valid_utf8;
+    // Well-formed, on the edges of Unicode's Table 3-7.
+    for (const std::string ok : {"", "plain", "\x7F", "\xC2\x80", "\xDF\xBF", "\xE0\xA0\x80", "\xED\x9F\xBF",
+                                 "\xEE\x80\x80", "\xEF\xBF\xBF", "\xF0\x90\x80\x80", "\xF4\x8F\xBF\xBF", "b\xC3\xBCx"})
+      CHECK_MESSAGE(valid_utf8(ok) == ok, ok);
+    // Just off them: overlong forms, surrogates, beyond U+10FFFF, stray and truncated bytes.
+    CHECK(valid_utf8("b\xFFx") == "b" + kFFFD + "x");
+    CHECK(valid_utf8("\x80") == kFFFD);
+    CHECK(valid_utf8("\xC1\xBF") == kFFFD + kFFFD);               // C1: never a lead byte
+    CHECK(valid_utf8("\xE0\x9F\xBF") == kFFFD + kFFFD + kFFFD);   // overlong
+    CHECK(valid_utf8("\xED\xA0\x80") == kFFFD + kFFFD + kFFFD);   // a surrogate
+    CHECK(valid_utf8("\xF0\x8F\xBF\xBF") == repeat(kFFFD, 4));    // overlong
+    CHECK(valid_utf8("\xF4\x90\x80\x80") == repeat(kFFFD, 4));    // beyond U+10FFFF
+    CHECK(valid_utf8("\xF5\x80") == kFFFD + kFFFD);
+    CHECK(valid_utf8("\xF0\x9F\x98") == kFFFD);                   // truncated: one maximal subpart
+    CHECK(valid_utf8("\xF0\x9F\x98x") == kFFFD + "x");
+    CHECK(valid_utf8("\xE2\x82") == kFFFD);
+  }
+
+  TEST_CASE("verify --json, --html, --draw with a contact file name that is not UTF-8: U+FFFD, exit 1") {
+    TempDir d;
+    const std::string name = "b\xFFx.txt";  // a legal Linux file name, not UTF-8
+    d.copy("cli/box5.txt", name);
+    d.copy("cli/box5.theirs", "theirs.txt");
+    const Result js = run_in(d, {"verify", "--json", name, "theirs.txt"});
+    CLI_CHECK_STATUS(js, 1);  // differences found, as with any other name (was 3: type_error.316)
+    const nlohmann::json report = nlohmann::json::parse(js.out);  // strict UTF-8
+    CHECK(report["contacts"] == "b" + kFFFD + "x.txt");
+    const Result html = run_in(d, {"verify", "--html", "r.html", "--draw", "pics", name, "theirs.txt"});
+    CLI_CHECK_STATUS(html, 1);
+    const std::string page = d.read("r.html");
+    CHECK(exactgrasp::valid_utf8(page) == page);
+    CHECK(contains(page, "<title>exactgrasp verify: b" + kFFFD + "x.txt vs theirs.txt</title>"));
+    CHECK(contains(page, "\"contacts\": \"b" + kFFFD + "x.txt\""));
+    std::size_t svgs = 0;
+    for (const auto& e : fs::directory_iterator(d.path() / "pics")) {
+      const std::string svg = slurp(e.path());
+      CHECK(exactgrasp::valid_utf8(svg) == svg);
+      CHECK(contains(svg, "(b" + kFFFD + "x.txt)"));
+      ++svgs;
+    }
+    CHECK(svgs >= 2);
+    // A name that is UTF-8 is written as it is.
+    d.copy("cli/box5.txt", "b\xC3\xBCx.txt");
+    const Result ok = run_in(d, {"verify", "--json", "b\xC3\xBCx.txt", "theirs.txt"});
+    CLI_CHECK_STATUS(ok, 1);
+    CHECK(nlohmann::json::parse(ok.out)["contacts"] == "b\xC3\xBCx.txt");
+  }
+
+  TEST_CASE("check --complete on 200,000 contacts: refused at once at the first contact its table cannot hold") {
+    TempDir d;
+    std::string big;
+    for (int k = 0; k < 200000; ++k) big += std::to_string(k) + " 0 0 1 0 1\n";
+    d.write("big.txt", big);
+    d.write("proof.jsonl", "");
+    const Result r = run_in(d, {"check", "--complete", "big.txt", "proof.jsonl"});
+    CLI_CHECK_STATUS(r, 2);  // was 3: "too many contacts or out of memory"
+    CHECK_MESSAGE(std::regex_search(r.err, std::regex("^exactgrasp check: big\\.txt:[0-9]+:1: more than [0-9]+ contacts: "
+                                                      "[0-9]+ contacts would need [0-9]+ bytes for check --complete's table "
+                                                      ".*more than the physical memory of [0-9]+ bytes")),
+                  r.err);
+    CHECK(!contains(r.err, "--help"));
+    // The bound sits exactly on C(n, 3) + 1 bytes: box5's 5 contacts need 11.
+    CHECK(exactgrasp::complete_check_bytes(5, 3) == 11);
+    CHECK(exactgrasp::complete_check_bytes(5, 2) == 11);
+    CHECK(exactgrasp::complete_check_bytes(2, 3) == 1);
+    CHECK(exactgrasp::complete_check_bytes(200000, 3) == 1333313333400001ULL);
+    d.copy("cli/box5.txt", "box5.txt");
+    CLI_CHECK_STATUS(run_in(d, {"certify", "--complete", "box5.txt", "-o", "p.jsonl"}), 0);
+    CLI_CHECK_STATUS(run_in(d, {"certify", "--complete", "--pairs", "box5.txt", "-o", "pp.jsonl"}), 0);
+    CLI_CHECK_STATUS(run_in(d, {"check", "--complete", "--max-memory", "11", "box5.txt", "p.jsonl"}), 0);
+    CLI_CHECK_STATUS(run_in(d, {"check", "--complete", "--max-memory", "12", "box5.txt", "p.jsonl"}), 0);
+    const Result tight = run_in(d, {"check", "--complete", "--max-memory", "10", "box5.txt", "p.jsonl"});
+    CLI_CHECK_STATUS(tight, 2);
+    CHECK_MESSAGE(contains(tight.err, "box5.txt:7:1: more than 4 contacts: 5 contacts would need 11 bytes for check "
+                                      "--complete's table (a byte per triple, C(n, 3), plus 1), more than the "
+                                      "--max-memory of 10 bytes"),
+                  tight.err);
+    CLI_CHECK_STATUS(run_in(d, {"check", "--complete", "--pairs", "--max-memory", "11", "box5.txt", "pp.jsonl"}), 0);
+    CLI_CHECK_STATUS(run_in(d, {"check", "--complete", "--pairs", "--max-memory", "10", "box5.txt", "pp.jsonl"}), 2);
+    const Result without = run_in(d, {"check", "--max-memory", "10", "box5.txt", "p.jsonl"});
+    CLI_CHECK_STATUS(without, 2);
+    CHECK(contains(without.err, "add --complete"));
+  }
+}
+
+TEST_SUITE("bounded messages") {
+  TEST_CASE("a certificate file: a 1,000,000-character key, unknown, repeated or cut short, is quoted briefly") {
+    TempDir d;
+    d.copy("cli/box5.txt", "box5.txt");
+    const std::string key(1000000, 'k');
+    const std::string cert = "{\"grasp\": [0, 1, 2], \"fc\": false, \"normal\": [\"1\", \"0\", \"0\"]";
+    d.write("unknown.jsonl", cert + ", \"" + key + "\": 1}\n");
+    d.write("twice.jsonl", cert + ", \"" + key + "\": 1, \"" + key + "\": 2}\n");
+    d.write("cut.jsonl", cert + ", \"" + key + "\n");
+    d.write("value.jsonl", "{\"grasp\": [0, 1, 2], \"fc\": false, \"normal\": [\"" + key + "\", \"0\", \"0\"]}\n");
+    for (const char* file : {"unknown.jsonl", "twice.jsonl", "cut.jsonl", "value.jsonl"})
+      for (const bool complete : {false, true}) {
+        std::vector<std::string> args{"check", "box5.txt", file};
+        if (complete) args.insert(args.begin() + 1, "--complete");
+        const Result r = run_in(d, args);
+        CLI_CHECK_STATUS(r, 2);
+        CHECK_MESSAGE(r.err.size() < 400, file << ": " << r.err.size() << " bytes: " << r.err.substr(0, 300));
+        CHECK(contains(r.err, std::string(file) + ":1:"));
+      }
+    CHECK(contains(run_in(d, {"check", "box5.txt", "unknown.jsonl"}).err, "kkk...: unknown key"));
+    CHECK(contains(run_in(d, {"check", "box5.txt", "twice.jsonl"}).err, "duplicate key 'kkk"));
+  }
+
+  TEST_CASE("a grasp-list header of 4,000 columns: the message names 8 of them and the count") {
+    TempDir d;
+    d.copy("cli/box5.txt", "box5.txt");
+    std::string header;
+    for (int k = 0; k < 4000; ++k) header += (k ? "," : "") + std::string("a_rather_long_column_name_") + std::to_string(k);
+    d.write("wide.csv", header + "\n0,1,2\n");
+    const Result r = run_in(d, {"verify", "--columns", "i,j,k", "box5.txt", "wide.csv"});
+    CLI_CHECK_STATUS(r, 2);
+    CHECK_MESSAGE(r.err.size() < 600, r.err.size() << " bytes");
+    CHECK(contains(r.err, "wide.csv:1:1: header: no column named 'i' in the header (its columns: a_rather_long_column_name_0, "));
+    CHECK(contains(r.err, "a_rather_long_column_name_7, ... (4000 columns))"));
+    CHECK(!contains(r.err, "a_rather_long_column_name_8"));
+    // Exactly 8 columns are all named, 9 are cut after the eighth.
+    d.write("eight.csv", "c1,c2,c3,c4,c5,c6,c7,c8\n");
+    CHECK(contains(run_in(d, {"verify", "--columns", "i,j,k", "box5.txt", "eight.csv"}).err, "c7, c8)"));
+    d.write("nine.csv", "c1,c2,c3,c4,c5,c6,c7,c8,c9\n");
+    CHECK(contains(run_in(d, {"verify", "--columns", "i,j,k", "box5.txt", "nine.csv"}).err, "c8, ... (9 columns))"));
+    // A 100,000-character column name given to --columns and found in the header: later messages
+    // name the column briefly.
+    const std::string name(100000, 'n');
+    d.write("long.csv", "i,j," + name + "\n0,1,x\n");
+    const Result l = run_in(d, {"verify", "--columns", "i,j," + name, "box5.txt", "long.csv"});
+    CLI_CHECK_STATUS(l, 2);
+    CHECK_MESSAGE(l.err.size() < 400, l.err.size() << " bytes");
+    CHECK(contains(l.err, "long.csv:2:5: column 3 (nnnn"));
+    const Result big = run_in(d, {"verify", "--columns", "1,2," + std::string(100000, '7'), "box5.txt", "long.csv"});
+    CLI_CHECK_STATUS(big, 2);
+    CHECK_MESSAGE(big.err.size() < 400, big.err.size() << " bytes");
+  }
+}
