@@ -169,3 +169,84 @@ TEST_SUITE("bounded messages") {
     CHECK_MESSAGE(big.err.size() < 400, big.err.size() << " bytes");
   }
 }
+
+namespace {
+
+// Whether every file given parses as XML (Debian's python3, whose expat refuses ill-formed UTF-8
+// and characters XML does not allow, such as U+FFFF); "" if so, else the parser's complaints.
+std::string xml_problems(const TempDir& d, const std::vector<std::string>& files) {
+  std::string script = "import sys, xml.etree.ElementTree as ET\nfor f in sys.argv[1:]:\n"
+                       "    try:\n        ET.parse(f)\n    except Exception as e:\n        print(f, e)\n";
+  d.write("parse.py", script);
+  std::vector<std::string> args{"parse.py"};
+  args.insert(args.end(), files.begin(), files.end());
+  const Result r = run_in(d.path(), args, 60, std::string(), "/usr/bin/python3");
+  REQUIRE_MESSAGE((r.exited() && r.status == 0), r);
+  return r.out;
+}
+
+}  // namespace
+
+TEST_SUITE("well-formed pictures") {
+  TEST_CASE("ids with byte 0xFF, U+FFFE, U+FFFF, controls and markup, and a file name not UTF-8: every SVG is XML") {
+    TempDir d;
+    const std::string name = "odd\xFF.txt";
+    d.write(name, "x y nx ny mu id\n"
+                  "1 0 0 1 1/2 a\xFF" "b\n"
+                  "3 0 0 1 1/2 c\xEF\xBF\xBF" "d\n"
+                  "2 2 0 -1 1/2 e\x01<&>\"'f\n"
+                  "0 1 1 0 1/2 g\xEF\xBF\xBE" "h\n"
+                  "4 1 -1 0 1/2 \xC3\xBC\xF0\x9F\x98\x80\n");
+    d.write("theirs.txt", "0 1 2\n0 1 3\n");
+    CLI_CHECK_STATUS(run_in(d, {"draw", name, "-o", "all.svg"}), 0);
+    CLI_CHECK_STATUS(run_in(d, {"draw", "--grasp", "0,1,2", name, "-o", "grasp.svg"}), 0);
+    const Result v = run_in(d, {"verify", "--draw", "pics", "--html", "r.html", name, "theirs.txt"});
+    CLI_REQUIRE_CLEAN(v);
+    std::vector<std::string> files{"all.svg", "grasp.svg"};
+    for (const auto& e : fs::directory_iterator(d.path() / "pics")) files.push_back("pics/" + e.path().filename().string());
+    REQUIRE(files.size() >= 3);
+    // The page's inline pictures, each as a document of its own.
+    const std::string page = d.read("r.html");
+    const std::regex svg("<svg[^]*?</svg>");
+    std::size_t k = 0;
+    for (auto it = std::sregex_iterator(page.begin(), page.end(), svg); it != std::sregex_iterator(); ++it, ++k)
+      files.push_back(d.write("inline-" + std::to_string(k) + ".svg", (*it)[0]));
+    CHECK(k >= 1);
+    CHECK_MESSAGE(xml_problems(d, files) == "", xml_problems(d, files));
+    const std::string all = d.read("all.svg");
+    CHECK(contains(all, "0 (a" + kFFFD + "b)"));
+    CHECK(contains(all, "1 (c" + kFFFD + "d)"));
+    CHECK(contains(all, "3 (g" + kFFFD + "h)"));
+    CHECK(contains(all, "2 (e &lt;&amp;&gt;&quot;'f)"));
+    CHECK(contains(all, "4 (\xC3\xBC\xF0\x9F\x98\x80)"));  // well-formed text is kept
+    CHECK(contains(all, "odd" + kFFFD + ".txt: 5 contacts"));
+    // xml_escape itself, on either side of the XML characters' edges.
+    CHECK(exactgrasp::xml_escape("\xEF\xBF\xBD\xEF\xBF\xBE\xEF\xBF\xBF\xF0\x90\x80\x80") ==
+          kFFFD + kFFFD + kFFFD + "\xF0\x90\x80\x80");
+    CHECK(exactgrasp::xml_escape("\xED\x9F\xBF\xEE\x80\x80\x1F\x20") == "\xED\x9F\xBF\xEE\x80\x80  ");
+  }
+
+  TEST_CASE("draw with 32,000 co-located contacts is near-linear (was 15 s, quadratic in the labels)") {
+    TempDir d;
+    std::string same, cluster = "0 0 0 1 1/2\n10 0 0 1 1/2\n10 10 0 1 1/2\n";
+    for (int k = 0; k < 32000; ++k) {
+      same += "1 2 0 1 1/2\n";
+      char b[40];
+      std::snprintf(b, sizeof b, "1.%09d 2 0 1 1/2\n", k);  // distinct, all in one pixel
+      cluster += b;
+    }
+    d.write("same.txt", same);
+    d.write("cluster.txt", cluster);
+    const double limit = sanitized() ? 120 : 8;  // about 0.5 s here; the quadratic placement took 15 s
+    for (const char* f : {"same.txt", "cluster.txt"}) {
+      const Result r = run_in(d, {"draw", f, "-o", "out.svg"}, limit);
+      CLI_CHECK_STATUS(r, 0);
+      CHECK_MESSAGE(r.seconds < limit, f << ": " << r.seconds << " s");
+      const std::string svg = d.read("out.svg");
+      std::size_t labels = 0;
+      for (std::size_t p = svg.find("class=\"label\""); p != std::string::npos; p = svg.find("class=\"label\"", p + 1)) ++labels;
+      CHECK(labels >= 3);       // some labels fit around the cluster ...
+      CHECK(labels < 200);      // ... the rest are left to the tooltips
+    }
+  }
+}

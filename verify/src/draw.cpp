@@ -105,11 +105,19 @@ Box text_box(double x, double y, const std::string& s, bool bold) {
 }
 
 // Greedy label placement: each label takes the first candidate position whose box lies in the
-// area and overlaps no box taken before (labels, contact dots, markers).
+// area and overlaps no box taken before (labels, contact dots, markers). The boxes are kept in a
+// grid of 32-pixel cells, so that a candidate is compared only with the boxes of the cells it
+// touches: first the labels placed (which do not overlap each other, so a cell holds a few), then
+// the obstacles, the latest first, each distinct box once (thousands of co-located contacts are
+// one box). Placement stays near-linear in the number of labels, with the same result as
+// comparing every candidate with every box.
 class LabelPlacer {
  public:
-  explicit LabelPlacer(Box area) : area_(area) {}
-  void block(const Box& b) { taken_.push_back(b); }
+  explicit LabelPlacer(Box area)
+      : area_(area), cols_(cells(area.x1 - area.x0)), rows_(cells(area.y1 - area.y0)), grid_(cols_ * rows_) {}
+  void block(const Box& b) {
+    if (blocked_.insert({b.x0, b.y0, b.x1, b.y1}).second) add(b, false);
+  }
   // Candidates are box centres; returns the text's start and baseline.
   std::optional<P2> place(const std::vector<P2>& centres, const std::string& text, bool bold) {
     const double w = text_width(text, bold) + 2;
@@ -117,9 +125,8 @@ class LabelPlacer {
       if (!finite(c)) continue;
       const P2 at{c.x - w / 2 + 1, c.y + 3.5};
       const Box b = text_box(at.x, at.y, text, bold);
-      if (!inside(b, area_)) continue;
-      if (std::any_of(taken_.begin(), taken_.end(), [&](const Box& t) { return overlap(t, b); })) continue;
-      taken_.push_back(b);
+      if (!inside(b, area_) || taken(b)) continue;
+      add(b, true);
       return at;
     }
     return std::nullopt;
@@ -147,8 +154,48 @@ class LabelPlacer {
   }
 
  private:
+  static constexpr double kCell = 32;
+  static std::size_t cells(double extent) {
+    return std::isfinite(extent) && extent > kCell ? static_cast<std::size_t>(std::ceil(extent / kCell)) : 1;
+  }
+  // The grid cell of a coordinate (clamped to the grid: boxes beyond the area share its border).
+  static std::size_t cell(double v, double origin, std::size_t count) {
+    const double k = std::floor((v - origin) / kCell);
+    if (!(k > 0)) return 0;  // NaN too
+    return k >= static_cast<double>(count - 1) ? count - 1 : static_cast<std::size_t>(k);
+  }
+  // Calls f(cell) for every cell the box touches.
+  template <class F>
+  void for_cells(const Box& b, F&& f) {
+    const std::size_t c0 = cell(b.x0, area_.x0, cols_), c1 = cell(b.x1, area_.x0, cols_);
+    const std::size_t r0 = cell(b.y0, area_.y0, rows_), r1 = cell(b.y1, area_.y0, rows_);
+    for (std::size_t r = r0; r <= r1; ++r)
+      for (std::size_t c = c0; c <= c1; ++c) f(grid_[r * cols_ + c]);
+  }
+  struct Cell {
+    std::vector<std::size_t> labels, obstacles;  // the boxes touching the cell
+  };
+  void add(const Box& b, bool label) {
+    const std::size_t k = boxes_.size();
+    boxes_.push_back(b);
+    for_cells(b, [&](Cell& in) { (label ? in.labels : in.obstacles).push_back(k); });
+  }
+  // Whether b overlaps a box taken: two overlapping boxes share a point, hence a cell.
+  bool taken(const Box& b) {
+    bool hit = false;
+    const auto scan = [&](const std::vector<std::size_t>& in) {
+      for (auto k = in.rbegin(); k != in.rend() && !hit; ++k) hit = overlap(boxes_[*k], b);
+    };
+    for_cells(b, [&](const Cell& in) { scan(in.labels); });
+    for_cells(b, [&](const Cell& in) { scan(in.obstacles); });
+    return hit;
+  }
+
   Box area_;
-  std::vector<Box> taken_;
+  std::size_t cols_, rows_;
+  std::vector<Cell> grid_;
+  std::vector<Box> boxes_;
+  std::set<std::array<double, 4>> blocked_;  // the obstacles, each once
 };
 
 // The part of the line p + t d (t real) inside the rectangle, if any (Liang–Barsky).
