@@ -123,7 +123,7 @@ int cmd_verify(Args& args) {
   if (draw_dir) {
     std::error_code ec;
     std::filesystem::create_directories(*draw_dir, ec);
-    if (ec) throw UsageError("--draw: cannot create the directory '" + draw_dir->string() + "': " + ec.message());
+    if (ec) throw OutputError("cannot create directory '" + draw_dir->string() + "': " + ec.message());  // a write error
   }
   ReportOptions opt;
   opt.max_explained = max_explained;

@@ -250,3 +250,80 @@ TEST_SUITE("well-formed pictures") {
     }
   }
 }
+
+namespace {
+
+const char* const kSetpriv = "/usr/bin/setpriv";  // util-linux: run as user nobody (65534)
+
+// exactgrasp run as user nobody in `d` (made writable by all, like /tmp).
+Result run_as_nobody(const TempDir& d, const std::vector<std::string>& args) {
+  fs::permissions(d.path(), fs::perms::all);
+  std::vector<std::string> a{"--reuid=65534", "--regid=65534", "--clear-groups", binary()};
+  a.insert(a.end(), args.begin(), args.end());
+  return run_in(d.path(), a, default_timeout(), std::string(), kSetpriv);
+}
+
+}  // namespace
+
+TEST_SUITE("-o and permissions") {
+  TEST_CASE("-o onto a root-owned mode-444 file: 'Permission denied' as the shell's > says, the file untouched") {
+    if (::access(kSetpriv, X_OK) != 0 || ::geteuid() != 0) {
+      MESSAGE("SKIP: needs root and " << kSetpriv << " to run as user nobody");
+      return;
+    }
+    TempDir d;
+    d.copy("cli/box5.txt", "box5.txt");
+    d.write("ro", "old\n");
+    fs::permissions(d.path() / "ro", fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+    // The premise: nobody may write in the directory but not the file, and the shell refuses.
+    const Result shell = run_in(d.path(), {"--reuid=65534", "--regid=65534", "--clear-groups", "/bin/sh", "-c", "echo x > ro"},
+                                default_timeout(), std::string(), kSetpriv);
+    CHECK(shell.status != 0);
+    CHECK(contains(shell.err, "Permission denied"));
+    for (const char* cmd : {"enumerate", "certify"}) {
+      const Result r = run_as_nobody(d, {cmd, "box5.txt", "-o", "ro"});
+      CLI_CHECK_STATUS(r, 2);  // was 0: replaced, and owned by nobody
+      CHECK_MESSAGE(contains(r.err, std::string("exactgrasp ") + cmd + ": cannot write 'ro': Permission denied"), r.err);
+      CHECK(!contains(r.err, "--help"));
+      CHECK(d.read("ro") == "old\n");
+      struct stat st {};
+      REQUIRE(::stat((d.path() / "ro").c_str(), &st) == 0);
+      CHECK(st.st_uid == 0);
+      CHECK((st.st_mode & 07777) == 0444);
+    }
+    for (const auto& e : fs::directory_iterator(d.path())) CHECK(!contains(e.path().filename().string(), ".tmp-"));
+    // Just off it: a file nobody may write is replaced (mode kept); root may write the 444 file.
+    d.write("rw", "old\n");
+    fs::permissions(d.path() / "rw", fs::perms::all);
+    const std::string triples = run_in(d, {"enumerate", "box5.txt"}).out;
+    REQUIRE(!triples.empty());
+    CLI_CHECK_STATUS(run_as_nobody(d, {"enumerate", "box5.txt", "-o", "rw"}), 0);
+    CHECK(d.read("rw") == triples);
+    CLI_CHECK_STATUS(run_in(d, {"enumerate", "box5.txt", "-o", "ro"}), 0);
+    CHECK(d.read("ro") == triples);
+  }
+
+  TEST_CASE("verify --draw DIR that cannot be created: a write error naming DIR and the reason, exit 2") {
+    TempDir d;
+    d.copy("cli/box5.txt", "box5.txt");
+    d.copy("cli/box5.theirs", "theirs.txt");
+    d.write("afile", "x\n");
+    const Result r = run_in(d, {"verify", "--draw", "afile/pics", "box5.txt", "theirs.txt"});
+    CLI_CHECK_STATUS(r, 2);
+    CHECK_MESSAGE(contains(r.err, "exactgrasp verify: cannot create directory 'afile/pics': Not a directory"), r.err);
+    CHECK(!contains(r.err, "--help"));  // not a usage error
+    CHECK(r.out.empty());
+    // An existing non-directory stays a usage error (docs/formats.md), and a creatable one works.
+    CHECK(contains(run_in(d, {"verify", "--draw", "afile", "box5.txt", "theirs.txt"}).err, "--help"));
+    CLI_CHECK_STATUS(run_in(d, {"verify", "--draw", "new/pics", "box5.txt", "theirs.txt"}), 1);
+    CHECK(fs::is_directory(d.path() / "new" / "pics"));
+    if (::access(kSetpriv, X_OK) == 0 && ::geteuid() == 0) {
+      fs::create_directory(d.path() / "locked");
+      fs::permissions(d.path() / "locked", fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                                               fs::perms::others_read | fs::perms::others_exec);
+      const Result p = run_as_nobody(d, {"verify", "--draw", "locked/pics", "box5.txt", "theirs.txt"});
+      CLI_CHECK_STATUS(p, 2);
+      CHECK_MESSAGE(contains(p.err, "cannot create directory 'locked/pics': Permission denied"), p.err);
+    }
+  }
+}

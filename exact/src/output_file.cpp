@@ -213,6 +213,11 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)), os_(nullptr) 
     struct stat st {};
     exists_ = ::stat(target_.c_str(), &st) == 0;
     if (exists_) {
+      // The shell's `>` would open it for writing: a file the user may not write (a root-owned
+      // 444 file in a directory the user may write) is refused, not replaced (and taken over).
+      const int probe = ::open(target_.c_str(), O_WRONLY | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);  // no O_TRUNC
+      if (probe < 0) fail("cannot write", errno);
+      ::close(probe);
       mode_ = st.st_mode & 07777;
       uid_ = st.st_uid;
       gid_ = st.st_gid;
