@@ -112,7 +112,89 @@ std::vector<Row> shown(const std::vector<Row>& rows) {
   return out;
 }
 
+// Run after a page has rendered: where text ends. Every element outside the pictures is checked
+// against the window's width (and the page's scroll width against it), every SVG <text> against
+// its picture's width (the viewBox's, in the picture's own pixels); the result, "width W scroll S"
+// and one line per offender, goes into <pre id="eg-measure"> for --dump-dom.
+const char* const kMeasure = R"JS(<script>
+(function () {
+  var W = document.documentElement.clientWidth, out = [];
+  document.querySelectorAll('body *').forEach(function (e) {
+    if (e.closest('svg') || e.id === 'eg-measure') return;
+    var r = e.getBoundingClientRect();
+    if (r.width > 0 && r.right > W) out.push('page: ' + e.tagName + ' ends at ' + r.right + ': ' + e.textContent.slice(0, 80));
+  });
+  document.querySelectorAll('svg').forEach(function (s) {
+    var w = s.viewBox.baseVal.width;
+    s.querySelectorAll('text').forEach(function (t) {
+      var b = t.getBBox();
+      if (b.width > 0 && b.x + b.width > w) out.push('picture: text ends at ' + (b.x + b.width) + ' of ' + w + ': ' + t.textContent.slice(0, 80));
+    });
+  });
+  var pre = document.createElement('pre');
+  pre.id = 'eg-measure';
+  pre.textContent = 'width ' + W + ' scroll ' + document.documentElement.scrollWidth + '\n' + out.join('\n');
+  document.body.append(pre);
+})();
+</script>)JS";
+
+// `page` (an HTML file in dir) with kMeasure appended, rendered at a window `width` pixels wide:
+// the offenders, "" if none (and the page needs no horizontal scrolling).
+std::string text_past_edge(const TempDir& dir, const std::string& page, int width) {
+  std::string html = dir.read(page);
+  const std::size_t body = html.rfind("</body>");
+  html = body == std::string::npos ? html + kMeasure : html.substr(0, body) + kMeasure + html.substr(body);
+  dir.write("measured.html", html);
+  const std::string out = "measure-" + std::to_string(width) + ".html";
+  chromium(dir, "--dump-dom --window-size=" + std::to_string(width) + ",900", "file://" + (dir / "measured.html"), out);
+  std::smatch m;
+  const std::string dom = dir.read(out);
+  REQUIRE_MESSAGE(std::regex_search(dom, m, std::regex("<pre id=\"eg-measure\">width ([0-9]+) scroll ([0-9]+)\n?([^<]*)</pre>")),
+                  dom.substr(0, 2000));
+  const int w = std::stoi(m[1]), scroll = std::stoi(m[2]);
+  CHECK(w > width - 40);  // the window's width, less a scroll bar at most
+  return (scroll > w ? "the page scrolls sideways: " + std::string(m[2]) + " > " + std::string(m[1]) + "\n" : "") +
+         std::string(m[3]);
+}
+
 }  // namespace
+
+TEST_CASE("draw's caption and legend and the report's 'why' column end inside the picture and the window at 1000 and 1400 px") {
+  TempDir dir;
+  // Explanations with long exact numbers: 7-digit decimals (the weakest direction's rationals
+  // filled the caption to its edge), and 150-digit ones (words wider than a line).
+  dir.write("mid.txt", "0.1234567 0.1234567 0 1 0.5123457\n0.9876543 0.0123457 0 1 0.5123457\n"
+                       "0.5123457 0.7777777 0.0123457 -1 0.3333337\n");
+  dir.write("huge.txt", "1." + std::string(150, '1') + " 0 0 1 1/2\n3 0." + std::string(150, '7') + " 0 1 1/2\n2 2 0 -1 1/2\n");
+  dir.write("box.txt", picture_fixtures::grid_box_text());
+  const std::vector<std::pair<std::string, std::string>> pictures = {
+      {"mid.txt", "0,1,2"}, {"huge.txt", "0,1,2"}, {"box.txt", "1,8,13"}, {"box.txt", "0,9,18"}};
+  for (const auto& [set, grasp] : pictures) {
+    const Result r = run_in(dir, {"draw", "--grasp", grasp, set, "-o", "p.svg"}, 60);
+    CLI_CHECK_STATUS(r, 0);
+    std::string svg = dir.read("p.svg");
+    REQUIRE(svg.find("<svg") != std::string::npos);
+    dir.write("picture.html", "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"></head><body>" +
+                                  svg.substr(svg.find("<svg")) + "</body></html>\n");
+    for (const int width : {1000, 1400}) {
+      const std::string past = text_past_edge(dir, "picture.html", width);
+      CHECK_MESSAGE(past.empty(), set << " --grasp " << grasp << " at " << width << " px:\n" << past);
+    }
+  }
+  // The report of the browser test below: its 'why' column at the right of the table.
+  const exactgrasp::ContactSet set = exactgrasp::read_contacts(picture_fixtures::grid_box_text(), "box.txt");
+  const std::vector<std::string> truth = lines_of(independent::canonical_list(set, false));
+  std::string theirs;
+  for (std::size_t k = 0; k < truth.size(); ++k)
+    if (k < 200 || k >= 205) theirs += truth[k] + "\n";
+  theirs += "0 9 18\n14 16 19\n8 15 27\n";
+  dir.write("theirs.txt", theirs);
+  CLI_CHECK_STATUS(run_in(dir, {"verify", "--html", "report.html", "box.txt", "theirs.txt"}, 60), 1);
+  for (const int width : {1000, 1400}) {
+    const std::string past = text_past_edge(dir, "report.html", width);
+    CHECK_MESSAGE(past.empty(), "the report at " << width << " px:\n" << past);
+  }
+}
 
 TEST_CASE("verify --html: a self-contained page, checked in headless chromium") {
   TempDir dir;

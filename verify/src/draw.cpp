@@ -22,33 +22,69 @@ std::size_t utf8_chars(const std::string& t, std::size_t end = std::string::npos
   return n;
 }
 
-// A caption line cut at spaces into lines of at most `width` characters (continuations indented),
-// so that nothing runs off the picture. Counts UTF-8 characters, never splits one.
-std::vector<std::string> wrap(const std::string& line, std::size_t width) {
+// Advance widths of DejaVu Sans, Debian's sans-serif (wider than Helvetica or Liberation Sans),
+// in thousandths of the font size, of ' ' .. '~' (measured in Chromium, rounded up).
+constexpr std::array<unsigned short, 95> kAdvance = {
+    318, 401, 460, 838, 637, 951, 780, 275, 391, 391, 500, 838, 318, 361, 318, 337, 637, 637, 637,  637,
+    637, 637, 637, 637, 637, 637, 337, 337, 838, 838, 838, 531, 1000, 685, 687, 699, 771, 632, 576, 775,
+    752, 295, 295, 656, 558, 863, 749, 788, 604, 788, 695, 635, 611, 732, 685, 989, 686, 611, 686, 391,
+    337, 391, 838, 500, 500, 613, 635, 550, 635, 616, 353, 635, 634, 278, 278, 580, 278, 975, 634, 612,
+    635, 635, 412, 521, 393, 634, 592, 818, 592, 592, 525, 637, 337, 637, 838};
+// The advance of the character starting at t[k] (0 for a UTF-8 continuation byte): the table's
+// for ASCII (a control character is drawn as a space), a wider one than any glyph of the
+// project's texts (λ, Σ, −, ·, —, ≥, U+FFFD) for the rest.
+unsigned advance(const std::string& t, std::size_t k) {
+  const auto c = static_cast<unsigned char>(t[k]);
+  if ((c & 0xC0U) == 0x80U) return 0;
+  if (c < 0x20U) return kAdvance[0];
+  return c < 0x7FU ? kAdvance[c - 0x20U] : 1050;
+}
+
+// The estimated width in pixels of text at font size `size`.
+double text_px(const std::string& t, double size) {
+  double w = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) w += advance(t, k);
+  return w * size / 1000;
+}
+
+// A caption or legend line cut into lines at most `room` pixels wide at font size `size` (a
+// continuation, marked by 4 leading spaces, has `indent` pixels less): at the last space that
+// fits; a word wider than a line by itself (a number of many digits) is cut where it fills the
+// line. Never splits a UTF-8 character; takes time linear in the line.
+std::vector<std::string> wrap(const std::string& line, double room, double indent, double size) {
   std::vector<std::string> out;
-  std::string rest = line;
-  bool first = true;
+  std::size_t at = 0;
   while (true) {
-    const std::string prefix = first ? "" : "    ";
-    const std::size_t room = width - prefix.size();
-    if (utf8_chars(rest) <= room) {
-      out.push_back(prefix + rest);
+    const double avail = (out.empty() ? room : room - indent) * 1000 / size;  // in thousandths
+    const std::string prefix = out.empty() ? "" : "    ";
+    double w = 0;
+    std::size_t k = at, space = std::string::npos, fill = at;
+    for (; k < line.size(); ++k) {
+      const unsigned a = advance(line, k);
+      if (a && w + a > avail) break;
+      if (a) fill = k;  // a character starts here and fits
+      w += a;
+      if (line[k] == ' ') space = k;
+    }
+    if (k == line.size()) {
+      out.push_back(prefix + line.substr(at));
       return out;
     }
-    // The last space within `room` characters; else the first space; else keep the line whole.
-    std::size_t cut = std::string::npos;
-    for (std::size_t k = 0; k < rest.size(); ++k)
-      if (rest[k] == ' ') {
-        if (utf8_chars(rest, k) <= room || cut == std::string::npos) cut = k;
-        if (utf8_chars(rest, k) > room) break;
-      }
-    if (cut == std::string::npos || cut == 0) {
-      out.push_back(prefix + rest);
-      return out;
+    // The last space that fits, unless the word after it would not fit on a line of its own
+    // either: then the line is filled up to the character that does not fit (at least one).
+    std::size_t cut = space != std::string::npos && space > at ? space : at;
+    if (cut != at) {
+      double word = 0;
+      for (std::size_t j = space + 1; j < line.size() && line[j] != ' ' && word <= (room - indent) * 1000 / size; ++j)
+        word += advance(line, j);
+      if (word > (room - indent) * 1000 / size) cut = at;
     }
-    out.push_back(prefix + rest.substr(0, cut));
-    rest = rest.substr(cut + 1);
-    first = false;
+    if (cut == at) {
+      cut = fill + 1;
+      while (cut < line.size() && advance(line, cut) == 0) ++cut;
+    }
+    out.push_back(prefix + line.substr(at, cut - at));
+    at = cut < line.size() && line[cut] == ' ' ? cut + 1 : cut;
   }
 }
 
@@ -62,12 +98,14 @@ std::string num(double v) {
   return b;
 }
 
-// Characters per caption line at font-size 12 across the 800-pixel picture.
-constexpr std::size_t kCaptionWidth = 118;
 // Picture layout (pixels): the view on the left, a column for overview, legend and scale.
 constexpr double kWidth = 800, kViewW = 620, kViewMaxH = 600, kMargin = 64;
 constexpr double kSideX = 634, kSideW = 158;
-constexpr std::size_t kSideChars = 24;  // legend characters per line at font-size 11
+// The caption (font-size 12) starts at x = 10, its continuations at 30; the legend's text
+// (font-size 11) at kSideX + 24. Both end 6 pixels before the picture's right edge.
+constexpr double kCaptionX = 10, kCaptionIndent = 20, kLegendX = kSideX + 24, kRightPad = 6;
+// At most this many lines per caption entry: a 100,000-digit margin is cut, saying so.
+constexpr std::size_t kCaptionMaxLines = 12;
 // Estimated text extents at font-size 12 (DejaVu Sans / Helvetica-like: digits 7.6 px, letters
 // narrower on average): used to keep labels apart.
 constexpr double kCharW = 7.4, kBoldCharW = 8.2;
@@ -474,7 +512,7 @@ std::string draw_svg(const ContactSet& set, const DrawOptions& opt) {
   const double overview_h = 112;
   side_h += overview_h + 14;
   for (const auto& [kind, text] : legend) {
-    legend_lines.push_back(wrap(text, kSideChars));
+    legend_lines.push_back(wrap(text, kWidth - kRightPad - kLegendX, 0, 11));
     side_h += 14.0 * static_cast<double>(legend_lines.back().size()) + 6;
   }
   side_h += 48;                         // scale bar
@@ -501,8 +539,24 @@ std::string draw_svg(const ContactSet& set, const DrawOptions& opt) {
       for (const auto& c : ex->conditions) caption.push_back("condition " + c);
     }
     std::vector<std::string> wrapped;
-    for (const auto& line : caption)
-      for (auto& part : wrap(line, kCaptionWidth)) wrapped.push_back(std::move(part));
+    const double room = kWidth - kRightPad - kCaptionX;
+    for (const auto& line : caption) {
+      std::vector<std::string> parts = wrap(line, room, kCaptionIndent, 12);
+      if (parts.size() > kCaptionMaxLines) {
+        // The first lines, the last one shortened to make room for saying that it was cut.
+        const std::string note = " ... (cut: " + std::to_string(utf8_chars(line)) + " characters in all)";
+        std::string last = parts[kCaptionMaxLines - 1].substr(4);  // a continuation, without its mark
+        while (!last.empty() && text_px(last + note, 12) > room - kCaptionIndent)
+          while (!last.empty()) {  // one UTF-8 character off the end: its continuation bytes, its lead
+            const auto c = static_cast<unsigned char>(last.back());
+            last.pop_back();
+            if ((c & 0xC0U) != 0x80U) break;
+          }
+        parts.resize(kCaptionMaxLines);
+        parts.back() = "    " + last + note;
+      }
+      for (auto& part : parts) wrapped.push_back(std::move(part));
+    }
     caption = std::move(wrapped);
   }
   const double H = view_h + (caption.empty() ? 0 : 18.0 * static_cast<double>(caption.size()) + 14);

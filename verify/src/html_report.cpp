@@ -45,7 +45,8 @@ th { background: #f2f2f2; }
 .details { margin: .2em 0; padding-left: 1.2em; max-width: 46em; }
 .cert { margin-top: .4em; max-width: 46em; }
 .cert code, .raw { font-size: 12px; word-break: break-all; }
-.pic svg { width: 420px; height: auto; border: 1px solid #eee; cursor: zoom-in; }
+td.why { min-width: 14em; overflow-wrap: anywhere; }
+.pic svg { width: clamp(240px, 30vw, 420px); height: auto; border: 1px solid #eee; cursor: zoom-in; }
 .pic.big svg { width: 800px; cursor: zoom-out; }
 .margin, .grasp { font-family: monospace; white-space: nowrap; }
 .pic .note { display: block; max-width: 18em; }
