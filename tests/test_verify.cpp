@@ -307,24 +307,42 @@ TEST_CASE("draw: an SVG with every contact, the grasp and its witness") {
   CHECK(svg.find("extra 1 2 3 &lt;&amp;&gt;") != std::string::npos);  // escaped
   CHECK(svg.find("<&>") == std::string::npos);
   // Long caption lines are wrapped at spaces, none longer than the picture's width, no word lost,
-  // no UTF-8 character split.
+  // no UTF-8 character split. Widths: DejaVu Sans (Debian's sans-serif) at font-size 12, 'w'
+  // 0.818 em, digits 0.637, '−' 0.838, space 0.318; a line starts at x = 10 (a continuation at
+  // 30) in the 800-pixel picture. (test_html_report measures every line in a browser.)
   std::string words;
   for (int k = 0; k < 60; ++k) words += (k ? " " : "") + std::string("w") + std::to_string(k) + "−";
   opt.title = words;
   const std::string wide = draw_svg(set, opt);
   std::string joined;
-  std::size_t caption_lines = 0;
+  std::size_t caption_lines = 0, title_lines = 0;
   for (std::size_t p = wide.find("<text class=\"caption\""); p != std::string::npos;
        p = wide.find("<text class=\"caption\"", p + 1)) {
     const std::size_t b = wide.find('>', p) + 1, end = wide.find("</text>", b);
-    std::string line = wide.substr(b, end - b);
-    std::size_t chars = 0;
-    for (unsigned char c : line) chars += (c & 0xC0) != 0x80;
-    CHECK(chars <= 118);
-    if (caption_lines++ < 3) joined += (joined.empty() ? "" : " ") + line;
+    const std::string line = wide.substr(b, end - b);
+    const double x = std::stod(wide.substr(wide.find("x=\"", p) + 3));
+    ++caption_lines;
+    if (joined.size() >= words.size()) continue;
+    double em = 0;
+    for (std::size_t k = 0; k < line.size(); ++k) {
+      const char c = line[k];
+      if (c == 'w') em += 0.818;
+      else if (c >= '0' && c <= '9') em += 0.637;
+      else if (c == ' ') em += 0.318;
+      else if (line.compare(k, 3, "−") == 0) {
+        em += 0.838;
+        k += 2;
+      } else {
+        FAIL_CHECK("unexpected character in the title's line: " << line);
+      }
+    }
+    CHECK(x + 12 * em <= 800);
+    joined += (joined.empty() ? "" : " ") + line;
+    ++title_lines;
   }
-  CHECK(caption_lines > 3);
-  CHECK(joined == words);  // the title took the first three lines
+  CHECK(title_lines >= 3);
+  CHECK(caption_lines > title_lines);
+  CHECK(joined == words);  // the title took the first lines, whole
   // Without a grasp: just the contacts and cones.
   const std::string plain = draw_svg(set, DrawOptions{});
   CHECK(plain.find("<polygon") != std::string::npos);
