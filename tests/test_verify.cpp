@@ -343,6 +343,34 @@ TEST_CASE("draw: an SVG with every contact, the grasp and its witness") {
   CHECK(title_lines >= 3);
   CHECK(caption_lines > title_lines);
   CHECK(joined == words);  // the title took the first lines, whole
+  // A number wider than a line is cut inside it, filling each line (digits 0.637 em: 102 on the
+  // first line, 99 on a continuation); one of thousands of digits keeps 12 lines, saying so.
+  const auto caption_of = [&](const std::string& title) {
+    DrawOptions o;
+    o.title = title;
+    const std::string pic = draw_svg(set, o);
+    std::vector<std::string> out;
+    for (std::size_t p = pic.find("<text class=\"caption\""); p != std::string::npos;
+         p = pic.find("<text class=\"caption\"", p + 1)) {
+      const std::size_t b = pic.find('>', p) + 1;
+      out.push_back(pic.substr(b, pic.find("</text>", b) - b));
+    }
+    return out;
+  };
+  const std::vector<std::string> digits = caption_of(std::string(300, '7') + " end");
+  REQUIRE(digits.size() == 4);
+  CHECK(digits[0] == std::string(102, '7'));
+  CHECK(digits[1] == std::string(99, '7'));
+  CHECK(digits[2] == std::string(99, '7'));
+  CHECK(digits[3] == "end");
+  const std::vector<std::string> cut = caption_of(std::string(2000, '7'));
+  REQUIRE(cut.size() == 12);
+  CHECK(cut[10] == std::string(99, '7'));
+  const std::string note = " ... (cut: 2000 characters in all)";
+  REQUIRE(cut[11].size() > note.size());
+  CHECK(cut[11].substr(cut[11].size() - note.size()) == note);
+  CHECK(cut[11].substr(0, cut[11].size() - note.size()) == std::string(cut[11].size() - note.size(), '7'));
+  CHECK(cut[11].size() - note.size() < 99);  // shortened to make room for the note
   // Without a grasp: just the contacts and cones.
   const std::string plain = draw_svg(set, DrawOptions{});
   CHECK(plain.find("<polygon") != std::string::npos);

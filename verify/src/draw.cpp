@@ -60,11 +60,11 @@ std::vector<std::string> wrap(const std::string& line, double room, double inden
     double w = 0;
     std::size_t k = at, space = std::string::npos, fill = at;
     for (; k < line.size(); ++k) {
+      if (line[k] == ' ') space = k;  // what comes before it fits
       const unsigned a = advance(line, k);
       if (a && w + a > avail) break;
       if (a) fill = k;  // a character starts here and fits
       w += a;
-      if (line[k] == ' ') space = k;
     }
     if (k == line.size()) {
       out.push_back(prefix + line.substr(at));
