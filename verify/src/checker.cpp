@@ -71,16 +71,26 @@ std::vector<mpz_class> integers(const std::vector<Q>& q) {
 }
 
 
+// The core, built for one contact set: more than kCompleteMaxContacts contacts, or a table that
+// cannot be allocated, is an InputError naming the numbers.
+egc* new_core(const ContactSet& set, std::size_t arity, bool complete) {
+  const Where where{set.source, 0, 0, ""};
+  if (set.size() > kCompleteMaxContacts)
+    throw InputError(where, std::to_string(set.size()) + " contacts: the checker takes at most " +
+                                std::to_string(kCompleteMaxContacts) + " (2^20)");
+  egc* c = egc_new(set.size(), static_cast<unsigned>(arity), complete ? 1 : 0);
+  if (!c && complete)
+    throw InputError(where, std::to_string(set.size()) + " contacts: out of memory for check --complete's table of " +
+                                std::to_string(complete_check_bytes(set.size(), arity)) + " bytes (a byte per " +
+                                (arity == 2 ? "pair" : "triple") + ")");
+  if (!c) throw InputError(where, std::to_string(set.size()) + " contacts: out of memory for the checker");
+  return c;
+}
+
 class CoreChecker {
  public:
   CoreChecker(const ContactSet& set, std::size_t arity, bool complete)
-      : set_(set), arity_(arity), c_(egc_new(set.size(), static_cast<unsigned>(arity), complete ? 1 : 0)) {
-    if (!c_)
-      throw InputError(Where{set.source, 0, 0, "contacts"},
-                       complete ? "a complete proof of " + std::to_string(set.size()) +
-                                      " contacts needs one byte per grasp of " + std::to_string(arity) +
-                                      ": no memory for that"
-                                : std::string("no memory for the checker"));
+      : set_(set), arity_(arity), c_(new_core(set, arity, complete)) {
     for (std::size_t i = 0; i < set.size(); ++i) {
       const Contact& k = set.contacts[i];
       mpq_class q[6] = {k.p.x, k.p.y, k.left.x, k.left.y, k.right.x, k.right.y};
@@ -133,6 +143,12 @@ class CoreChecker {
 };
 
 }  // namespace
+
+std::uint64_t complete_check_bytes(std::size_t n, std::size_t arity) {
+  const std::uint64_t m = n;  // n < 2^21: n (n - 1) (n - 2) < 2^63
+  if (m < arity) return 1;
+  return (arity == 2 ? m * (m - 1) / 2 : m * (m - 1) * (m - 2) / 6) + 1;
+}
 
 std::string contacts_sha256(const ContactSet& set) {
   const std::string text = Prover::canonical_contacts(set);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "exactgrasp/exact/oracle.hpp"
+#include "exactgrasp/exact/reader.hpp"
 
 namespace exactgrasp {
 namespace {
@@ -21,33 +22,69 @@ std::size_t utf8_chars(const std::string& t, std::size_t end = std::string::npos
   return n;
 }
 
-// A caption line cut at spaces into lines of at most `width` characters (continuations indented),
-// so that nothing runs off the picture. Counts UTF-8 characters, never splits one.
-std::vector<std::string> wrap(const std::string& line, std::size_t width) {
+// Advance widths of DejaVu Sans, Debian's sans-serif (wider than Helvetica or Liberation Sans),
+// in thousandths of the font size, of ' ' .. '~' (measured in Chromium, rounded up).
+constexpr std::array<unsigned short, 95> kAdvance = {
+    318, 401, 460, 838, 637, 951, 780, 275, 391, 391, 500, 838, 318, 361, 318, 337, 637, 637, 637,  637,
+    637, 637, 637, 637, 637, 637, 337, 337, 838, 838, 838, 531, 1000, 685, 687, 699, 771, 632, 576, 775,
+    752, 295, 295, 656, 558, 863, 749, 788, 604, 788, 695, 635, 611, 732, 685, 989, 686, 611, 686, 391,
+    337, 391, 838, 500, 500, 613, 635, 550, 635, 616, 353, 635, 634, 278, 278, 580, 278, 975, 634, 612,
+    635, 635, 412, 521, 393, 634, 592, 818, 592, 592, 525, 637, 337, 637, 838};
+// The advance of the character starting at t[k] (0 for a UTF-8 continuation byte): the table's
+// for ASCII (a control character is drawn as a space), a wider one than any glyph of the
+// project's texts (λ, Σ, −, ·, —, ≥, U+FFFD) for the rest.
+unsigned advance(const std::string& t, std::size_t k) {
+  const auto c = static_cast<unsigned char>(t[k]);
+  if ((c & 0xC0U) == 0x80U) return 0;
+  if (c < 0x20U) return kAdvance[0];
+  return c < 0x7FU ? kAdvance[c - 0x20U] : 1050;
+}
+
+// The estimated width in pixels of text at font size `size`.
+double text_px(const std::string& t, double size) {
+  double w = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) w += advance(t, k);
+  return w * size / 1000;
+}
+
+// A caption or legend line cut into lines at most `room` pixels wide at font size `size` (a
+// continuation, marked by 4 leading spaces, has `indent` pixels less): at the last space that
+// fits; a word wider than a line by itself (a number of many digits) is cut where it fills the
+// line. Never splits a UTF-8 character; takes time linear in the line.
+std::vector<std::string> wrap(const std::string& line, double room, double indent, double size) {
   std::vector<std::string> out;
-  std::string rest = line;
-  bool first = true;
+  std::size_t at = 0;
   while (true) {
-    const std::string prefix = first ? "" : "    ";
-    const std::size_t room = width - prefix.size();
-    if (utf8_chars(rest) <= room) {
-      out.push_back(prefix + rest);
+    const double avail = (out.empty() ? room : room - indent) * 1000 / size;  // in thousandths
+    const std::string prefix = out.empty() ? "" : "    ";
+    double w = 0;
+    std::size_t k = at, space = std::string::npos, fill = at;
+    for (; k < line.size(); ++k) {
+      if (line[k] == ' ') space = k;  // what comes before it fits
+      const unsigned a = advance(line, k);
+      if (a && w + a > avail) break;
+      if (a) fill = k;  // a character starts here and fits
+      w += a;
+    }
+    if (k == line.size()) {
+      out.push_back(prefix + line.substr(at));
       return out;
     }
-    // The last space within `room` characters; else the first space; else keep the line whole.
-    std::size_t cut = std::string::npos;
-    for (std::size_t k = 0; k < rest.size(); ++k)
-      if (rest[k] == ' ') {
-        if (utf8_chars(rest, k) <= room || cut == std::string::npos) cut = k;
-        if (utf8_chars(rest, k) > room) break;
-      }
-    if (cut == std::string::npos || cut == 0) {
-      out.push_back(prefix + rest);
-      return out;
+    // The last space that fits, unless the word after it would not fit on a line of its own
+    // either: then the line is filled up to the character that does not fit (at least one).
+    std::size_t cut = space != std::string::npos && space > at ? space : at;
+    if (cut != at) {
+      double word = 0;
+      for (std::size_t j = space + 1; j < line.size() && line[j] != ' ' && word <= (room - indent) * 1000 / size; ++j)
+        word += advance(line, j);
+      if (word > (room - indent) * 1000 / size) cut = at;
     }
-    out.push_back(prefix + rest.substr(0, cut));
-    rest = rest.substr(cut + 1);
-    first = false;
+    if (cut == at) {
+      cut = fill + 1;
+      while (cut < line.size() && advance(line, cut) == 0) ++cut;
+    }
+    out.push_back(prefix + line.substr(at, cut - at));
+    at = cut < line.size() && line[cut] == ' ' ? cut + 1 : cut;
   }
 }
 
@@ -61,12 +98,14 @@ std::string num(double v) {
   return b;
 }
 
-// Characters per caption line at font-size 12 across the 800-pixel picture.
-constexpr std::size_t kCaptionWidth = 118;
 // Picture layout (pixels): the view on the left, a column for overview, legend and scale.
 constexpr double kWidth = 800, kViewW = 620, kViewMaxH = 600, kMargin = 64;
 constexpr double kSideX = 634, kSideW = 158;
-constexpr std::size_t kSideChars = 24;  // legend characters per line at font-size 11
+// The caption (font-size 12) starts at x = 10, its continuations at 30; the legend's text
+// (font-size 11) at kSideX + 24. Both end 6 pixels before the picture's right edge.
+constexpr double kCaptionX = 10, kCaptionIndent = 20, kLegendX = kSideX + 24, kRightPad = 6;
+// At most this many lines per caption entry: a 100,000-digit margin is cut, saying so.
+constexpr std::size_t kCaptionMaxLines = 12;
 // Estimated text extents at font-size 12 (DejaVu Sans / Helvetica-like: digits 7.6 px, letters
 // narrower on average): used to keep labels apart.
 constexpr double kCharW = 7.4, kBoldCharW = 8.2;
@@ -104,11 +143,19 @@ Box text_box(double x, double y, const std::string& s, bool bold) {
 }
 
 // Greedy label placement: each label takes the first candidate position whose box lies in the
-// area and overlaps no box taken before (labels, contact dots, markers).
+// area and overlaps no box taken before (labels, contact dots, markers). The boxes are kept in a
+// grid of 32-pixel cells, so that a candidate is compared only with the boxes of the cells it
+// touches: first the labels placed (which do not overlap each other, so a cell holds a few), then
+// the obstacles, the latest first, each distinct box once (thousands of co-located contacts are
+// one box). Placement stays near-linear in the number of labels, with the same result as
+// comparing every candidate with every box.
 class LabelPlacer {
  public:
-  explicit LabelPlacer(Box area) : area_(area) {}
-  void block(const Box& b) { taken_.push_back(b); }
+  explicit LabelPlacer(Box area)
+      : area_(area), cols_(cells(area.x1 - area.x0)), rows_(cells(area.y1 - area.y0)), grid_(cols_ * rows_) {}
+  void block(const Box& b) {
+    if (blocked_.insert({b.x0, b.y0, b.x1, b.y1}).second) add(b, false);
+  }
   // Candidates are box centres; returns the text's start and baseline.
   std::optional<P2> place(const std::vector<P2>& centres, const std::string& text, bool bold) {
     const double w = text_width(text, bold) + 2;
@@ -116,9 +163,8 @@ class LabelPlacer {
       if (!finite(c)) continue;
       const P2 at{c.x - w / 2 + 1, c.y + 3.5};
       const Box b = text_box(at.x, at.y, text, bold);
-      if (!inside(b, area_)) continue;
-      if (std::any_of(taken_.begin(), taken_.end(), [&](const Box& t) { return overlap(t, b); })) continue;
-      taken_.push_back(b);
+      if (!inside(b, area_) || taken(b)) continue;
+      add(b, true);
       return at;
     }
     return std::nullopt;
@@ -146,8 +192,48 @@ class LabelPlacer {
   }
 
  private:
+  static constexpr double kCell = 32;
+  static std::size_t cells(double extent) {
+    return std::isfinite(extent) && extent > kCell ? static_cast<std::size_t>(std::ceil(extent / kCell)) : 1;
+  }
+  // The grid cell of a coordinate (clamped to the grid: boxes beyond the area share its border).
+  static std::size_t cell(double v, double origin, std::size_t count) {
+    const double k = std::floor((v - origin) / kCell);
+    if (!(k > 0)) return 0;  // NaN too
+    return k >= static_cast<double>(count - 1) ? count - 1 : static_cast<std::size_t>(k);
+  }
+  // Calls f(cell) for every cell the box touches.
+  template <class F>
+  void for_cells(const Box& b, F&& f) {
+    const std::size_t c0 = cell(b.x0, area_.x0, cols_), c1 = cell(b.x1, area_.x0, cols_);
+    const std::size_t r0 = cell(b.y0, area_.y0, rows_), r1 = cell(b.y1, area_.y0, rows_);
+    for (std::size_t r = r0; r <= r1; ++r)
+      for (std::size_t c = c0; c <= c1; ++c) f(grid_[r * cols_ + c]);
+  }
+  struct Cell {
+    std::vector<std::size_t> labels, obstacles;  // the boxes touching the cell
+  };
+  void add(const Box& b, bool label) {
+    const std::size_t k = boxes_.size();
+    boxes_.push_back(b);
+    for_cells(b, [&](Cell& in) { (label ? in.labels : in.obstacles).push_back(k); });
+  }
+  // Whether b overlaps a box taken: two overlapping boxes share a point, hence a cell.
+  bool taken(const Box& b) {
+    bool hit = false;
+    const auto scan = [&](const std::vector<std::size_t>& in) {
+      for (auto k = in.rbegin(); k != in.rend() && !hit; ++k) hit = overlap(boxes_[*k], b);
+    };
+    for_cells(b, [&](const Cell& in) { scan(in.labels); });
+    for_cells(b, [&](const Cell& in) { scan(in.obstacles); });
+    return hit;
+  }
+
   Box area_;
-  std::vector<Box> taken_;
+  std::size_t cols_, rows_;
+  std::vector<Cell> grid_;
+  std::vector<Box> boxes_;
+  std::set<std::array<double, 4>> blocked_;  // the obstacles, each once
 };
 
 // The part of the line p + t d (t real) inside the rectangle, if any (Liang–Barsky).
@@ -265,16 +351,24 @@ std::string arrow(const P2& a, const P2& b, const char* color, double width, con
 }  // namespace
 
 std::string xml_escape(const std::string& s) {
+  const std::string u = valid_utf8(s);
   std::string o;
-  for (char c : s) {
+  for (std::size_t k = 0; k < u.size(); ++k) {
+    const char c = u[k];
     switch (c) {
       case '&': o += "&amp;"; break;
       case '<': o += "&lt;"; break;
       case '>': o += "&gt;"; break;
       case '"': o += "&quot;"; break;
       default:
-        if (static_cast<unsigned char>(c) < 0x20) o += ' ';
-        else o += c;
+        if (static_cast<unsigned char>(c) < 0x20) {
+          o += ' ';
+        } else if (c == '\xEF' && k + 2 < u.size() && u[k + 1] == '\xBF' && (u[k + 2] == '\xBE' || u[k + 2] == '\xBF')) {
+          o += "\xEF\xBF\xBD";  // U+FFFE and U+FFFF are not XML characters
+          k += 2;
+        } else {
+          o += c;
+        }
     }
   }
   return o;
@@ -418,7 +512,7 @@ std::string draw_svg(const ContactSet& set, const DrawOptions& opt) {
   const double overview_h = 112;
   side_h += overview_h + 14;
   for (const auto& [kind, text] : legend) {
-    legend_lines.push_back(wrap(text, kSideChars));
+    legend_lines.push_back(wrap(text, kWidth - kRightPad - kLegendX, 0, 11));
     side_h += 14.0 * static_cast<double>(legend_lines.back().size()) + 6;
   }
   side_h += 48;                         // scale bar
@@ -445,8 +539,24 @@ std::string draw_svg(const ContactSet& set, const DrawOptions& opt) {
       for (const auto& c : ex->conditions) caption.push_back("condition " + c);
     }
     std::vector<std::string> wrapped;
-    for (const auto& line : caption)
-      for (auto& part : wrap(line, kCaptionWidth)) wrapped.push_back(std::move(part));
+    const double room = kWidth - kRightPad - kCaptionX;
+    for (const auto& line : caption) {
+      std::vector<std::string> parts = wrap(line, room, kCaptionIndent, 12);
+      if (parts.size() > kCaptionMaxLines) {
+        // The first lines, the last one shortened to make room for saying that it was cut.
+        const std::string note = " ... (cut: " + std::to_string(utf8_chars(line)) + " characters in all)";
+        std::string last = parts[kCaptionMaxLines - 1].substr(4);  // a continuation, without its mark
+        while (!last.empty() && text_px(last + note, 12) > room - kCaptionIndent)
+          while (!last.empty()) {  // one UTF-8 character off the end: its continuation bytes, its lead
+            const auto c = static_cast<unsigned char>(last.back());
+            last.pop_back();
+            if ((c & 0xC0U) != 0x80U) break;
+          }
+        parts.resize(kCaptionMaxLines);
+        parts.back() = "    " + last + note;
+      }
+      for (auto& part : parts) wrapped.push_back(std::move(part));
+    }
     caption = std::move(wrapped);
   }
   const double H = view_h + (caption.empty() ? 0 : 18.0 * static_cast<double>(caption.size()) + 14);
