@@ -41,10 +41,12 @@ void print_stats(const std::string& engine, const EngineStats* es, const FilterS
                    static_cast<unsigned long long>(es->proposed[s]), static_cast<unsigned long long>(es->found[s]),
                    static_cast<unsigned long long>(es->only[s]));
     std::fprintf(stderr, "stats: (b): source %.3f s, its exact tests %.3f s; row evaluations %llu, exact tests of "
-                         "(b)-only candidates %llu (rejected %llu), rows refusing an arc's wrench %llu\n",
+                         "(b)-only candidates %llu (rejected %llu), rows refusing an arc's wrench %llu, contacts whose A.1 row "
+                         "disagrees with the split %llu\n",
                  es->seconds_case_b, es->seconds_b_tests, static_cast<unsigned long long>(es->b_row_evaluations),
                  static_cast<unsigned long long>(es->b_tested), static_cast<unsigned long long>(es->b_rejected),
-                 static_cast<unsigned long long>(es->b_arc_row_mismatch));
+                 static_cast<unsigned long long>(es->b_arc_row_mismatch),
+                 static_cast<unsigned long long>(es->b_a1_row_mismatch));
     std::fprintf(stderr, "stats: (b) row evaluations by condition:");
     for (unsigned c = 0; c < static_cast<unsigned>(Condition::kCount); ++c)
       if (es->b_evaluations[c])
@@ -258,7 +260,6 @@ int cmd_enumerate(Args& args) {
     if (*m == "wholesale") case_b = CaseBMode::wholesale;
     else if (*m != "rows") throw UsageError("unknown --case-b '" + *m + "' (expected rows or wholesale)");
     if (engine != "exact" && engine != "fast") throw UsageError("--case-b applies to the engines exact and fast");
-    if (args.has("--shadow")) throw UsageError("--shadow runs the rows (--case-b rows)");
   }
   const bool pairs = args.has("--pairs");
   ReadOptions read_options{args.has("--as-double")};
@@ -275,7 +276,7 @@ int cmd_enumerate(Args& args) {
   if (args.has("--json") && !args.has("--shadow")) throw UsageError("--json goes with --shadow");
   if (args.has("--shadow")) {
     if (engine != "fast") throw UsageError("--shadow runs with --engine fast");
-    const fast::ShadowReport r = fast::run_shadow(set, tol, pairs);
+    const fast::ShadowReport r = fast::run_shadow(set, tol, pairs, case_b);
     if (auto path = args.value("-o")) {  // the fast engine's grasp list, as without --shadow
       AtomicFile f(*path);
       GraspOut out(f.stream());

@@ -118,6 +118,8 @@ TEST_CASE("engine equals brute force on random small-integer configurations") {
     rule_holds += st.proposed[EngineStats::kEdge] > 0;
     rule_refuses += edge_evals > st.proposed[EngineStats::kEdge];
     if (st.anchors_without_frame == 0) CHECK(st.b_tested == 0);
+    CHECK(st.b_a1_row_mismatch == 0);  // exact signs: the seed's rows agree with the geometric split
+    CHECK(st.b_arc_row_mismatch == 0);
     if (got != want) {
       std::string text;
       for (const auto& c : s.contacts)
@@ -166,6 +168,7 @@ TEST_CASE("Case (b) by rows equals the brute force and the wholesale source on e
       CHECK(engine(g.set, &sr) == want);
       CHECK(engine(g.set, &sw, CaseBMode::wholesale) == want);
       CHECK(sr.b_arc_row_mismatch == 0);  // exact signs: every wrench of an arc satisfies its row
+      CHECK(sr.b_a1_row_mismatch == 0);   // and A.1's row (C3's at-A class) agrees with the split
       CHECK(sr.b_tested <= sw.b_tested);
       // Rows: the (b) source tests nothing (anchors without a frame keep the wholesale proposals).
       if (sr.anchors_without_frame == 0) CHECK(sr.b_tested == 0);
@@ -238,6 +241,7 @@ TEST_CASE("the rule 'a on F_l's boundary' on and 2^-60 off its boundary, every c
         CHECK(engine(s, &sw, CaseBMode::wholesale) == want);
         CHECK(sr.b_tested == 0);
         CHECK(sr.b_arc_row_mismatch == 0);
+        CHECK(sr.b_a1_row_mismatch == 0);
         (want.empty() ? not_fc : fc) += 1;
         by_rule += sr.found[EngineStats::kEdge];
       }

@@ -153,6 +153,12 @@ int WrenchTable::coef_sign(std::size_t r, std::size_t p, std::size_t q) const {
   return sgn(mpz_class(x[0] * y[0] + x[1] * y[1] + x[2] * y[2]));
 }
 
+int WrenchTable::dot_sign(std::size_t a, std::size_t b) const {
+  const auto& u = scaled_[a];
+  const auto& v = scaled_[b];
+  return sgn(mpz_class(u[0] * v[0] + u[1] * v[1] + u[2] * v[2]));
+}
+
 WrenchTable::FrameRow WrenchTable::frame_row(std::size_t il, std::size_t ir) const {
   FrameRow f{};
   const auto frame = AnchorFrame::make(exact_[il], exact_[ir]);

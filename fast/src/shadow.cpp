@@ -13,6 +13,7 @@ std::string question_text(const ShadowDisagreement& d) {
   const auto& w = d.wrenches;
   if (d.question == std::string("parallel"))
     return wrench_name(w[0]) + " parallel to " + wrench_name(w[1]);
+  if (d.question == std::string("dot sign")) return "sign " + wrench_name(w[0]) + " · " + wrench_name(w[1]);
   if (d.question == std::string("coefficient sign"))
     return "sign of the " + wrench_name(w[2]) + " coefficient of " + wrench_name(w[0]) + " in the basis " +
            wrench_name(w[1]) + ", " + wrench_name(w[2]);
@@ -45,13 +46,13 @@ void diff(const std::vector<std::vector<std::uint32_t>>& fast, const std::vector
 
 }  // namespace
 
-ShadowReport run_shadow(const ContactSet& set, double tolerance, bool pairs) {
+ShadowReport run_shadow(const ContactSet& set, double tolerance, bool pairs, CaseBMode case_b) {
   ShadowReport r;
   r.arity = pairs ? 2 : 3;
   const DoubleSigns f(set, tolerance);
   const WrenchTable e(set);
   const ShadowKernel shadow(f, e);
-  Engine<ShadowKernel> engine(shadow);
+  Engine<ShadowKernel> engine(shadow, case_b);
   std::vector<std::vector<std::uint32_t>> exact;
   if (pairs) {
     for (const auto& [j, k] : engine.fc_pairs()) r.fast_grasps.push_back({j, k});

@@ -29,6 +29,7 @@
 // A SignKernel (see brute_force.hpp) must also provide, on boundary-wrench indices:
 //   int orient(a, b, c) const;          // sign det[w_a, w_b, w_c]
 //   int coef_sign(r, p, q) const;       // for w_r in span{w_p, w_q}: sign of its w_q coefficient
+//   int dot_sign(a, b) const;           // for parallel w_a, w_b: +1 same sense, −1 opposite
 #pragma once
 #include <algorithm>
 #include <array>
@@ -63,6 +64,7 @@ enum class Decision : unsigned {
   kFrameClass,     // (b) the seed's classes: dual sign and on-A / on-B of a wrench
   kCaseBArc,       // (b) the arcs of the angular order the A.2 / A.3 rows are read from
   kCaseBRows,      // (b) the A.1–A.4 rows themselves (also counted per row: Condition)
+  kCaseBSplit,     // (b) the geometric split of a ∈ span(F_l): a in RI(F_l), on its boundary, outside
   kCount
 };
 inline constexpr const char* kDecisionNames[static_cast<unsigned>(Decision::kCount)] = {
@@ -70,7 +72,8 @@ inline constexpr const char* kDecisionNames[static_cast<unsigned>(Decision::kCou
     "side of the anchor plane (V_L/V_R/V_M)", "(b) wrench on the anchor plane inside -F_i",
     "alpha order", "beta order", "(a) crossing: alpha+alpha<pi, beta+beta<pi", "(c) arc of -F_l around a",
     "(c) inside SPAN+{a,-w_ll,-w_lr}", "exact test of a candidate", "(b) classes (dual sign, on A/B)",
-    "(b) arcs of the angular order (A.2, A.3 ranges)", "(b) rows of A.1-A.4"};
+    "(b) arcs of the angular order (A.2, A.3 ranges)", "(b) rows of A.1-A.4",
+    "(b) split of a in span(F_l): in RI(F_l), on its boundary, outside"};
 
 // The conditions whose rows the engine evaluates, for a kernel that counts them per row (the
 // shadow kernel). Each evaluation of one row on specific wrenches is announced by
@@ -83,11 +86,16 @@ inline constexpr const char* kDecisionNames[static_cast<unsigned>(Decision::kCou
 // A.1 fails and a is a positive multiple of a boundary wrench p of F_l (or F_l a ray along a):
 // the projections along a of p′, w_ir, w_ml, w_mr positively span the plane (docs/engine.md,
 // "Case (b) by rows"); its rows: 1 p′ off Π_i, 2 p′ on Π_i, 3 F_l a ray.
-enum class Condition : unsigned { kA1, kA2, kA3, kA4, kOnPlane, kCoplanar, kCaseA, kCaseC, kEdge, kCount };
+// "(b) split" is the geometric decision the rows are checked against, for a contact l with
+// a ∈ span(F_l) off Π_i: a ∈ RI(F_l), a positive multiple of a boundary wrench, or outside F_l,
+// from the signs of the coefficients of w_il in the basis w_ll, w_lr (row 1), or for a ray F_l
+// (w_ll ∥ w_il) the sign of w_ll · w_il (row 2). (C2, F_l ⊂ Π_i, is
+// the same decision under the name "coplanar A.1".)
+enum class Condition : unsigned { kA1, kA2, kA3, kA4, kOnPlane, kCoplanar, kCaseA, kCaseC, kEdge, kSplit, kCount };
 inline constexpr const char* kConditionNames[static_cast<unsigned>(Condition::kCount)] = {
     "A.1", "A.2", "A.3", "A.4", "(b) on the anchor plane", "(b) coplanar A.1 (C2)", "(a)", "(c)",
-    "(b) a on F_l's boundary (projections along a)"};
-inline constexpr unsigned kConditionRows[static_cast<unsigned>(Condition::kCount)] = {6, 6, 8, 6, 1, 1, 1, 1, 3};
+    "(b) a on F_l's boundary (projections along a)", "(b) split: a in RI(F_l), on its boundary, outside"};
+inline constexpr unsigned kConditionRows[static_cast<unsigned>(Condition::kCount)] = {6, 6, 8, 6, 1, 1, 1, 1, 3, 2};
 
 template <class K>
 void note_condition(const K& k, Condition c, unsigned row, std::uint32_t anchor, std::uint32_t c1,
@@ -150,9 +158,13 @@ struct EngineStats {
   // of those abandoned for the scan (over budget), and the orientations it asked (build + queries).
   std::uint64_t c_tree_anchors = 0, c_tree_queries = 0, c_tree_abandoned = 0, c_tree_work = 0;
   // Case (b): the exact tests of candidates only (b) proposed (wholesale: every (b) candidate;
-  // rows: only anchors without a frame, docs/engine.md) and how many of those the test refused; the row
-  // evaluations of A.1–A.4; rows refusing a wrench the arc proposed (exact kernels: never).
-  std::uint64_t b_tested = 0, b_rejected = 0, b_row_evaluations = 0, b_arc_row_mismatch = 0;
+  // rows: only anchors without a frame, and contacts with a mismatch below, docs/engine.md) and how
+  // many of those the test refused; the row evaluations of A.1–A.4; rows refusing a wrench the arc
+  // proposed; contacts l (a ∈ span(F_l)) whose seed row — A.1, or the at-A class of C3 — disagrees
+  // with the geometric split (in RI(F_l) / on its boundary / outside). Exact kernels: both never.
+  // A b1-i arc wrench whose A.2 row refuses it, and a contact whose split the row disagrees with,
+  // are proposed with every partner and tested (the wholesale source for that contact), not dropped.
+  std::uint64_t b_tested = 0, b_rejected = 0, b_row_evaluations = 0, b_arc_row_mismatch = 0, b_a1_row_mismatch = 0;
   std::uint64_t b_evaluations[static_cast<unsigned>(Condition::kCount)] = {};  // the row evaluations per condition
   double seconds_case_b = 0;   // the (b) source (rows: classes, rows, arcs; wholesale: the marking)
   double seconds_b_tests = 0;  // the exact tests of (b)-only candidates (inside seconds_rows)
@@ -631,7 +643,7 @@ class Engine {
       return pts_[w];
     };
     const seed::Ord<Frame> ord{Version::alpha};
-    std::uint64_t evals = 0, mismatch = 0, proposed[kBSlots] = {};
+    std::uint64_t evals = 0, mismatch = 0, a1_mismatch = 0, proposed[kBSlots] = {};
     std::uint64_t by_condition[static_cast<unsigned>(Condition::kCount)] = {};
     auto row = [&](Condition c, unsigned r, std::uint32_t c1, std::uint32_t c2, std::uint32_t c3, auto&& eval) {
       ++evals;
@@ -678,30 +690,53 @@ class Engine {
     }
 
     // b1-i: −w_il ∈ RI(F_l) (A.1), r strictly beyond the plane of F_l, away from w_ir (A.2).
+    // The case is decided geometrically (docs/engine.md, "Case (b) by rows"), and the seed's rows
+    // are checked against it: with w_il = x_p w_lp + x_q w_lq (F_l a fan), a ∈ RI(F_l) iff x_p,
+    // x_q < 0, a is a positive multiple of w_lp iff x_q = 0 > x_p (of w_lq likewise), and a lies
+    // outside F_l otherwise; a ray F_l (w_ll ∥ w_il) lies along a iff w_ll · w_il < 0. A contact whose A.1 row (or, below, C3's at-A class) disagrees with
+    // the split, and one with an arc wrench that A.2's row refuses, is counted (exact kernels:
+    // never) and proposed with every partner, tested: never dropped.
+    auto mistrust = [&](std::uint32_t l, std::uint64_t& counter) {
+      ++counter;
+      if (!in_span_[l]) mark_span(i, l);
+    };
     for (std::uint32_t l = i + 1; l < n_; ++l) {
       if (!a_span_[l] || is_pair(i, l)) continue;
       const std::size_t p = 2 * std::size_t{l}, q = p + 1;
-      std::optional<seed::LineRef<Frame>> line;
-      if (!fan_is_ray(l)) {
-        note_decision(k_, Decision::kCaseBRows);
-        const FPoint &P = pt(p), &Qp = pt(q);
-        row(Condition::kA1, seed::a1_row(P.cls, Qp.cls), l, l, l, [&] {
-          line = seed::a1(ord, P, Qp);
-          return line.has_value();
-        });
-        if (!line && raw_side_[p] == 0 && raw_side_[q] == 0) {
-          // C2: F_l ⊂ Π_i. A.1 geometric: w_il = −λ w_lp − μ w_lq with λ, μ > 0.
-          const bool ri = row(Condition::kCoplanar, 1, l, l, l, [&] {
-            return k_.coef_sign(A.il, p, q) < 0 && k_.coef_sign(A.il, q, p) < 0;
-          });
-          if (ri) {
-            on_plane_partners(kB1iSlot, l, 0);
-            continue;
-          }
-        }
+      std::size_t at = W;  // the wrench of F_l that is a positive multiple of a (W: none)
+      if (fan_is_ray(l)) {
+        note_decision(k_, Decision::kCaseBSplit);
+        if (row(Condition::kSplit, 2, l, l, l, [&] { return k_.dot_sign(p, A.il) < 0; })) at = p;
+        edge_.push_back({l, static_cast<std::uint32_t>(at)});
+        continue;
       }
-      if (!line) {
-        edge_.push_back(l);  // a on F_l's boundary or outside F_l: decided below
+      std::optional<seed::LineRef<Frame>> line;
+      note_decision(k_, Decision::kCaseBRows);
+      const FPoint &P = pt(p), &Qp = pt(q);
+      row(Condition::kA1, seed::a1_row(P.cls, Qp.cls), l, l, l, [&] {
+        line = seed::a1(ord, P, Qp);
+        return line.has_value();
+      });
+      // C2: F_l ⊂ Π_i, where A.1 has no row (its classes are V_M) and the split is its row.
+      const bool c2 = raw_side_[p] == 0 && raw_side_[q] == 0;
+      int xp = 0, xq = 0;
+      note_decision(k_, Decision::kCaseBSplit);
+      const bool ri = row(c2 ? Condition::kCoplanar : Condition::kSplit, 1, l, l, l, [&] {
+        xq = k_.coef_sign(A.il, p, q), xp = k_.coef_sign(A.il, q, p);
+        return xp < 0 && xq < 0;
+      });
+      if (xq == 0 && xp < 0) at = p;
+      else if (xp == 0 && xq < 0) at = q;
+      if (line.has_value() != (ri && !c2)) {
+        mistrust(l, a1_mismatch);
+        continue;
+      }
+      if (ri && c2) {
+        on_plane_partners(kB1iSlot, l, 0);
+        continue;
+      }
+      if (!ri) {
+        edge_.push_back({l, static_cast<std::uint32_t>(at)});  // a on F_l's boundary or outside F_l: below
         continue;
       }
       // A.2's r: the open half-space beyond the plane of F_l (which contains a) away from w_ir,
@@ -718,7 +753,7 @@ class Engine {
         if (row(Condition::kA2, seed::a2_row(R.cls), l, m, m, [&] { return seed::a2(ord, *line, R); }))
           report(kB1iSlot, l, m);
         else
-          ++mismatch;
+          mistrust(l, mismatch);
       });
     }
 
@@ -799,13 +834,18 @@ class Engine {
     // (lemma 3): nothing to do here. Partners: F_m must have a wrench strictly on the other side of
     // H = span(F_l) from w_ir (A.2's arc), or on both sides of Π_i when w_ir ∈ H (F_l ⊂ Π_i) or
     // F_l is a ray; and the six wrenches must have some strictly on both sides of Π_i.
-    for (std::uint32_t l : edge_) {
-      const std::size_t ll = 2 * std::size_t{l}, lr = ll + 1;
+    for (const auto& e : edge_) {
+      const std::uint32_t l = e.first;
+      const std::size_t at = e.second, ll = 2 * std::size_t{l}, lr = ll + 1;
       const bool ray = fan_is_ray(l);
-      std::size_t p = W;  // the wrench of F_l at A (a positive multiple of a)
+      std::size_t p = W;  // the wrench of F_l at A (a positive multiple of a), by C3's class
       note_decision(k_, Decision::kCaseBRows);
       if (half_index_[ll] < 0 && ord.at_anchor(pt(ll))) p = ll;
       else if (!ray && half_index_[lr] < 0 && ord.at_anchor(pt(lr))) p = lr;
+      if (p != at) {  // the class against the split: proposed with every partner, tested
+        mistrust(l, a1_mismatch);
+        continue;
+      }
       if (p == W) continue;
       const std::size_t pp = p ^ 1u;
       // X: the wrenches whose projections along a must positively span (those ∥ a project to 0).
@@ -846,6 +886,7 @@ class Engine {
     stats.b_row_evaluations += evals;
     for (unsigned c = 0; c < static_cast<unsigned>(Condition::kCount); ++c) stats.b_evaluations[c] += by_condition[c];
     stats.b_arc_row_mismatch += mismatch;
+    stats.b_a1_row_mismatch += a1_mismatch;
     stats.proposed[EngineStats::kOnPlane] += proposed[kOnPlaneSlot];
     stats.proposed[EngineStats::kB1i] += proposed[kB1iSlot];
     stats.proposed[EngineStats::kB1ii] += proposed[kB1iiSlot];
@@ -1408,7 +1449,8 @@ class Engine {
   std::vector<char> b_dirty_;                    // row j of b_bits_ has a bit set
   std::vector<FPoint> pts_;                      // (b) classes of the anchor's frame, on demand
   std::vector<char> pts_ok_;
-  std::vector<std::uint32_t> above_, below_, both_, fa_, fb_, s0_, s1_, edge_;
+  std::vector<std::uint32_t> above_, below_, both_, fa_, fb_, s0_, s1_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edge_;  // (b): (l, its wrench at a, or 2n) for the rule
   std::vector<std::int8_t> s_row_;  // b1-ii: A.2's row of a member of S (−1: not evaluated)
   std::vector<std::uint64_t> span_bits_, plane_bits_;  // the same as one bitmap row
   std::vector<Ang> ang_;

@@ -63,6 +63,7 @@ inline void add_stats(EngineStats& into, const EngineStats& s) {
   into.b_rejected += s.b_rejected;
   into.b_row_evaluations += s.b_row_evaluations;
   into.b_arc_row_mismatch += s.b_arc_row_mismatch;
+  into.b_a1_row_mismatch += s.b_a1_row_mismatch;
   for (unsigned c = 0; c < static_cast<unsigned>(Condition::kCount); ++c) into.b_evaluations[c] += s.b_evaluations[c];
   into.seconds_case_b += s.seconds_case_b;
   into.seconds_b_tests += s.seconds_b_tests;

@@ -58,6 +58,9 @@ class WrenchTable {
   // For w_r in the plane of independent w_p, w_q (w_r = α w_p + β w_q): the sign of β, that is
   // sign((w_p × w_r)·(w_p × w_q)). Exact; meant for degenerate (coplanar) situations only.
   int coef_sign(std::size_t r, std::size_t p, std::size_t q) const;
+  // sign(w_a · w_b), exact. The engine asks it of parallel wrenches only (+1: w_b a positive
+  // multiple of w_a, −1: a negative one), where it does not depend on the units of force and torque.
+  int dot_sign(std::size_t a, std::size_t b) const;
 
   // The seed's dual sign of w_r in the frame of the anchor with boundary wrenches w_il, w_ir
   // (docs/theory.md §3: the sign of t' in T r, +1 positive dual point, 0 at infinity, −1

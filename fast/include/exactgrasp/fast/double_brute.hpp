@@ -66,6 +66,12 @@ class DoubleSigns {
     const double scale = tol_ * x.cabs.dot(y.cabs);
     return d > scale ? 1 : d < -scale ? -1 : 0;
   }
+  // sign(w_a · w_b), zero within tolerance × Σ|w_a,k||w_b,k| (asked of parallel wrenches only).
+  int dot_sign(std::size_t a, std::size_t b) const {
+    const double d = w_[a].dot(w_[b]);
+    const double scale = tol_ * abs_[a].dot(abs_[b]);
+    return d > scale ? 1 : d < -scale ? -1 : 0;
+  }
   // The seed's dual sign of w_r in the frame of anchor (il, ir) (WrenchTable::frame_row): the sign
   // of n·w_r, n = c × (b − a), zero within tolerance × Σ|n_k||w_r,k| (|n| taken term by term).
   struct FrameRow {

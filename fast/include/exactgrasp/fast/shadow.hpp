@@ -45,6 +45,9 @@ class ShadowKernel {
   int coef_sign(std::size_t r, std::size_t p, std::size_t q) const {
     return check("coefficient sign", r, p, q, f_.coef_sign(r, p, q), e_.coef_sign(r, p, q));
   }
+  int dot_sign(std::size_t a, std::size_t b) const {
+    return check("dot sign", a, b, b, f_.dot_sign(a, b), e_.dot_sign(a, b));
+  }
   struct FrameRow {
     DoubleSigns::FrameRow f;
     WrenchTable::FrameRow e;
@@ -138,7 +141,8 @@ struct ShadowReport {
   std::size_t agree = 0;
 };
 
-ShadowReport run_shadow(const ContactSet& set, double tolerance, bool pairs);
+// The engine runs Case (b) in `case_b` (as `enumerate --engine fast --case-b`).
+ShadowReport run_shadow(const ContactSet& set, double tolerance, bool pairs, CaseBMode case_b = CaseBMode::rows);
 
 // "A.2 row 5, anchor 0, contacts 1 3: sign det[w_1l, w_3r, w_0l]: fast 0 / exact 1", and a sign alone.
 std::string condition_disagreement_text(const ShadowKernel::ConditionDisagreement& d);
