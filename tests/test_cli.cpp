@@ -392,6 +392,34 @@ TEST_CASE("enumerate --case-b: rows and wholesale give the same bytes; --stats c
   expect(dir, {"enumerate", "--engine", "brute", "--case-b", "rows", "box5.txt"}, 2);
 }
 
+TEST_CASE("enumerate --engine fast --case-b: a row that disagrees with the split is counted and tested (issue 21); --shadow in both modes") {
+  // Contact 0 has μ = 10⁻⁹; contact 1 lies on the line of its left edge with −w_0l inside F_1.
+  // The double kernel's A.1 row fails there (ill-conditioned anchor frame): the engine before the
+  // split printed nothing for --case-b rows.
+  TempDir dir;
+  const std::string set = dir.write("tiny.json", R"({"contacts": [
+ {"p": ["-7/3", "2/3"], "edges": [["3", "3/1000000000"], ["3", "-3/1000000000"]]},
+ {"p": ["-22/3", "399999997/600000000"], "edges": [["-26249999991/250000000", "-7200000021/200000000"],
+                                                  ["-20250000027/250000000", "107999999919/1000000000"]]},
+ {"p": ["4/3", "-7/3"], "edges": [["-2", "2"], ["2", "2"]]}]})");
+  for (const char* engine : {"exact", "fast"}) {
+    CAPTURE(engine);
+    const Result rows = expect(dir, {"enumerate", "--engine", engine, "--case-b", "rows", "--stats", set}, 0);
+    const Result whole = expect(dir, {"enumerate", "--engine", engine, "--case-b", "wholesale", set}, 0);
+    CHECK(rows.out == "0 1 2\n");
+    CHECK(whole.out == rows.out);
+    const bool fast = std::string(engine) == "fast";
+    CHECK(contains(rows.err, std::string("contacts whose A.1 row disagrees with the split ") + (fast ? "1" : "0")));
+  }
+  // The shadow runs either mode; the rows' run names the sign the doubles got wrong (exit 1).
+  const Result sr = expect(dir, {"enumerate", "--engine", "fast", "--shadow", "--case-b", "rows", set}, 1);
+  CHECK(contains(sr.out, "[(b) classes (dual sign, on A/B)] sign det[w_1l, w_0l, w_0r]: 0 / 1"));
+  CHECK(contains(sr.out, "grasps: missing 0 extra 0 agree 1"));
+  const Result sw = expect(dir, {"enumerate", "--engine", "fast", "--shadow", "--case-b", "wholesale", set}, 0);
+  CHECK(contains(sw.out, "shadow: decisions "));
+  CHECK(contains(sw.out, "grasps: missing 0 extra 0 agree 1"));
+}
+
 TEST_CASE("enumerate: the same contacts spelled differently give the same bytes") {
   TempDir dir;
   const std::string triples = golden("box5.triples"), pairs = golden("box5.pairs");

@@ -181,7 +181,7 @@ TEST_CASE("shadow per condition: an anchor edge 1e-13 off a contact is the A.1 r
   CHECK(text.find("first condition disagreements") != std::string::npos);
   CHECK(text.find("A.1 row " + std::to_string(first.row) + ", anchor 0, contacts 1") != std::string::npos);
   const nlohmann::json j = fast::shadow_json(r);
-  CHECK(j["per_condition"].size() == 6 + 6 + 8 + 6 + 4 + 3);
+  CHECK(j["per_condition"].size() == 6 + 6 + 8 + 6 + 4 + 3 + 2);  // … (a), (c), the rule 1–3, the split 1–2
   CHECK(j["first_condition_disagreements"][0]["condition"] == "A.1");
   CHECK(j["first_condition_disagreements"][0]["anchor"] == 0);
   // On the exact incidence the same rows are evaluated with no disagreement.
