@@ -13,7 +13,8 @@
 //        O(n log n + k) per anchor (plus a summary word per 4096 wrenches of a query's range).
 //   (b)  degenerate incidences — a wrench of j lying on Π_i inside S, or a ∈ span(F_j) (a cone
 //        edge of i whose line of action passes through contact j: the seed's A.1–A.4
-//        situations) — decided by the seed's rows and two exact rules, no test (case_b_rows).
+//        situations) — split geometrically (a ∈ RI(F_j), on its boundary, outside), decided by the
+//        seed's rows checked against the split and two exact rules, no test (case_b_rows).
 //   (c)  a ∈ SPAN+(F_j ∪ F_k): some boundary wrench of one contact lies in the simplicial cone
 //        E = SPAN+{a, −w_l, −w_r} of the other. Found in the angular order around a: an arc
 //        per fan, scanned, or (exact kernels, long arcs) by halfplane range reporting in a
@@ -89,8 +90,8 @@ inline constexpr const char* kDecisionNames[static_cast<unsigned>(Decision::kCou
 // "(b) split" is the geometric decision the rows are checked against, for a contact l with
 // a ∈ span(F_l) off Π_i: a ∈ RI(F_l), a positive multiple of a boundary wrench, or outside F_l,
 // from the signs of the coefficients of w_il in the basis w_ll, w_lr (row 1), or for a ray F_l
-// (w_ll ∥ w_il) the sign of w_ll · w_il (row 2). (C2, F_l ⊂ Π_i, is
-// the same decision under the name "coplanar A.1".)
+// (w_ll ∥ w_il) the sign of w_ll · w_il (row 2). (C2, F_l ⊂ Π_i, is the same decision under the
+// name "coplanar A.1".)
 enum class Condition : unsigned { kA1, kA2, kA3, kA4, kOnPlane, kCoplanar, kCaseA, kCaseC, kEdge, kSplit, kCount };
 inline constexpr const char* kConditionNames[static_cast<unsigned>(Condition::kCount)] = {
     "A.1", "A.2", "A.3", "A.4", "(b) on the anchor plane", "(b) coplanar A.1 (C2)", "(a)", "(c)",
@@ -693,9 +694,11 @@ class Engine {
     // The case is decided geometrically (docs/engine.md, "Case (b) by rows"), and the seed's rows
     // are checked against it: with w_il = x_p w_lp + x_q w_lq (F_l a fan), a ∈ RI(F_l) iff x_p,
     // x_q < 0, a is a positive multiple of w_lp iff x_q = 0 > x_p (of w_lq likewise), and a lies
-    // outside F_l otherwise; a ray F_l (w_ll ∥ w_il) lies along a iff w_ll · w_il < 0. A contact whose A.1 row (or, below, C3's at-A class) disagrees with
-    // the split, and one with an arc wrench that A.2's row refuses, is counted (exact kernels:
-    // never) and proposed with every partner, tested: never dropped.
+    // outside F_l otherwise; a ray F_l (w_ll ∥ w_il) lies along a iff w_ll · w_il < 0. These
+    // signs are in F_l's own basis: they do not go through the anchor's frame, which the classes
+    // do. A contact whose A.1 row (or, below, C3's at-A class) disagrees with the split, and one
+    // with an arc wrench that A.2's row refuses, is counted (exact kernels: never) and proposed
+    // with every partner, tested: never dropped.
     auto mistrust = [&](std::uint32_t l, std::uint64_t& counter) {
       ++counter;
       if (!in_span_[l]) mark_span(i, l);
@@ -826,8 +829,9 @@ class Engine {
             report(kB2iiiSlot, k, j);
         }
     }
-    // a ∈ span(F_l) without A.1 (nor C2). If a ≡ p ∈ F_l (a positive multiple of a boundary
-    // wrench, C3) or F_l is a ray along a, F_i ∪ F_l contain the whole line of a, so {i, l, m} is
+    // a ∈ span(F_l) that the split puts on F_l's boundary or outside F_l (A.1 agreeing). If
+    // a ≡ p ∈ F_l (a positive multiple of a boundary wrench, C3: the split's p, which C3's class
+    // must name too) or F_l is a ray along a, F_i ∪ F_l contain the whole line of a, so {i, l, m} is
     // FC iff the projections along a of p′, w_ir, w_ml, w_mr positively span the plane (lemma 2
     // of docs/engine.md): an exact rule, no test. Otherwise (a outside F_l, or F_l a ray along
     // −a) the triple is FC only if (a), the rule on the plane, (c) for m or m's own (b) finds it
