@@ -99,7 +99,66 @@ ContactSet tiny_mu_edge_through_contact(fuzz::Rng& g, int* kind = nullptr) {
   return s;
 }
 
+// The exact kernel with wrong classes: the seed's dual sign of every wrench flipped, except for
+// the contacts with a wrench along an anchor edge (so C3's at-A / at-B classes, and the rows of
+// b2-ii and b2-iii that read them, stay right). Every other sign is exact, so the split, the arcs
+// and the tests are right, and a row that the wrong classes make fail must cost a test, never a
+// triple. (Not `exact_signs`: the engine treats it as a kernel with a tolerance.)
+class WrongClasses {
+ public:
+  explicit WrongClasses(const WrenchTable& t) : t_(t) {}
+  using Pair = WrenchTable::PairApprox;
+  std::size_t contacts() const { return t_.contacts(); }
+  Pair pair(std::size_t a, std::size_t b) const { return t_.pair(a, b); }
+  int orient(const Pair& p, std::size_t a, std::size_t b, std::size_t c) const { return t_.orient(p, a, b, c); }
+  int orient(std::size_t a, std::size_t b, std::size_t c) const { return t_.orient(a, b, c); }
+  bool parallel(std::size_t a, std::size_t b) const { return t_.parallel(a, b); }
+  int coef_sign(std::size_t r, std::size_t p, std::size_t q) const { return t_.coef_sign(r, p, q); }
+  int dot_sign(std::size_t a, std::size_t b) const { return t_.dot_sign(a, b); }
+  struct FrameRow {
+    WrenchTable::FrameRow f;
+    std::size_t il, ir;
+  };
+  FrameRow frame_row(std::size_t il, std::size_t ir) const { return {t_.frame_row(il, ir), il, ir}; }
+  int frame_sign(const FrameRow& r, std::size_t w) const {
+    const int s = t_.frame_sign(r.f, w);
+    for (std::size_t v : {w, w ^ 1u})
+      if (t_.parallel(v, r.il) || t_.parallel(v, r.ir)) return s;
+    return s == 0 ? 1 : -s;
+  }
+
+ private:
+  const WrenchTable& t_;
+};
+
 }  // namespace
+
+TEST_CASE("wrong classes (a kernel whose rows lie): every row that disagrees with the split costs a test, never a triple") {
+  // Before the split, an A.1 row that failed on a ∈ RI(F_l) sent the contact to the rule "a on
+  // F_l's boundary" and its triples were lost, and an A.2 row refusing an arc's wrench dropped
+  // that triple: with these classes the engine before the split missed triples on 9 of these
+  // 950 sets (a1, a4, small-int 2 each; anchor-infinity, origin, near-equal-beta 1).
+  fuzz::Rng rng(77);
+  std::size_t a1 = 0, arc = 0, sets = 0;
+  for (const auto& fam : fuzz::families()) {
+    CAPTURE(fam.name);
+    for (int rep = 0; rep < 25; ++rep) {
+      const fuzz::Generated g = fuzz::generate(fam, rng, fuzz::GenOptions{});
+      const WrenchTable t(g.set);
+      const WrongClasses k(t);
+      Engine<WrongClasses> e(k);
+      Triples got;
+      e.fc_triples([&](auto i, auto j, auto m) { got.push_back({i, j, m}); });
+      CHECK(got == brute(g.set));
+      a1 += e.stats.b_a1_row_mismatch;
+      arc += e.stats.b_arc_row_mismatch;
+      ++sets;
+    }
+  }
+  MESSAGE("wrong classes: " << a1 << " A.1 / C3 and " << arc << " A.2 disagreements with the split on " << sets << " sets");
+  CHECK(a1 > 10);
+  CHECK(arc > 0);
+}
 
 TEST_CASE("the reported set: anchor mu = 1e-9, contact 1 on its left edge's line, -w_0l in RI(F_1): fast rows find {0, 1, 2}") {
   // Before the split, the double kernel's A.1 row failed on contact 1 (the anchor's frame is
