@@ -16,9 +16,8 @@
 #include "exactgrasp/exact/exact_engine.hpp"
 #include "exactgrasp/exact/oracle.hpp"
 #include "exactgrasp/exact/reader.hpp"
-#include "exactgrasp/fast/double_brute.hpp"
 #include "exactgrasp/fast/double_range.hpp"
-#include "exactgrasp/fast/fast_engine.hpp"
+#include "exactgrasp/fast/engines.hpp"
 #include "exactgrasp/fast/shadow.hpp"
 #include "exactgrasp/verify/grasp_writer.hpp"
 #include "exactgrasp/verify/verify.hpp"
@@ -242,14 +241,15 @@ int cmd_enumerate(Args& args) {
   args.flag("--margins");
   args.parse();
   args.expect_positionals(1, 1, "CONTACTS");
-  const std::string engine = args.value("--engine").value_or("exact");
-  if (engine != "exact" && engine != "brute" && engine != "fast" && engine != "double-brute")
-    throw UsageError("unknown engine '" + engine + "' (expected exact, fast, brute or double-brute)");
+  const std::string engine = args.value("--engine").value_or(engines()[0].name);
+  const EngineEntry* entry = find_engine(engine);
+  if (!entry) throw UsageError("unknown engine '" + engine + "' (expected " + engine_names(nullptr, " or ") + ")");
   // fast: the careful default; double-brute: the naive peer, plain signs.
-  double tol = engine == "fast" ? fast::kDefaultTolerance : 0.0;
+  double tol = entry->default_tolerance;
   if (auto t = args.value("--tolerance")) {
-    if (engine != "fast" && engine != "double-brute")
-      throw UsageError("--tolerance applies to the floating-point engines only (fast, double-brute)");
+    if (entry->exact)
+      throw UsageError("--tolerance applies to the floating-point engines only (" +
+                       engine_names(is_tolerant_engine, ", ") + ")");
     const Q q = parse_rational(*t, Where{"<command line>", 0, 0, "--tolerance"});
     if (sgn(q) < 0) throw UsageError("--tolerance must be >= 0");
     tol = q.get_d();
@@ -258,11 +258,13 @@ int cmd_enumerate(Args& args) {
   if (auto m = args.value("--case-b")) {
     if (*m == "wholesale") case_b = CaseBMode::wholesale;
     else if (*m != "rows") throw UsageError("unknown --case-b '" + *m + "' (expected rows or wholesale)");
-    if (engine != "exact" && engine != "fast") throw UsageError("--case-b applies to the engines exact and fast");
+    if (!entry->threads)
+      throw UsageError("--case-b applies to the engines " +
+                       engine_names([](const EngineEntry& e) { return e.threads; }, " and "));
   }
   const bool pairs = args.has("--pairs");
   ReadOptions read_options{args.has("--as-double")};
-  if (engine == "exact" || engine == "fast") {
+  if (entry->threads) {
     const MemoryBound bound = memory_bound(args, output_threads(args), pairs);
     if (bound.max_contacts() < kMaxContacts) {
       read_options.max_contacts = bound.max_contacts();
@@ -270,11 +272,13 @@ int cmd_enumerate(Args& args) {
     }
   }
   const ContactSet set = read_contact_file(args.positionals()[0], read_options);
-  if (engine == "fast" || engine == "double-brute")  // never a garbage answer with exit 0
+  if (!entry->exact)  // never a garbage answer with exit 0
     if (const auto problem = fast::double_range_problem(set)) throw InputError(problem->where, problem->message);
   if (args.has("--json") && !args.has("--shadow")) throw UsageError("--json goes with --shadow");
   if (args.has("--shadow")) {
-    if (engine != "fast") throw UsageError("--shadow runs with --engine fast");
+    if (!entry->shadow)
+      throw UsageError("--shadow runs with --engine " +
+                       engine_names([](const EngineEntry& e) { return e.shadow; }, " or "));
     const fast::ShadowReport r = fast::run_shadow(set, tol, pairs, case_b);
     if (auto path = args.value("-o")) {  // the fast engine's grasp list, as without --shadow
       AtomicFile f(*path);
@@ -295,8 +299,8 @@ int cmd_enumerate(Args& args) {
   EngineStats es;
   FilterStats fs;
   const EngineStats* esp = nullptr;
-  std::optional<WrenchTable> table;
-  if (engine == "exact" || engine == "brute") table.emplace(set);
+  EngineInput input(set, tol);  // the exact engines' table, built once
+  if (entry->exact) input.table();
   const auto n = static_cast<std::uint32_t>(set.size());
   const bool margins = args.has("--margins");
   if (margins && o.format != GraspFormat::kText)
@@ -308,10 +312,8 @@ int cmd_enumerate(Args& args) {
     };
     if (pairs) {
       std::vector<std::array<std::uint32_t, 2>> all;
-      if (engine == "exact") all = exact_fc_pairs(*table, &es), esp = &es;
-      else if (engine == "brute") all = fc_pairs(*table);
-      else if (engine == "fast") all = fast::fast_fc_pairs(set, tol, &es), esp = &es;
-      else all = fast::double_fc_pairs(set, tol);
+      if (entry->threads) esp = &es;
+      all = entry->fc_pairs(input, esp ? &es : nullptr);
       // A shard's pairs: those whose first index is in the shard's anchors.
       auto lo = std::lower_bound(all.begin(), all.end(), std::array<std::uint32_t, 2>{o.anchors.begin, 0});
       auto hi = std::lower_bound(all.begin(), all.end(), std::array<std::uint32_t, 2>{o.anchors.end, 0});
@@ -329,17 +331,14 @@ int cmd_enumerate(Args& args) {
       eo.anchors = o.anchors;
       eo.case_b = case_b;
       if (progress) eo.progress = o.progress;
-      if (engine == "exact") return esp = &es, exact_enumerate(*table, o.threads, sink, out, eo, &es, &fs);
-      if (engine == "fast") return esp = &es, fast::fast_enumerate(set, tol, o.threads, sink, out, eo, &es);
-      // The brute engines: one thread, every triple, the shard's anchors kept.
+      if (entry->threads) return esp = &es, entry->enumerate(input, o.threads, sink, out, eo, &es, &fs);
+      // The other engines: one thread, every triple, the shard's anchors kept.
       auto keep = [&](std::uint32_t i, std::uint32_t j, std::uint32_t k) {
         if (i < o.anchors.begin || i >= o.anchors.end) return;
         sink.triple(i, j, k);
         if (sink.bytes.size() >= (std::size_t{1} << 20)) out(sink.bytes), sink.bytes.clear();
       };
-      if (engine == "brute") for_each_fc_triple(*table, keep);
-      else
-        for (const auto& [i, j, k] : fast::double_fc_triples(set, tol)) keep(i, j, k);
+      entry->triples(input, keep, nullptr);
       if (!sink.bytes.empty()) out(sink.bytes), sink.bytes.clear();
       return sink.triples;
     };
@@ -376,7 +375,8 @@ int cmd_enumerate(Args& args) {
     append_margins(list.str(), set, o.base, out);
   });
   if (args.has("--stats"))
-    print_stats(engine, esp, table ? (engine == "exact" ? &fs : &table->stats) : nullptr,
+    // The exact filter's counters: the driver's sum over its threads, or the one table's.
+    print_stats(engine, esp, entry->exact ? (entry->threads ? &fs : &input.table().stats) : nullptr,
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   return 0;
 }

@@ -139,7 +139,7 @@ int cmd_fuzz(Args& args) {
       o.renumber = [](const std::string& text) { return shift_contact_numbers(text, 1); };
     }
   }
-  if (spec.empty()) spec = "exact:brute";
+  if (spec.empty()) spec = std::string(engine_entry(EngineKind::exact).name) + ":" + engine_entry(EngineKind::brute).name;
   try {
     o.pairs = fuzz::parse_pairs(spec, engines);
   } catch (const std::invalid_argument& e) {

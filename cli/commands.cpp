@@ -1,55 +1,111 @@
 // The command table: name, summary, --help text, entry point of every subcommand.
 #include "cli.hpp"
 
+#include <string>
+
+#include "exactgrasp/fast/engines.hpp"
+
 namespace exactgrasp::cli {
+
+namespace {
+
+// enumerate --help: the engine lines and names come from the engine registry (engines.hpp).
+const std::string& enumerate_help() {
+  static const std::string text =
+      "usage: exactgrasp enumerate [--engine " + engine_names(nullptr, "|", "|") + "] [--tolerance T] [--pairs]\n"
+      "                           [--stats] [--shadow [--json]] [--as-double] [--count | --format F]\n"
+      "                           [--one-based] [--threads N] [--shard K/N] [--progress] [--max-memory S]\n"
+      "                           [--margins] [-o FILE] CONTACTS\n\n"
+      "Prints the canonical grasp list (docs/formats.md) of all force-closure triples of\n"
+      "CONTACTS (.json, or .txt/.csv plain text), or with --pairs of all FC pairs.\n\n" +
+      engine_help_lines(25) +
+      "  --tolerance T          relative tolerance of fast (default 1e-12) and double-brute (default 0)\n"
+      "  --stats                per case: candidates proposed, FC triples found, found by it alone;\n"
+      "                         time per phase; how often exact arithmetic was needed (stderr)\n"
+      "  --shadow [--json]      with --engine fast: run the exact conditions alongside it, decision by\n"
+      "                         decision; print per decision how many were made and how many\n"
+      "                         disagreed, the first disagreements, and the fast-vs-exact grasp\n"
+      "                         difference (-o FILE still receives the fast grasp list); exit 1 if\n"
+      "                         any decision disagreed\n"
+      "  --as-double            round every input number to the nearest double first (MPFR, correctly\n"
+      "                         rounded): tells \"my input was not what I thought\" from \"my\n"
+      "                         arithmetic was wrong\"\n"
+      "  --count                print only the number of grasps (no list): the FC-pair rows are counted,\n"
+      "                         not written\n"
+      "  --format text|bin|npy  text: canonical lines (default); bin: a 16-byte header (\"EXGRASP1\", u32\n"
+      "                         arity, u32 n) then little-endian u32 indices; npy: a NumPy (K, 3) uint32\n"
+      "                         array, np.load reads it (docs/formats.md)\n"
+      "  --one-based            write indices from 1 (every format)\n"
+      "  --threads N            anchors on N threads (default: all cores); the output is byte-identical\n"
+      "                         to one thread's (exact and fast engines; the others run on one)\n"
+      "  --shard K/N            only shard K (0-based) of N: anchors cut by the engine's cost model, so\n"
+      "                         that shards 0..N-1 concatenated are the whole output (text and bin) and\n"
+      "                         --count shards add up: for array jobs, e.g. SLURM's\n"
+      "  --progress             a progress line on stderr (anchors, triples, rate, ETA) for runs over 2 s;\n"
+      "                         on by default when stderr is a terminal (--no-progress turns it off)\n"
+      "  --max-memory S         refuse input whose engine bitmaps (5n^2/4 bytes per thread) could exceed S\n"
+      "                         (e.g. 512M, 24G; default: physical memory), at once, with exit 2\n"
+      "  --margins              each line 'i j k MARGIN DECIMAL': the grasp's exact margin\n"
+      "                         (docs/formats.md) and its decimal (verify --columns 1,2,3 reads it);\n"
+      "                         text format only\n"
+      "  -o FILE                write FILE atomically instead of stdout\n\n"
+      "The " + engine_names(is_exact_engine, " and ") + " engines print the same list; " +
+      engine_names(is_tolerant_engine, " and ") + " may differ from it\n"
+      "on degenerate input (see 'exactgrasp verify').\n\n"
+      "Exit status: 0 success, 2 bad input or usage.\n";
+  return text;
+}
+// fuzz --help: the engine names come from the engine registry.
+const std::string& fuzz_help() {
+  static const std::string text =
+      "usage: exactgrasp fuzz [--family F[,F...]|list] [--engines T:R[,T:R...]] [--against CMD]\n"
+      "                       [--seed S] (--runs N | --seconds T) [--jobs J] [--shard k/N] [--out DIR]\n"
+      "                       [--max-n N] [--min-n N] [--tolerance T] [--timeout T] [--record N] [--keep N]\n"
+      "                       [--no-shrink] [--shrink-budget N] [--fresh] [--quiet]\n"
+      "                       [--tolerate-margin EPS] [--tolerate-zero]\n"
+      "                       [--header] [--columns LIST] [--one-based]\n\n"
+      "Generates contact sets that hit the algorithm's case conditions exactly (and near-degenerate\n"
+      "copies), runs engine pairs on each and compares their FC triples and pairs (docs/fuzzing.md).\n\n"
+      "  --family F       generator families, comma-separated (default all; 'list' prints them)\n"
+      "  --engines T:R    test engine T against reference R (" + engine_names(is_exact_engine, ", ") + ", " +
+      engine_names(is_tolerant_engine, ", ") + ", cmd);\n"
+      "                   default exact:brute. exact:brute must never differ; fast:exact may\n"
+      "  --against CMD    also test an outside command against exact: {contacts} is replaced by the\n"
+      "                   path of a JSON contact set ({contacts.txt}: plain text), stdout must be a\n"
+      "                   grasp list; a crash, nonzero exit, timeout or unparsable output is a finding\n"
+      "  --tolerate-margin EPS, --tolerate-zero   the outside command's tolerance band, as for verify:\n"
+      "                   a difference whose exact normalised margin m has 0 < |m| <= EPS (m = 0 with\n"
+      "                   --tolerate-zero) is counted as tolerated, not as a difference\n"
+      "  --header, --columns LIST, --one-based    the command's output format, as verify's GRASPS\n"
+      "                   (--one-based also numbers the notes and the log from 1); three unreadable\n"
+      "                   answers with the same error stop the campaign (exit 2)\n"
+      "  --timeout T      seconds per outside run (default 10)\n"
+      "  --tolerance T    for " + engine_names(is_tolerant_engine, " and ") + " (default 0)\n"
+      "  --seed S         campaign seed (default 1); case i is the same on every machine\n"
+      "  --runs N         cases of the whole campaign (default 1000), or --seconds T of this run\n"
+      "  --jobs J         worker threads (default 1)\n"
+      "  --shard k/N      run the cases i = k (mod N), 0 <= k < N (array jobs)\n"
+      "  --out DIR        corpus: each difference shrunk and written as DIR/FAMILY-HASH.{json,triples,\n"
+      "                   pairs,note}, deduplicated; DIR/state-ID-k-of-N lets an interrupted campaign\n"
+      "                   resume (--fresh ignores it)\n"
+      "  --max-n N        contacts per case at most (default 8); --min-n at least (default 3)\n"
+      "  --record N       differences of an expected-to-differ pair recorded per family (default 2)\n"
+      "  --keep N         also record N cases per family that showed no difference (regression seeds)\n"
+      "  --no-shrink      record cases as generated; --shrink-budget N engine runs per shrink\n"
+      "  --quiet          no progress line on stderr\n\n"
+      "Exit status: 0 no must-never-differ pair differed (exact:brute, cmd:exact); 1 one did\n"
+      "(each such case is printed on stderr); 2 bad input or usage, the outside command's output\n"
+      "is not in the expected format, or a corpus/state write failed (workers stopped, state\n"
+      "kept); 128+N interrupted by signal N (130 Ctrl-C, 143 SIGTERM: state saved, --resume\n"
+      "continues).\n";
+  return text;
+}
+}  // namespace
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"enumerate", "print every force-closure triple (or pair) of a contact set",
-       "usage: exactgrasp enumerate [--engine exact|fast|brute|double-brute] [--tolerance T] [--pairs]\n"
-       "                           [--stats] [--shadow [--json]] [--as-double] [--count | --format F]\n"
-       "                           [--one-based] [--threads N] [--shard K/N] [--progress] [--max-memory S]\n"
-       "                           [--margins] [-o FILE] CONTACTS\n\n"
-       "Prints the canonical grasp list (docs/formats.md) of all force-closure triples of\n"
-       "CONTACTS (.json, or .txt/.csv plain text), or with --pairs of all FC pairs.\n\n"
-       "  --engine exact         the output-sensitive engine, every decision exact (default)\n"
-       "  --engine brute         the exact brute-force oracle: every triple tested, O(n^3)\n"
-       "  --engine fast          the output-sensitive engine in doubles: a determinant within T times\n"
-       "                         the sum of its terms' absolute values counts as 0 (docs/fast.md)\n"
-       "  --engine double-brute  the brute force in doubles (a peer to compare against)\n"
-       "  --tolerance T          relative tolerance of fast (default 1e-12) and double-brute (default 0)\n"
-       "  --stats                per case: candidates proposed, FC triples found, found by it alone;\n"
-       "                         time per phase; how often exact arithmetic was needed (stderr)\n"
-       "  --shadow [--json]      with --engine fast: run the exact conditions alongside it, decision by\n"
-       "                         decision; print per decision how many were made and how many\n"
-       "                         disagreed, the first disagreements, and the fast-vs-exact grasp\n"
-       "                         difference (-o FILE still receives the fast grasp list); exit 1 if\n"
-       "                         any decision disagreed\n"
-       "  --as-double            round every input number to the nearest double first (MPFR, correctly\n"
-       "                         rounded): tells \"my input was not what I thought\" from \"my\n"
-       "                         arithmetic was wrong\"\n"
-       "  --count                print only the number of grasps (no list): the FC-pair rows are counted,\n"
-       "                         not written\n"
-       "  --format text|bin|npy  text: canonical lines (default); bin: a 16-byte header (\"EXGRASP1\", u32\n"
-       "                         arity, u32 n) then little-endian u32 indices; npy: a NumPy (K, 3) uint32\n"
-       "                         array, np.load reads it (docs/formats.md)\n"
-       "  --one-based            write indices from 1 (every format)\n"
-       "  --threads N            anchors on N threads (default: all cores); the output is byte-identical\n"
-       "                         to one thread's (exact and fast engines; the others run on one)\n"
-       "  --shard K/N            only shard K (0-based) of N: anchors cut by the engine's cost model, so\n"
-       "                         that shards 0..N-1 concatenated are the whole output (text and bin) and\n"
-       "                         --count shards add up: for array jobs, e.g. SLURM's\n"
-       "  --progress             a progress line on stderr (anchors, triples, rate, ETA) for runs over 2 s;\n"
-       "                         on by default when stderr is a terminal (--no-progress turns it off)\n"
-       "  --max-memory S         refuse input whose engine bitmaps (5n^2/4 bytes per thread) could exceed S\n"
-       "                         (e.g. 512M, 24G; default: physical memory), at once, with exit 2\n"
-       "  --margins              each line 'i j k MARGIN DECIMAL': the grasp's exact margin\n"
-       "                         (docs/formats.md) and its decimal (verify --columns 1,2,3 reads it);\n"
-       "                         text format only\n"
-       "  -o FILE                write FILE atomically instead of stdout\n\n"
-       "The exact and brute engines print the same list; fast and double-brute may differ from it\n"
-       "on degenerate input (see 'exactgrasp verify').\n\n"
-       "Exit status: 0 success, 2 bad input or usage.\n",
+       enumerate_help().c_str(),
        cmd_enumerate},
       {"verify", "diff a grasp list from any implementation against the exact truth, explained",
        "usage: exactgrasp verify [--pairs] [grasp-list options] [--tolerate-margin EPS] [--tolerate-zero]\n"
@@ -112,45 +168,7 @@ const std::vector<Command>& commands() {
        "Exit status: 0 success, 2 bad input or usage.\n",
        cmd_draw},
       {"fuzz", "differential fuzzing of the engines (or your own tool) on degenerate contact sets",
-       "usage: exactgrasp fuzz [--family F[,F...]|list] [--engines T:R[,T:R...]] [--against CMD]\n"
-       "                       [--seed S] (--runs N | --seconds T) [--jobs J] [--shard k/N] [--out DIR]\n"
-       "                       [--max-n N] [--min-n N] [--tolerance T] [--timeout T] [--record N] [--keep N]\n"
-       "                       [--no-shrink] [--shrink-budget N] [--fresh] [--quiet]\n"
-       "                       [--tolerate-margin EPS] [--tolerate-zero]\n"
-       "                       [--header] [--columns LIST] [--one-based]\n\n"
-       "Generates contact sets that hit the algorithm's case conditions exactly (and near-degenerate\n"
-       "copies), runs engine pairs on each and compares their FC triples and pairs (docs/fuzzing.md).\n\n"
-       "  --family F       generator families, comma-separated (default all; 'list' prints them)\n"
-       "  --engines T:R    test engine T against reference R (exact, brute, fast, double-brute, cmd);\n"
-       "                   default exact:brute. exact:brute must never differ; fast:exact may\n"
-       "  --against CMD    also test an outside command against exact: {contacts} is replaced by the\n"
-       "                   path of a JSON contact set ({contacts.txt}: plain text), stdout must be a\n"
-       "                   grasp list; a crash, nonzero exit, timeout or unparsable output is a finding\n"
-       "  --tolerate-margin EPS, --tolerate-zero   the outside command's tolerance band, as for verify:\n"
-       "                   a difference whose exact normalised margin m has 0 < |m| <= EPS (m = 0 with\n"
-       "                   --tolerate-zero) is counted as tolerated, not as a difference\n"
-       "  --header, --columns LIST, --one-based    the command's output format, as verify's GRASPS\n"
-       "                   (--one-based also numbers the notes and the log from 1); three unreadable\n"
-       "                   answers with the same error stop the campaign (exit 2)\n"
-       "  --timeout T      seconds per outside run (default 10)\n"
-       "  --tolerance T    for fast and double-brute (default 0)\n"
-       "  --seed S         campaign seed (default 1); case i is the same on every machine\n"
-       "  --runs N         cases of the whole campaign (default 1000), or --seconds T of this run\n"
-       "  --jobs J         worker threads (default 1)\n"
-       "  --shard k/N      run the cases i = k (mod N), 0 <= k < N (array jobs)\n"
-       "  --out DIR        corpus: each difference shrunk and written as DIR/FAMILY-HASH.{json,triples,\n"
-       "                   pairs,note}, deduplicated; DIR/state-ID-k-of-N lets an interrupted campaign\n"
-       "                   resume (--fresh ignores it)\n"
-       "  --max-n N        contacts per case at most (default 8); --min-n at least (default 3)\n"
-       "  --record N       differences of an expected-to-differ pair recorded per family (default 2)\n"
-       "  --keep N         also record N cases per family that showed no difference (regression seeds)\n"
-       "  --no-shrink      record cases as generated; --shrink-budget N engine runs per shrink\n"
-       "  --quiet          no progress line on stderr\n\n"
-       "Exit status: 0 no must-never-differ pair differed (exact:brute, cmd:exact); 1 one did\n"
-       "(each such case is printed on stderr); 2 bad input or usage, the outside command's output\n"
-       "is not in the expected format, or a corpus/state write failed (workers stopped, state\n"
-       "kept); 128+N interrupted by signal N (130 Ctrl-C, 143 SIGTERM: state saved, --resume\n"
-       "continues).\n",
+       fuzz_help().c_str(),
        cmd_fuzz},
       {"explain", "which case condition of the thesis algorithm makes a triple FC, per anchor",
        "usage: exactgrasp explain [--json] [--stats] CONTACTS i j k\n\n"

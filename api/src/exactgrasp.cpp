@@ -9,7 +9,7 @@
 
 #include "exactgrasp/exact/exact_engine.hpp"
 #include "exactgrasp/fast/double_range.hpp"
-#include "exactgrasp/fast/fast_engine.hpp"
+#include "exactgrasp/fast/engines.hpp"
 #include "exactgrasp/fuzz/corpus.hpp"
 
 namespace exactgrasp {
@@ -25,7 +25,7 @@ Where field(const Where& where, const std::string& name) {
 
 double tolerance_of(const EnumerateOptions& o) {
   if (o.tolerance >= 0) return o.tolerance;
-  return o.engine == EngineKind::fast ? fast::kDefaultTolerance : 0.0;
+  return engine_entry(o.engine).default_tolerance;
 }
 }  // namespace
 
@@ -86,32 +86,23 @@ std::string to_text(const ContactSet& set) { return fuzz::canonical_text(set); }
 // ---- Enumeration ----------------------------------------------------------------------------
 
 EngineKind engine_from_name(std::string_view name) {
-  if (name == "exact") return EngineKind::exact;
-  if (name == "brute") return EngineKind::brute;
-  if (name == "fast") return EngineKind::fast;
-  if (name == "double-brute") return EngineKind::double_brute;
+  if (const EngineEntry* e = find_engine(name)) return e->kind;
   throw InputError(Where{"<code>", 0, 0, "engine"},
-                   "unknown engine '" + std::string(name) + "' (expected exact, fast, brute or double-brute)");
+                   "unknown engine '" + std::string(name) + "' (expected " + engine_names(nullptr, " or ") + ")");
 }
 
 void check_enumeration(const ContactSet& set, const EnumerateOptions& options) {
   if (std::isnan(options.tolerance))
     throw InputError(field(kCode, "tolerance"), "the tolerance is NaN (give a number >= 0, or < 0 for the default)");
-  if (options.engine != EngineKind::fast && options.engine != EngineKind::double_brute) return;
+  if (engine_entry(options.engine).exact) return;
   if (const auto problem = fast::double_range_problem(set)) throw InputError(problem->where, problem->message);
 }
 
 void fc_triples(const ContactSet& set, const std::function<void(std::uint32_t, std::uint32_t, std::uint32_t)>& out,
                 const EnumerateOptions& options) {
   check_enumeration(set, options);
-  switch (options.engine) {
-    case EngineKind::exact: return exact_fc_triples(WrenchTable(set), out, options.stats);
-    case EngineKind::brute: return for_each_fc_triple(WrenchTable(set), out);
-    case EngineKind::fast: return fast::fast_fc_triples(set, tolerance_of(options), out, options.stats);
-    case EngineKind::double_brute:
-      for (const auto& [i, j, k] : fast::double_fc_triples(set, tolerance_of(options))) out(i, j, k);
-      return;
-  }
+  EngineInput in(set, tolerance_of(options));
+  engine_entry(options.engine).triples(in, out, options.stats);
 }
 
 std::vector<Triple> fc_triples(const ContactSet& set, const EnumerateOptions& options) {
@@ -122,13 +113,8 @@ std::vector<Triple> fc_triples(const ContactSet& set, const EnumerateOptions& op
 
 std::vector<Pair> fc_pairs(const ContactSet& set, const EnumerateOptions& options) {
   check_enumeration(set, options);
-  switch (options.engine) {
-    case EngineKind::exact: return exact_fc_pairs(WrenchTable(set), options.stats);
-    case EngineKind::brute: return fc_pairs(WrenchTable(set));
-    case EngineKind::fast: return fast::fast_fc_pairs(set, tolerance_of(options), options.stats);
-    case EngineKind::double_brute: return fast::double_fc_pairs(set, tolerance_of(options));
-  }
-  return {};
+  EngineInput in(set, tolerance_of(options));
+  return engine_entry(options.engine).fc_pairs(in, options.stats);
 }
 
 void fc_pairs(const ContactSet& set, const std::function<void(std::uint32_t, std::uint32_t)>& out,

@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const ContactSet s = libfuzzer::decode_contacts(data, size);
   fuzz::Engines engines;
   fuzz::CaseContext ctx(s);
-  const fuzz::Difference d = fuzz::compare(fuzz::PairSpec{"exact", "brute", true}, engines, ctx);
+  const fuzz::Difference d = fuzz::compare(fuzz::PairSpec{engine_entry(EngineKind::exact).name, engine_entry(EngineKind::brute).name, true}, engines, ctx);
   if (d.any()) {
     std::fprintf(stderr, "exact and brute differ (missing %zu, extra %zu, pairs missing %zu, extra %zu) on:\n%s",
                  d.missing.size(), d.extra.size(), d.missing_pairs.size(), d.extra_pairs.size(),

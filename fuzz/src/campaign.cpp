@@ -370,17 +370,19 @@ CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, st
         for (const auto& t : f.diff.extra) say(t, "verify extra");
       }
     } else if (engines.find(o.fast_label)) {  // the answer is cached when the pair was fast:exact
-      const Difference fd = compare(PairSpec{o.fast_label, "exact", false}, engines, c);
+      const Difference fd = compare(PairSpec{o.fast_label, engine_entry(EngineKind::exact).name, false}, engines, c);
       fast_lines.push_back("fast-engine " + o.fast_label + " " + o.settings);
       for (const auto& t : fd.missing) fast_lines.push_back("fast missing " + grasp_text(t));
       for (const auto& t : fd.extra) fast_lines.push_back("fast extra " + grasp_text(t));
       for (const auto& t : fd.missing_pairs) fast_lines.push_back("fast missing-pair " + grasp_text(t));
       for (const auto& t : fd.extra_pairs) fast_lines.push_back("fast extra-pair " + grasp_text(t));
-      if (o.fast_label == "fast" && fd.any()) fast_lines.push_back(fast_first_condition(small, o.tolerance));
+      // An engine with a shadow (fast): the first decision where it and the exact conditions part.
+      const EngineEntry* row = find_engine(o.fast_label);
+      if (row && row->shadow && fd.any()) fast_lines.push_back(fast_first_condition(small, o.tolerance));
     }
     std::string name;
     if (corpus) {
-      const Answer& ex = engines.run("exact", c);
+      const Answer& ex = engines.run(engine_entry(EngineKind::exact).name, c);
       name = corpus->add(small, f, ex.triples, ex.pairs, fast_lines);
     }
     std::lock_guard<std::mutex> lock(mu);

@@ -23,6 +23,7 @@
 #include "exactgrasp/exact/engine.hpp"
 #include "exactgrasp/exact/exact_engine.hpp"
 #include "exactgrasp/exact/oracle.hpp"
+#include "exactgrasp/fast/engines.hpp"
 #include "exactgrasp/fuzz/corpus.hpp"
 
 namespace exactgrasp::fuzz {
@@ -49,40 +50,21 @@ std::vector<Triple> exact_triples(const WrenchTable& t) {
 }
 std::vector<Pair> exact_pairs(const WrenchTable& t) { return exact_fc_pairs(t); }
 
+EngineFn registry_engine(const EngineEntry& entry, double tolerance) {
+  return [&entry, tolerance](CaseContext& c) {
+    Answer a;
+    EngineInput in(c.set(), tolerance, entry.exact ? &c.table() : nullptr);  // the case's one table
+    entry.triples(in, [&](std::uint32_t i, std::uint32_t j, std::uint32_t k) { a.triples.push_back({i, j, k}); },
+                  nullptr);
+    a.pairs = entry.fc_pairs(in, nullptr);
+    a.has_pairs = true;
+    return a;
+  };
+}
+
 Engines::Engines() {
-  add("exact",
-      [](CaseContext& c) {
-        Answer a;
-        Engine<WrenchTable> e(c.table());  // one pass: the pairs come with the triples
-        e.fc_triples([&](std::uint32_t i, std::uint32_t j, std::uint32_t k) { a.triples.push_back({i, j, k}); });
-        a.pairs = e.fc_pairs();
-        a.has_pairs = true;
-        return a;
-      },
-      true);
-  add("brute",
-      [](CaseContext& c) {
-        // The oracle (brute_force.hpp) with its pairs computed once for both lists.
-        Answer a;
-        const WrenchTable& t = c.table();
-        a.pairs = brute_fc_pairs(t);
-        a.has_pairs = true;
-        const auto n = static_cast<std::uint32_t>(t.contacts());
-        std::vector<char> pair_fc(static_cast<std::size_t>(n) * n, 0);
-        for (const auto& [x, y] : a.pairs) pair_fc[std::size_t{x} * n + y] = pair_fc[std::size_t{y} * n + x] = 1;
-        for (std::uint32_t i = 0; i < n; ++i)
-          for (std::uint32_t j = i + 1; j < n; ++j)
-            for (std::uint32_t k = j + 1; k < n; ++k) {
-              bool fc = pair_fc[std::size_t{i} * n + j] || pair_fc[std::size_t{i} * n + k] || pair_fc[std::size_t{j} * n + k];
-              if (!fc) {
-                const std::uint32_t idx[6] = {2 * i, 2 * i + 1, 2 * j, 2 * j + 1, 2 * k, 2 * k + 1};
-                fc = spans(t, idx, 6);
-              }
-              if (fc) a.triples.push_back({i, j, k});
-            }
-        return a;
-      },
-      true);
+  for (const EngineEntry& e : engines())
+    if (e.exact) add(e.name, registry_engine(e, 0), true);
 }
 
 void Engines::add(std::string name, EngineFn run, bool exact) {

@@ -21,7 +21,7 @@
 
 #include "exactgrasp/exact/exact_engine.hpp"
 #include "exactgrasp/exactgrasp.hpp"
-#include "exactgrasp/fast/fast_engine.hpp"
+#include "exactgrasp/fast/engines.hpp"
 #include "exactgrasp/verify/grasp_writer.hpp"
 
 namespace py = pybind11;
@@ -149,8 +149,9 @@ EnumerateOptions enumerate_options(const std::string& engine, const std::optiona
   o.engine = engine_from_name(engine);
   if (!tolerance) return o;
   const Where at{"<python>", 0, 0, "tolerance"};
-  if (o.engine != EngineKind::fast && o.engine != EngineKind::double_brute)
-    throw InputError(at, "tolerance applies to the floating-point engines only (fast, double-brute)");
+  if (engine_entry(o.engine).exact)
+    throw InputError(at, "tolerance applies to the floating-point engines only (" +
+                             engine_names(is_tolerant_engine, ", ") + ")");
   const Q q = parse_rational(*tolerance, at);
   if (sgn(q) < 0) throw InputError(at, "a tolerance must be >= 0, got " + to_text(q));
   o.tolerance = q.get_d();
@@ -208,9 +209,9 @@ class ArraySink final : public BufferedSink {
   std::uint32_t n_;
 };
 
-// fc_triples / enumerate: the exact and fast engines through the command line's enumeration
-// driver (exact_enumerate / fast_enumerate, as `enumerate --threads T`); brute and double-brute
-// on one thread, as the command line runs them.
+// fc_triples / enumerate: the registry's threads engines (exact, fast) through the command
+// line's enumeration driver (as `enumerate --threads T`); the others on one thread, as the
+// command line runs them.
 py::array_t<std::int32_t> triples_array(const ContactSet& set, const std::string& engine,
                                         const std::optional<std::string>& tolerance, unsigned threads) {
   require_int32_indices(set);
@@ -224,15 +225,13 @@ py::array_t<std::int32_t> triples_array(const ContactSet& set, const std::string
   IndexBuffer buf(16384, static_cast<std::size_t>(3 * all + 3));  // 64 KiB start: a multiple of the page size
   {
     py::gil_scoped_release release;
-    if (o.engine == EngineKind::exact || o.engine == EngineKind::fast) {
+    const EngineEntry& engine_row = engine_entry(o.engine);
+    if (engine_row.threads) {
       ArraySink sink(buf, static_cast<std::uint32_t>(n));
       const auto write = [&](std::string_view b) { sink.write_buffer(b); };
       EnumerationOptions eo;
-      if (o.engine == EngineKind::exact)
-        exact_enumerate(WrenchTable(set), threads, sink, write, eo, o.stats);
-      else
-        fast::fast_enumerate(set, o.tolerance >= 0 ? o.tolerance : fast::kDefaultTolerance, threads, sink, write,
-                             eo, o.stats);
+      EngineInput in(set, o.tolerance >= 0 ? o.tolerance : engine_row.default_tolerance);
+      engine_row.enumerate(in, threads, sink, write, eo, o.stats, nullptr);
     } else {
       fc_triples(set, [&](std::uint32_t i, std::uint32_t j, std::uint32_t k) { buf.push3(i, j, k); }, o);
     }

@@ -29,6 +29,7 @@
 #include "exactgrasp/exact/reader.hpp"
 #include "exactgrasp/exact/wrench_table.hpp"
 #include "exactgrasp/fast/double_brute.hpp"
+#include "exactgrasp/fast/engines.hpp"
 #include "exactgrasp/fuzz/generators.hpp"
 #include "exactgrasp/verify/certificate_io.hpp"
 #include "exactgrasp/verify/checker.hpp"
@@ -87,11 +88,8 @@ std::string to_text(const ContactSet& set);
 using Triple = std::array<std::uint32_t, 3>;
 using Pair = std::array<std::uint32_t, 2>;
 
-// exact: the output-sensitive engine on exact filtered signs (the default; docs/engine.md).
-// brute: every triple through the oracle. fast: the same engine on doubles with a relative
-// tolerance (not exact; docs/fast.md). double_brute: the naive double peer.
-enum class EngineKind { exact, brute, fast, double_brute };
-// "exact", "brute", "fast", "double-brute" (InputError otherwise).
+// The engines are the rows of the registry (EngineKind, engines(): exactgrasp/fast/engines.hpp).
+// The kind of the engine called `name` (a registry row's name; InputError otherwise).
 EngineKind engine_from_name(std::string_view name);
 
 struct EnumerateOptions {

@@ -40,7 +40,7 @@ struct CampaignOptions {
   std::size_t shrink_budget = 2000;
   std::size_t record_expected = 2;  // findings of a non-strict pair recorded per family (per run)
   std::size_t keep_per_family = 0;  // also record this many cases per family that showed no difference
-  std::string fast_label = "fast";  // engine whose differences from "exact" each entry records
+  std::string fast_label = engine_entry(EngineKind::fast).name;  // engine whose differences from "exact" each entry records
   double tolerance = 0;             // of the fast engine (its shadow names the first condition)
   bool progress = true;
   std::string settings;     // what else identifies the campaign (tolerance, command), for the state

@@ -23,6 +23,7 @@
 
 #include "exactgrasp/exact/contact.hpp"
 #include "exactgrasp/exact/wrench_table.hpp"
+#include "exactgrasp/fast/engines.hpp"
 
 namespace exactgrasp::fuzz {
 
@@ -67,9 +68,13 @@ struct EngineDef {
   bool exact = false;  // decides exactly: a pair of two exact engines is strict
 };
 
+// The engine registry's row `entry` (fast/engines.hpp) as a fuzz engine: its FC triples and
+// pairs, an exact engine's on the case's one wrench table; `tolerance` for a tolerant one.
+EngineFn registry_engine(const EngineEntry& entry, double tolerance);
+
 class Engines {
  public:
-  Engines();  // "exact" and "brute"
+  Engines();  // the registry's exact engines (exact, brute)
   void add(std::string name, EngineFn run, bool exact);
   const EngineDef* find(std::string_view name) const;
   std::vector<std::string> names() const;

@@ -7,8 +7,7 @@
 #include <cstdio>
 #include <string>
 
-#include "exactgrasp/fast/double_brute.hpp"
-#include "exactgrasp/fast/fast_engine.hpp"
+#include "exactgrasp/fast/engines.hpp"
 #include "exactgrasp/exact/oracle.hpp"
 #include "exactgrasp/fuzz/differential.hpp"
 #include "exactgrasp/verify/checker.hpp"
@@ -17,30 +16,6 @@
 #include "exactgrasp/verify/report_reader.hpp"
 
 namespace exactgrasp::fuzz {
-
-// The output-sensitive engine in doubles, |det| <= tolerance counted as 0.
-inline EngineFn fast_engine(double tolerance) {
-  return [tolerance](CaseContext& c) {
-    Answer a;
-    fast::fast_fc_triples(c.set(), tolerance, [&](std::uint32_t i, std::uint32_t j, std::uint32_t k) {
-      a.triples.push_back({i, j, k});
-    });
-    a.pairs = fast::fast_fc_pairs(c.set(), tolerance);
-    a.has_pairs = true;
-    return a;
-  };
-}
-
-// The brute force in doubles.
-inline EngineFn double_brute_engine(double tolerance) {
-  return [tolerance](CaseContext& c) {
-    Answer a;
-    a.triples = fast::double_fc_triples(c.set(), tolerance);
-    a.pairs = fast::double_fc_pairs(c.set(), tolerance);
-    a.has_pairs = true;
-    return a;
-  };
-}
 
 // Everything exactgrasp says about one grasp, for every triple and pair: the exact margin's sign,
 // explain's verdict, the certificate's verdict and the standalone checker's core on it. They must
@@ -143,11 +118,11 @@ inline EngineFn command_engine(std::string command, double timeout_seconds, Repo
   };
 }
 
-// Engines with the floating-point ones registered as "fast" and "double-brute".
+// Engines with the registry's tolerant ones (fast, double-brute) added, with `tolerance`.
 inline Engines all_engines(double tolerance = 0) {
   Engines e;
-  e.add("fast", fast_engine(tolerance), false);
-  e.add("double-brute", double_brute_engine(tolerance), false);
+  for (const EngineEntry& t : engines())
+    if (!t.exact) e.add(t.name, registry_engine(t, tolerance), false);
   e.add("agree", [](CaseContext& c) { return agreement(c.set()); }, true);
   return e;
 }
