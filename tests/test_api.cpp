@@ -11,6 +11,7 @@
 #include <functional>
 #include <limits>
 
+#include "exactgrasp/exact/engine.hpp"
 #include "exactgrasp/exactgrasp.hpp"
 #include "exactgrasp/fast/double_range.hpp"
 

@@ -8,9 +8,12 @@
 #include <system_error>
 
 #include "exactgrasp/exact/exact_engine.hpp"
+#include "exactgrasp/exact/oracle.hpp"
+#include "exactgrasp/exact/wrench_table.hpp"
 #include "exactgrasp/fast/double_range.hpp"
 #include "exactgrasp/fast/engines.hpp"
 #include "exactgrasp/fuzz/corpus.hpp"
+#include "exactgrasp/verify/checker.hpp"
 
 namespace exactgrasp {
 

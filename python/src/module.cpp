@@ -22,6 +22,8 @@
 #include "exactgrasp/exact/exact_engine.hpp"
 #include "exactgrasp/exactgrasp.hpp"
 #include "exactgrasp/fast/engines.hpp"
+#include "exactgrasp/verify/certificate_io.hpp"
+#include "exactgrasp/verify/grasp_list.hpp"
 #include "exactgrasp/verify/grasp_writer.hpp"
 
 namespace py = pybind11;

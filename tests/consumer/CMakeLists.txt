@@ -27,3 +27,5 @@ add_executable(example ${CONSUMER_EXAMPLE})  # docs/library.md's example, extrac
 target_link_libraries(example PRIVATE exactgrasp::exactgrasp)
 add_executable(sloppy sloppy.cpp)
 target_link_libraries(sloppy PRIVATE exactgrasp::exact exactgrasp::verify exactgrasp::fast exactgrasp::fuzz)
+add_executable(exact_only exact_only.cpp)  # the exact library alone, every one of its headers
+target_link_libraries(exact_only PRIVATE exactgrasp::exact)

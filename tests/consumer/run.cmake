@@ -5,7 +5,8 @@
 # find_package: `cmake --install BUILD --prefix WORK/prefix`, checks the installed tree, then
 # configures the consumer with CMAKE_PREFIX_PATH=WORK/prefix. add_subdirectory: the consumer
 # includes SOURCE itself. Either way the consumer's example program (the ```cpp block of
-# docs/library.md) must print the ```text block that follows it, and sloppy.cpp must build.
+# docs/library.md) must print the ```text block that follows it, sloppy.cpp must build, and
+# exact_only.cpp must build against exactgrasp::exact alone.
 cmake_minimum_required(VERSION 3.25)
 foreach(v MODE SOURCE BUILD WORK GENERATOR CXX)
   if(NOT DEFINED ${v})
@@ -101,5 +102,9 @@ endif()
 run("run sloppy" ${WORK}/build/sloppy)
 if(NOT run_output STREQUAL "sloppy: 1 FC pair, 0 fast triples, 1 true pair, scaled 7, rng 1\n")
   message(FATAL_ERROR "sloppy printed '${run_output}'")
+endif()
+run("run exact_only" ${WORK}/build/exact_only)
+if(NOT run_output STREQUAL "exact_only: 1 FC pair, 1 FC triple, brute 1\n")
+  message(FATAL_ERROR "exact_only printed '${run_output}'")
 endif()
 message(STATUS "consumer (${MODE}): built and ran; the example printed what docs/library.md says")

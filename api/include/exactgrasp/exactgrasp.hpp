@@ -9,9 +9,10 @@
 //
 // Every decision is exact (rationals, filtered signs with an exact fallback). Bad input — a zero
 // normal, a negative μ, an index out of range, text that is not a number — throws InputError
-// (exact/error.hpp) with the message the command line prints. The internals stay reachable
-// through the headers this one includes: WrenchTable, Engine<K>, the kernels, Verification,
-// the fuzz families.
+// (exact/error.hpp) with the message the command line prints. This header includes only what
+// its declarations need (no Eigen, no engine internals); the internals — WrenchTable, Engine<K>,
+// the kernels, Verification's steps — are in the headers of their libraries, included directly
+// (docs/library.md).
 #pragma once
 #include <array>
 #include <cstdint>
@@ -20,23 +21,17 @@
 #include <string_view>
 #include <vector>
 
-#include "exactgrasp/exact/certificate.hpp"
-#include "exactgrasp/exact/contact.hpp"
-#include "exactgrasp/exact/engine.hpp"
-#include "exactgrasp/exact/error.hpp"
-#include "exactgrasp/exact/oracle.hpp"
-#include "exactgrasp/exact/rational.hpp"
-#include "exactgrasp/exact/reader.hpp"
-#include "exactgrasp/exact/wrench_table.hpp"
-#include "exactgrasp/fast/double_brute.hpp"
-#include "exactgrasp/fast/engines.hpp"
-#include "exactgrasp/fuzz/generators.hpp"
-#include "exactgrasp/verify/certificate_io.hpp"
-#include "exactgrasp/verify/checker.hpp"
-#include "exactgrasp/verify/grasp_list.hpp"
-#include "exactgrasp/verify/report_reader.hpp"
-#include "exactgrasp/verify/report_writer.hpp"
-#include "exactgrasp/verify/verify.hpp"
+#include "exactgrasp/exact/certificate.hpp"   // Certificate, Grasp, Wrench
+#include "exactgrasp/exact/contact.hpp"       // Contact, ContactSet, Vec2
+#include "exactgrasp/exact/error.hpp"         // InputError, Where
+#include "exactgrasp/exact/rational.hpp"      // Q
+#include "exactgrasp/exact/reader.hpp"        // read_contact_file, the API's file reader
+#include "exactgrasp/fast/engines.hpp"        // EngineKind, the engine registry (EngineStats declared)
+#include "exactgrasp/fuzz/generators.hpp"     // fuzz::Generated, fuzz::GenOptions
+#include "exactgrasp/verify/certificate_io.hpp"  // certificate_json_line (docs/library.md)
+#include "exactgrasp/verify/report_reader.hpp"  // ReportFormat
+#include "exactgrasp/verify/report_writer.hpp"  // ReasonSummary
+#include "exactgrasp/verify/verify.hpp"       // MarginTolerance, GraspExplanation, VerifyCounts, Verification
 
 namespace exactgrasp {
 

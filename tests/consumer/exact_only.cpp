@@ -1,0 +1,38 @@
+// A consumer of the exact library alone: it links exactgrasp::exact (no fast, verify, fuzz or
+// api) and includes every header of that target, so none of them may need another library's
+// headers (Eigen, fast/, verify/) or symbols.
+#include <exactgrasp/exact/anchor_frame.hpp>
+#include <exactgrasp/exact/brute_force.hpp>
+#include <exactgrasp/exact/certificate.hpp>
+#include <exactgrasp/exact/conditions.hpp>
+#include <exactgrasp/exact/conditions_stats.hpp>
+#include <exactgrasp/exact/contact.hpp>
+#include <exactgrasp/exact/engine.hpp>
+#include <exactgrasp/exact/engine_frame.hpp>
+#include <exactgrasp/exact/enumeration.hpp>
+#include <exactgrasp/exact/error.hpp>
+#include <exactgrasp/exact/exact_engine.hpp>
+#include <exactgrasp/exact/explain.hpp>
+#include <exactgrasp/exact/geometry.hpp>
+#include <exactgrasp/exact/halfplane_tree.hpp>
+#include <exactgrasp/exact/json_exact.hpp>
+#include <exactgrasp/exact/oracle.hpp>
+#include <exactgrasp/exact/output_file.hpp>
+#include <exactgrasp/exact/rational.hpp>
+#include <exactgrasp/exact/reader.hpp>
+#include <exactgrasp/exact/triple_sink.hpp>
+#include <exactgrasp/exact/wrench_table.hpp>
+#include <iostream>
+
+int main() {
+  using namespace exactgrasp;
+  const ContactSet set = read_contacts("0 0 1 0 1\n1 0 -1 0 1\n0 1 0 -1 1\n", "<exact_only>");
+  const WrenchTable table(set);
+  std::size_t triples = 0;
+  exact_fc_triples(table, [&](std::uint32_t, std::uint32_t, std::uint32_t) { ++triples; });
+  std::size_t brute = 0;
+  for_each_fc_triple(table, [&](std::uint32_t, std::uint32_t, std::uint32_t) { ++brute; });
+  std::cout << "exact_only: " << exact_fc_pairs(table).size() << " FC pair, " << triples << " FC triple, brute "
+            << brute << "\n";
+  return 0;
+}
