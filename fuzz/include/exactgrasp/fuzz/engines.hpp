@@ -1,7 +1,7 @@
-// The engines the fuzz library cannot link itself: the floating-point engines (fast/) and outside
-// commands, whose output is parsed with verify/grasp_list.hpp. Header-only on purpose: include it
-// where exactgrasp_fast and exactgrasp_verify are linked (the command, the tests, the libFuzzer
-// harness).
+// The fuzz engines beyond the exact ones: the registry's tolerant engines (fast/engines.hpp),
+// the agreement of every exact verdict, and outside commands, whose output is parsed with
+// verify/grasp_list.hpp. Header-only on purpose: include it where exactgrasp_fast and
+// exactgrasp_verify are linked (the command, the tests, the libFuzzer harness).
 #pragma once
 #include <algorithm>
 #include <cstdio>
