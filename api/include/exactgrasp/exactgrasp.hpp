@@ -9,9 +9,10 @@
 //
 // Every decision is exact (rationals, filtered signs with an exact fallback). Bad input — a zero
 // normal, a negative μ, an index out of range, text that is not a number — throws InputError
-// (exact/error.hpp) with the message the command line prints. The internals stay reachable
-// through the headers this one includes: WrenchTable, Engine<K>, the kernels, Verification,
-// the fuzz families.
+// (exact/error.hpp) with the message the command line prints. This header includes only what
+// its declarations need (no Eigen, no engine internals); the internals — WrenchTable, Engine<K>,
+// the kernels, Verification's steps — are in the headers of their libraries, included directly
+// (docs/library.md).
 #pragma once
 #include <array>
 #include <cstdint>
@@ -20,22 +21,17 @@
 #include <string_view>
 #include <vector>
 
-#include "exactgrasp/exact/certificate.hpp"
-#include "exactgrasp/exact/contact.hpp"
-#include "exactgrasp/exact/engine.hpp"
-#include "exactgrasp/exact/error.hpp"
-#include "exactgrasp/exact/oracle.hpp"
-#include "exactgrasp/exact/rational.hpp"
-#include "exactgrasp/exact/reader.hpp"
-#include "exactgrasp/exact/wrench_table.hpp"
-#include "exactgrasp/fast/double_brute.hpp"
-#include "exactgrasp/fuzz/generators.hpp"
-#include "exactgrasp/verify/certificate_io.hpp"
-#include "exactgrasp/verify/checker.hpp"
-#include "exactgrasp/verify/grasp_list.hpp"
-#include "exactgrasp/verify/report_reader.hpp"
-#include "exactgrasp/verify/report_writer.hpp"
-#include "exactgrasp/verify/verify.hpp"
+#include "exactgrasp/exact/certificate.hpp"   // Certificate, Grasp, Wrench
+#include "exactgrasp/exact/contact.hpp"       // Contact, ContactSet, Vec2
+#include "exactgrasp/exact/error.hpp"         // InputError, Where
+#include "exactgrasp/exact/rational.hpp"      // Q
+#include "exactgrasp/exact/reader.hpp"        // read_contact_file, the API's file reader
+#include "exactgrasp/fast/engines.hpp"        // EngineKind, the engine registry (EngineStats declared)
+#include "exactgrasp/fuzz/generators.hpp"     // fuzz::Generated, fuzz::GenOptions
+#include "exactgrasp/verify/certificate_io.hpp"  // certificate_json_line (docs/library.md)
+#include "exactgrasp/verify/report_reader.hpp"  // ReportFormat
+#include "exactgrasp/verify/report_writer.hpp"  // ReasonSummary
+#include "exactgrasp/verify/verify.hpp"       // MarginTolerance, GraspExplanation, VerifyCounts, Verification
 
 namespace exactgrasp {
 
@@ -87,11 +83,8 @@ std::string to_text(const ContactSet& set);
 using Triple = std::array<std::uint32_t, 3>;
 using Pair = std::array<std::uint32_t, 2>;
 
-// exact: the output-sensitive engine on exact filtered signs (the default; docs/engine.md).
-// brute: every triple through the oracle. fast: the same engine on doubles with a relative
-// tolerance (not exact; docs/fast.md). double_brute: the naive double peer.
-enum class EngineKind { exact, brute, fast, double_brute };
-// "exact", "brute", "fast", "double-brute" (InputError otherwise).
+// The engines are the rows of the registry (EngineKind, engines(): exactgrasp/fast/engines.hpp).
+// The kind of the engine called `name` (a registry row's name; InputError otherwise).
 EngineKind engine_from_name(std::string_view name);
 
 struct EnumerateOptions {
