@@ -219,6 +219,18 @@ std::string memory_reason(const Args& args, const MemoryBound& b, bool pairs) {
   return msg;
 }
 
+// --c-sweep scan|tree|adaptive (engine exact; default adaptive): how (c) finds the wrenches of
+// its arcs (docs/engine.md step 5). The fast engine always scans (its signs have a tolerance).
+CSweepMode c_sweep_option(const Args& args, const std::string& engine) {
+  const auto m = args.value("--c-sweep");
+  if (!m) return CSweepMode::adaptive;
+  if (engine != "exact") throw UsageError("--c-sweep applies to the engine exact (fast always scans)");
+  if (*m == "adaptive") return CSweepMode::adaptive;
+  if (*m == "scan") return CSweepMode::scan;
+  if (*m == "tree") return CSweepMode::tree;
+  throw UsageError("unknown --c-sweep '" + *m + "' (expected scan, tree or adaptive)");
+}
+
 }  // namespace
 
 int cmd_enumerate(Args& args) {
@@ -229,6 +241,7 @@ int cmd_enumerate(Args& args) {
   args.option("--engine");
   args.option("--tolerance");
   args.option("--case-b");
+  args.option("--c-sweep");
   args.option("-o");
   args.flag("--as-double");
   args.flag("--count");
@@ -260,6 +273,7 @@ int cmd_enumerate(Args& args) {
     else if (*m != "rows") throw UsageError("unknown --case-b '" + *m + "' (expected rows or wholesale)");
     if (engine != "exact" && engine != "fast") throw UsageError("--case-b applies to the engines exact and fast");
   }
+  const CSweepMode c_sweep = c_sweep_option(args, engine);
   const bool pairs = args.has("--pairs");
   ReadOptions read_options{args.has("--as-double")};
   if (engine == "exact" || engine == "fast") {
@@ -328,6 +342,7 @@ int cmd_enumerate(Args& args) {
       EnumerationOptions eo;
       eo.anchors = o.anchors;
       eo.case_b = case_b;
+      eo.c_sweep = c_sweep;
       if (progress) eo.progress = o.progress;
       if (engine == "exact") return esp = &es, exact_enumerate(*table, o.threads, sink, out, eo, &es, &fs);
       if (engine == "fast") return esp = &es, fast::fast_enumerate(set, tol, o.threads, sink, out, eo, &es);

@@ -394,6 +394,65 @@ TEST_CASE("enumerate --case-b: rows and wholesale give the same bytes; --stats c
   expect(dir, {"enumerate", "--engine", "brute", "--case-b", "rows", "box5.txt"}, 2);
 }
 
+// The (c) structure's line of --stats: anchors that built it, arcs it answered.
+std::pair<std::uint64_t, std::uint64_t> c_tree_stats(const std::string& err) {
+  const std::string key = "stats: (c) by halfplane range reporting: anchors ";
+  const auto at = err.find(key);
+  REQUIRE(at != std::string::npos);
+  std::uint64_t anchors = 0, arcs = 0;
+  std::string word;
+  std::istringstream in(err.substr(at + key.size()));
+  in >> anchors;
+  in.ignore(1) >> word >> arcs;  // ", arcs Q"
+  return {anchors, arcs};
+}
+
+TEST_CASE("enumerate --c-sweep scan|tree|adaptive: the same bytes; --stats shows which built the (c) structure") {
+  TempDir dir;
+  dir.copy("cli/box5.txt", "box5.txt");
+  exactgrasp::fuzz::Rng rng(21);
+  // A polygon with many FC triples, and 'below' (every normal up: no FC triple, long (c) arcs,
+  // so that the adaptive mode builds the structure; docs/engine.md "Adaptive").
+  const std::string poly = dir.write("poly.txt", exactgrasp::fuzz::canonical_text(
+                                                     exactgrasp::fuzz::random_polygon(rng, 120, 16, exactgrasp::Q(1))));
+  exactgrasp::ContactSet below;
+  for (int c = 0; c < 300; ++c) {
+    const exactgrasp::Vec2 p{exactgrasp::Q(rng.between(-1000000, 1000000), 1000),
+                             exactgrasp::Q(rng.between(-1000000, 1000000), 1000)};
+    const exactgrasp::Vec2 nrm{exactgrasp::Q(rng.between(-1, 1)), exactgrasp::Q(rng.between(5, 9))};
+    below.contacts.push_back(exactgrasp::contact_from_normal(p, nrm, exactgrasp::Q(1, 2)));
+  }
+  const std::string low = dir.write("below.txt", exactgrasp::fuzz::canonical_text(below));
+  for (const std::string& set : {std::string("box5.txt"), poly, low}) {
+    CAPTURE(set);
+    const Result scan = expect(dir, {"enumerate", "--c-sweep", "scan", "--stats", set}, 0);
+    const Result tree = expect(dir, {"enumerate", "--c-sweep", "tree", "--stats", set}, 0);
+    const Result adaptive = expect(dir, {"enumerate", "--c-sweep", "adaptive", "--stats", set}, 0);
+    const Result plain = expect(dir, {"enumerate", "--stats", set}, 0);
+    CHECK(tree.out == scan.out);
+    CHECK(adaptive.out == scan.out);
+    CHECK(plain.out == scan.out);
+    CHECK(expect(dir, {"enumerate", "--engine", "brute", set}, 0).out == scan.out);
+    CHECK(c_tree_stats(scan.err) == std::pair<std::uint64_t, std::uint64_t>{0, 0});
+    CHECK(c_tree_stats(tree.err).first > 0);  // the structure on every anchor with later contacts
+    CHECK(c_tree_stats(plain.err) == c_tree_stats(adaptive.err));  // adaptive is the default
+    if (set == low) {
+      CHECK(scan.out.empty());
+      CHECK(c_tree_stats(adaptive.err).first > 0);  // built by the adaptive mode too
+      CHECK(c_tree_stats(adaptive.err).second > 1000);
+    } else {
+      CHECK(!scan.out.empty());
+    }
+  }
+  CHECK(golden("box5.triples") == expect(dir, {"enumerate", "--c-sweep", "tree", "box5.txt"}, 0).out);
+  const Result bad = expect(dir, {"enumerate", "--c-sweep", "trees", "box5.txt"}, 2);
+  CHECK(contains(bad.err, "unknown --c-sweep 'trees' (expected scan, tree or adaptive)"));
+  for (const char* engine : {"fast", "brute", "double-brute"})
+    CHECK(contains(expect(dir, {"enumerate", "--engine", engine, "--c-sweep", "scan", "box5.txt"}, 2).err,
+                   "--c-sweep applies to the engine exact"));
+  CHECK(contains(expect(dir, {"enumerate", "--help"}, 0).out, "--c-sweep M"));
+}
+
 TEST_CASE("enumerate --engine fast --case-b: a row that disagrees with the split is counted and tested (issue 21); --shadow in both modes") {
   // Contact 0 has μ = 10⁻⁹; contact 1 lies on the line of its left edge with −w_0l inside F_1.
   // The double kernel's A.1 row fails there (ill-conditioned anchor frame): the engine before the
