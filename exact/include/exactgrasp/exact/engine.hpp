@@ -153,6 +153,7 @@ struct EngineStats {
   std::uint64_t triples = 0, pairs = 0;
   std::uint64_t pair_candidates = 0;
   std::uint64_t anchors_without_frame = 0;  // dependent w_il, w_ir (frictionless anchor)
+  std::uint64_t inside_anchor = 0;          // (anchor, later contact m) with F_m ⊆ F_i, left out
   std::uint64_t wedge_scanned = 0;          // wrenches looked at by the (c) scans (FC-pair ones skipped),
                                             // and those the (c) structure reported
   // (c) by halfplane range reporting: anchors that built the structure, arcs answered through it,
@@ -335,6 +336,29 @@ class Engine {
     return y_negated ? -s : s;
   }
 
+  // A later contact m with F_m ⊆ F_i (both wrenches in the closed cone of the anchor's: a copy
+  // of the anchor, say) adds nothing to F_i, so {i, l, m} is FC iff {i, l} is an FC pair, and
+  // the FC pairs emit those triples. Its wrenches leave the anchor's angular order (and the line
+  // of a), so that no source looks at them: a contact with t copies of it and t contacts whose
+  // cones have an edge along −w_ir would otherwise put t² wrenches per anchor on the boundary of
+  // (c)'s cones, each tested (docs/engine.md "Cost"). Exact kernels only (the test is two
+  // coefficient signs, or a dot sign, per wrench on Π_i).
+  void drop_inside_anchor(const Anchor& A) {
+    inside_.assign(n_, 0);
+    bool any = false;
+    auto in_fi = [&](std::size_t w) {
+      if (k_.parallel(w, A.il)) return k_.dot_sign(w, A.il) > 0;
+      return raw_side_[w] == 0 && k_.coef_sign(w, A.il, A.ir) >= 0 && k_.coef_sign(w, A.ir, A.il) >= 0;
+    };
+    for (std::uint32_t m = A.i + 1; m < n_; ++m)
+      if (raw_side_[2 * m] == 0 && raw_side_[2 * m + 1] == 0 && in_fi(2 * std::size_t{m}) && in_fi(2 * std::size_t{m} + 1))
+        inside_[m] = 1, any = true;
+    if (!any) return;
+    std::erase_if(ang_, [&](const Ang& e) { return inside_[contact(e.w)] != 0; });
+    std::erase_if(on_a_, [&](std::uint32_t w) { return inside_[contact(w)] != 0; });
+    stats.inside_anchor += static_cast<std::uint64_t>(std::count(inside_.begin(), inside_.end(), 1));
+  }
+
   template <class Out>
   void anchor_triples(std::uint32_t i, Out& out) {
     const auto t0 = Clock::now();
@@ -378,6 +402,9 @@ class Engine {
       int half = x > 0 ? 0 : 1;
       if (x == 0) half = k_.coef_sign(w, A.il, n1) > 0 ? 0 : 1;
       ang_.push_back({w, x, half, k_.pair(A.il, w)});
+    }
+    if constexpr (kExactSigns) {
+      if (A.frame) drop_inside_anchor(A);
     }
     on_plane_w_.clear();
     if (A.frame) {
@@ -820,14 +847,34 @@ class Engine {
       for (const auto& e : ang_)
         if (e.x == 0 && !is_pair(i, contact(e.w)) && k_.parallel(e.w, A.ir) && ord.at_other(pt(e.w)))
           fb_.push_back(static_cast<std::uint32_t>(e.w ^ 1u));
-      for (std::uint32_t pp : fa_)
-        for (std::uint32_t qq : fb_) {
-          const std::uint32_t k = contact(pp), j = contact(qq);
-          if (j == k) continue;
-          const FPoint &PP = pt(pp), &QQ = pt(qq);
-          if (row(Condition::kA4, seed::a4_row(PP.cls, QQ.cls), k, j, j, [&] { return seed::a4(ord, PP, QQ); }))
-            report(kB2iiiSlot, k, j);
+      auto a4 = [&](std::uint32_t pp, std::uint32_t qq) {
+        const std::uint32_t k = contact(pp), j = contact(qq);
+        if (j == k) return false;
+        const FPoint &PP = pt(pp), &QQ = pt(qq);
+        if (!row(Condition::kA4, seed::a4_row(PP.cls, QQ.cls), k, j, j, [&] { return seed::a4(ord, PP, QQ); }))
+          return false;
+        report(kB2iiiSlot, k, j);
+        return true;
+      };
+      if constexpr (kExactSigns) {
+        // The seed's lists 𝔘 in one sorted array: A.4 holds iff q′ = −κ p′ (κ > 0) off Π_i, so
+        // the −q′ (off Π_i) are sorted by side and direction (antipodal_order) and each p′ off
+        // Π_i finds its partners by one binary search: O(|𝔉′_β| lg |𝔉′_β|) per anchor, then
+        // O(lg n + K) per wrench of 𝔉′_α, a row evaluated only on what the list reports (a
+        // refusal is counted in b_arc_row_mismatch). Kernels with a tolerance keep the double loop.
+        std::erase_if(fb_, [&](std::uint32_t qq) { return raw_side_[qq] == 0; });
+        std::sort(fb_.begin(), fb_.end(), [&](std::uint32_t x, std::uint32_t y) { return antipodal_order(x, true, y, true, A) < 0; });
+        for (std::uint32_t pp : fa_) {
+          if (raw_side_[pp] == 0) continue;  // p′ on Π_i: A.4 has no row
+          auto lo = std::partition_point(fb_.begin(), fb_.end(), [&](std::uint32_t q) { return antipodal_order(q, true, pp, false, A) < 0; });
+          const auto hi = std::partition_point(lo, fb_.end(), [&](std::uint32_t q) { return antipodal_order(q, true, pp, false, A) == 0; });
+          for (; lo != hi; ++lo)
+            if (!a4(pp, *lo) && contact(pp) != contact(*lo)) ++mismatch;
         }
+      } else {
+        for (std::uint32_t pp : fa_)
+          for (std::uint32_t qq : fb_) a4(pp, qq);
+      }
     }
     // a ∈ span(F_l) that the split puts on F_l's boundary or outside F_l (A.1 agreeing). If
     // a ≡ p ∈ F_l (a positive multiple of a boundary wrench, C3: the split's p, which C3's class
@@ -897,6 +944,19 @@ class Engine {
     stats.proposed[EngineStats::kB2ii] += proposed[kB2iiSlot];
     stats.proposed[EngineStats::kB2iii] += proposed[kB2iiiSlot];
     stats.proposed[EngineStats::kEdge] += proposed[kEdgeSlot];
+  }
+
+  // b2-iii's order of the vectors ±w off Π_i (negated: the flag): by side of Π_i, then by the
+  // chart point w / (c·w) of docs/engine.md "(c) by halfplane range reporting" (c = b × a),
+  // compared along b (sign det[u, v, a]) and then along a (sign det[u, v, b]). For two vectors on
+  // one side both signs 0 iff they are positive multiples of each other, so the order is total on
+  // directions and q′ = −κ p′ iff −q′ and p′ compare equal. < 0: (u, nu) first.
+  int antipodal_order(std::size_t u, bool nu, std::size_t v, bool nv, const Anchor& A) const {
+    const int su = nu ? -raw_side_[u] : raw_side_[u], sv = nv ? -raw_side_[v] : raw_side_[v];
+    if (su != sv) return su < sv ? -1 : 1;
+    const int flip = nu != nv ? -1 : 1;
+    if (const int s = -flip * k_.orient(u, v, A.il)) return -s;  // det[u, v, a] > 0: u first
+    return flip * k_.orient(u, v, A.ir);                         // det[u, v, b] = −orient(u, v, ir) < 0: u first
   }
 
   // Whether the projections along a of the wrenches x[0 … n) (none of them ∥ a) positively span
@@ -1454,6 +1514,7 @@ class Engine {
   std::vector<FPoint> pts_;                      // (b) classes of the anchor's frame, on demand
   std::vector<char> pts_ok_;
   std::vector<std::uint32_t> above_, below_, both_, fa_, fb_, s0_, s1_;
+  std::vector<std::int8_t> inside_;  // per contact: F_m ⊆ F_i (drop_inside_anchor)
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edge_;  // (b): (l, its wrench at a, or 2n) for the rule
   std::vector<std::int8_t> s_row_;  // b1-ii: A.2's row of a member of S (−1: not evaluated)
   std::vector<std::uint64_t> span_bits_, plane_bits_;  // the same as one bitmap row

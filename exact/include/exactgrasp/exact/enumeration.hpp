@@ -49,6 +49,7 @@ inline void add_stats(EngineStats& into, const EngineStats& s) {
   into.rejected += s.rejected;
   into.triples += s.triples;
   into.anchors_without_frame += s.anchors_without_frame;
+  into.inside_anchor += s.inside_anchor;
   into.wedge_scanned += s.wedge_scanned;
   into.c_tree_anchors += s.c_tree_anchors;
   into.c_tree_queries += s.c_tree_queries;
