@@ -14,6 +14,7 @@
 #include "exactgrasp/fast/fast_engine.hpp"
 #include "exactgrasp/fast/shadow.hpp"
 #include "exactgrasp/fuzz/generators.hpp"
+#include "exactgrasp/verify/grasp_writer.hpp"
 
 using namespace exactgrasp;
 
@@ -268,4 +269,50 @@ TEST_CASE("every fuzz family: exact rows agree with the split; fast rows = whole
   // Measured (docs/fast.md): 0.1 % of the sets, all of them near- families.
   CHECK(differ * 200 < sets);
   CHECK(exact_near == differ);
+}
+
+TEST_CASE("issue 21.2: the colocated family (t copies of an anchor, t contacts on each edge line) costs no A.4 loop and no (c) test") {
+  // Before: t³ A.4 row evaluations (8,000 at t = 20: the b2-iii double loop over F′_α × F′_β)
+  // and t²(t − 1)/2 (c) exact tests (3,800: each copy's w_ir on the edge of E_l for every contact l
+  // of the right edge line), all refused, K = 0.
+  for (const std::size_t t : {std::size_t{1}, std::size_t{2}, std::size_t{7}, std::size_t{20}}) {
+    CAPTURE(t);
+    const ContactSet s = fuzz::colocated_edge_lines(t);
+    EngineStats st, sw, sc;
+    const Triples rows = exact(s, CaseBMode::rows, &st);
+    CHECK(rows == brute(s));
+    CHECK(rows.empty());
+    CHECK(exact(s, CaseBMode::wholesale, &sw) == rows);
+    CHECK(st.b_evaluations[static_cast<unsigned>(Condition::kA4)] == 0);
+    CHECK(st.tested == 0);
+    CHECK(st.candidates == 0);
+    CHECK(st.inside_anchor == t * (t - 1) / 2);  // every later copy of each anchor left out
+    CHECK(st.b_arc_row_mismatch == 0);
+    CHECK(st.b_a1_row_mismatch == 0);
+    // The (c) sweep in every mode: the same (empty) list, nothing tested.
+    for (const CSweepMode m : {CSweepMode::scan, CSweepMode::tree}) {
+      EnumerationOptions opt;
+      opt.c_sweep = m;
+      auto sink = make_triple_sink(GraspFormat::kCount, static_cast<std::uint32_t>(s.size()), 0);
+      CHECK(exact_enumerate(WrenchTable(s), 1, *sink, [](std::string_view) {}, opt, &sc) == 0);
+      CHECK(sc.tested == 0);
+    }
+  }
+  // The antipodal variant: the c-th contacts of the two lines have antipodal wrenches p′ = −q′, so
+  // A.4 holds exactly on those pairs (t per anchor) and the sorted list evaluates its row on
+  // those only (before: t² per anchor); every {anchor, left, right} is FC (the other pairs by the
+  // rule "a on F_l's boundary"): K = t³ + the triples of copies with FC pairs.
+  for (const std::size_t t : {std::size_t{1}, std::size_t{3}, std::size_t{12}}) {
+    CAPTURE(t);
+    const ContactSet s = fuzz::colocated_edge_lines(t, true);
+    EngineStats st;
+    const Triples rows = exact(s, CaseBMode::rows, &st);
+    CHECK(rows == brute(s));
+    CHECK(exact(s, CaseBMode::wholesale) == rows);
+    CHECK(rows.size() >= t * t * t);
+    CHECK(st.b_evaluations[static_cast<unsigned>(Condition::kA4)] == t * t);
+    CHECK(st.proposed[EngineStats::kB2iii] == t * t);
+    CHECK(st.b_arc_row_mismatch == 0);
+    CHECK(st.tested <= t * (t - 1) / 2);  // measured: t(t − 1)/2 boundary incidences, quadratic, not t³
+  }
 }

@@ -44,6 +44,24 @@ ContactSet grid_rectangle(int width, int height, int per_unit, const Q& mu) {
   return s;
 }
 
+ContactSet colocated_edge_lines(std::size_t t, bool antipodal) {
+  ContactSet s;
+  s.source = "<colocated edge lines>";
+  for (std::size_t c = 0; c < t; ++c) s.contacts.push_back(contact_from_normal({Q(0), Q(0)}, {Q(0), Q(1)}, Q(1)));
+  for (std::size_t c = 1; c <= t; ++c) {  // on the line of f_l = (−1, 1), an edge along −f_l
+    const auto x = static_cast<long>(c);
+    if (antipodal) s.contacts.push_back(Contact{{Q(-x), Q(x)}, {Q(1), Q(-1)}, {Q(0), Q(-1)}, "", {}});
+    else s.contacts.push_back(contact_from_normal({Q(-x), Q(x)}, {Q(0), Q(-1)}, Q(1)));
+  }
+  for (std::size_t c = 1; c <= t; ++c) {  // on the line of f_r = (1, 1), an edge along −f_r
+    const auto x = static_cast<long>(c);
+    if (antipodal) s.contacts.push_back(Contact{{Q(-x), Q(-x)}, {Q(-1), Q(-1)}, {Q(0), Q(1)}, "", {}});
+    else s.contacts.push_back(contact_from_normal({Q(-x), Q(-x)}, {Q(0), Q(-1)}, Q(1)));
+  }
+  for (auto& c : s.contacts) c.where.file = s.source;
+  return s;
+}
+
 ContactSet random_polygon(Rng& rng, std::size_t n, std::size_t vertices, const Q& mu, std::int64_t resolution) {
   // Vertices: rational points at increasing angles, on a circle-ish radius in [0.8, 1.2].
   // Use the rational parametrisation of the circle ((1−t²)/(1+t²), 2t/(1+t²)) for direction.

@@ -41,6 +41,14 @@ std::uint64_t case_seed(std::uint64_t seed, std::uint64_t index);
 // [0, width] × [0, height] (corners excluded), with axis-aligned inward normals and friction μ.
 ContactSet grid_rectangle(int width, int height, int per_unit, const Q& mu);
 
+// Issue 21's colocated family, n = 3t: t copies of one anchor (the origin, normal (0, 1), μ = 1:
+// edges f_l = (−1, 1), f_r = (1, 1)), then t contacts at c·(−1, 1) on the line of f_l with an edge
+// along −f_l (their wrench is −w_0l) and t at −c·(1, 1) on the line of f_r with an edge along −f_r
+// (c = 1 … t). Normal (0, −1), μ = 1: no FC triple, and no two of the other wrenches antipodal.
+// `antipodal`: the other edges are (0, −1) and (0, 1) instead, so that the c-th contacts of the two
+// lines have antipodal wrenches (A.4) and every triple {anchor, left, right} is FC.
+ContactSet colocated_edge_lines(std::size_t t, bool antipodal = false);
+
 // n contacts at random rational points (denominator `resolution`) on the edges of a convex
 // polygon with `vertices` rational vertices near the unit circle, inward normals, friction μ.
 // Generic: equalities among the case conditions are unlikely.
