@@ -1,6 +1,6 @@
 // Enumeration output and threads, side by side in one run (docs/benchmarks.md, "Output and
 // threads"):
-//   build/bench/bench_enumerate [--family arc|polygon|grid|below] [--mu P/Q] [--threads T] [--sweeps] [n ...]
+//   build/bench/bench_enumerate [--family arc|polygon|grid|below|colocated] [--mu P/Q] [--threads T] [--sweeps] [n ...]
 // For each n: the triples K, and seconds (and ns per triple) of
 //   before   the engine's per-triple callback through std::function into to_chars lines (what
 //            `enumerate` did before the sinks)
@@ -88,6 +88,7 @@ int main(int argc, char** argv) {
     else if (family == "polygon") set = fuzz::random_polygon(rng, n, 16, mu);
     else if (family == "grid") set = fuzz::grid_rectangle(3, 2, std::max<int>(1, static_cast<int>(n / 10)), mu);
     else if (family == "below") set = below(rng, n, mu);
+    else if (family == "colocated") set = fuzz::colocated_edge_lines(std::max<std::size_t>(1, n / 3));  // n = 3t
     else return std::fprintf(stderr, "bench_enumerate: unknown family '%s'\n", family.c_str()), 2;
     const WrenchTable table(set);
     const auto nc = static_cast<std::uint32_t>(set.size());
