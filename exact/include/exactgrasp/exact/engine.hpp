@@ -36,7 +36,9 @@
 #include <array>
 #include <bit>
 #include <chrono>
+#include <cstddef>
 #include <optional>
+#include <type_traits>
 #include <utility>
 #include <cstdint>
 #include <vector>
@@ -433,8 +435,10 @@ class Engine {
     });
     half_index_.assign(2 * std::size_t{n_}, -1);
     ang_w_.clear();
+    pos_of_.assign(2 * std::size_t{n_}, ~std::uint32_t{0});
     for (const auto& e : ang_) {
       half_index_[e.w] = e.half;
+      pos_of_[e.w] = static_cast<std::uint32_t>(ang_w_.size());
       ang_w_.push_back(static_cast<std::uint32_t>(e.w));
     }
     if (A.frame && mode_ == CaseBMode::rows) {
@@ -637,10 +641,17 @@ class Engine {
   // Calls f(p) for the positions p of the open arc of the angular order around a that runs
   // counter-clockwise from the direction D1 = ±P(w1) to D2 = ±P(w2) (both ends excluded, with
   // the wrenches projecting onto them). h1, h2: the halves of D1, D2.
-  template <class F>
-  void open_arc(const Anchor& A, std::size_t w1, bool neg1, int h1, std::size_t w2, bool neg2, int h2, F&& f) {
+  // With `within`: f(p) is not called; instead within(inside) receives the arc's membership test
+  // on positions, for a caller that visits a shorter list of its own.
+  template <class F, class G = std::nullptr_t>
+  void open_arc(const Anchor& A, std::size_t w1, bool neg1, int h1, std::size_t w2, bool neg2, int h2, F&& f,
+                G&& within = nullptr) {
     const std::size_t from = bound(w1, neg1, h1, true, A.il), to = bound(w2, neg2, h2, false, A.il);
     const bool wraps = h1 > h2 || (h1 == h2 && turn(w1, w2, neg1 != neg2, A.il) <= 0);
+    if constexpr (!std::is_same_v<std::decay_t<G>, std::nullptr_t>) {
+      const std::size_t len = wraps ? ang_.size() - from + to : (to > from ? to - from : 0);
+      if (within([&](std::size_t p) { return wraps ? p >= from || p < to : p >= from && p < to; }, len)) return;
+    }
     if (!wraps) {
       for (std::size_t p = from; p < to; ++p) f(p);
     } else {
@@ -928,10 +939,31 @@ class Engine {
       const bool neg = turn(pp, A.ir, false, A.il) > 0;
       const int h = half_of(pp, neg, A);
       std::uint32_t last = n_;
-      open_arc(A, pp, neg, h, pp, !neg, 1 - h, [&](std::size_t pos) {
-        const std::uint32_t m = contact(ang_w_[pos]);
-        if (m != last) decide(m), last = m;
-      });
+      const bool l_up = raw_side_[ll] > 0 || raw_side_[lr] > 0, l_down = raw_side_[ll] < 0 || raw_side_[lr] < 0;
+      // The partners need a wrench strictly on the side of Π_i where F_l has none: when those
+      // contacts are fewer than the arc's wrenches, they are visited instead, each with a wrench
+      // in the arc (exact kernels: positions are trusted). The same partners, in another order.
+      auto shorter = [&](auto&& in_arc, std::size_t len) {
+        if constexpr (!kExactSigns) return false;
+        if (l_up == l_down) return false;
+        sides();
+        const auto& need = l_up ? below_ : above_;
+        if (need.size() >= len) return false;
+        for (std::uint32_t m : need)
+          for (std::size_t w : {2 * std::size_t{m}, 2 * std::size_t{m} + 1})
+            if (pos_of_[w] != ~std::uint32_t{0} && in_arc(pos_of_[w])) {
+              decide(m);
+              break;
+            }
+        return true;
+      };
+      open_arc(
+          A, pp, neg, h, pp, !neg, 1 - h,
+          [&](std::size_t pos) {
+            const std::uint32_t m = contact(ang_w_[pos]);
+            if (m != last) decide(m), last = m;
+          },
+          shorter);
     }
     edge_.clear();
     stats.b_row_evaluations += evals;
@@ -1515,6 +1547,7 @@ class Engine {
   std::vector<char> pts_ok_;
   std::vector<std::uint32_t> above_, below_, both_, fa_, fb_, s0_, s1_;
   std::vector<std::int8_t> inside_;  // per contact: F_m ⊆ F_i (drop_inside_anchor)
+  std::vector<std::uint32_t> pos_of_;  // per wrench: its position in the angular order (~0: none)
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edge_;  // (b): (l, its wrench at a, or 2n) for the rule
   std::vector<std::int8_t> s_row_;  // b1-ii: A.2's row of a member of S (−1: not evaluated)
   std::vector<std::uint64_t> span_bits_, plane_bits_;  // the same as one bitmap row
