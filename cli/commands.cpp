@@ -15,7 +15,7 @@ const std::string& enumerate_help() {
       "usage: exactgrasp enumerate [--engine " + engine_names(nullptr, "|", "|") + "] [--tolerance T] [--pairs]\n"
       "                           [--stats] [--shadow [--json]] [--as-double] [--count | --format F]\n"
       "                           [--one-based] [--threads N] [--shard K/N] [--progress] [--max-memory S]\n"
-      "                           [--margins] [-o FILE] CONTACTS\n\n"
+      "                           [--margins] [--c-sweep M] [-o FILE] CONTACTS\n\n"
       "Prints the canonical grasp list (docs/formats.md) of all force-closure triples of\n"
       "CONTACTS (.json, or .txt/.csv plain text), or with --pairs of all FC pairs.\n\n" +
       engine_help_lines(25) +
@@ -27,6 +27,9 @@ const std::string& enumerate_help() {
       "                         disagreed, the first disagreements, and the fast-vs-exact grasp\n"
       "                         difference (-o FILE still receives the fast grasp list); exit 1 if\n"
       "                         any decision disagreed\n"
+      "  --c-sweep M            engine exact, how case (c) finds the wrenches of its arcs: scan, tree\n"
+      "                         (halfplane range reporting on every arc) or adaptive (default: the\n"
+      "                         tree where the arcs are long); the output is the same bytes\n"
       "  --as-double            round every input number to the nearest double first (MPFR, correctly\n"
       "                         rounded): tells \"my input was not what I thought\" from \"my\n"
       "                         arithmetic was wrong\"\n"
