@@ -46,3 +46,11 @@ if(EXACTGRASP_BUILD_PYTHON)
   set_tests_properties(python_module PROPERTIES ENVIRONMENT
     "PYTHONPATH=${EXACTGRASP_PYTHON_DIR};EXACTGRASP_BINARY=$<TARGET_FILE:exactgrasp>;EXACTGRASP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
+# The mutation campaign against both proof checkers (scripts/mutate_proofs.py, docs/verify.md
+# "Tamper evidence"): first its self-test (the judge must flag every false acceptance of a checker
+# that says yes to everything), then 20 s of tampered proofs, contact sets, grasp lists and claims.
+# Fails on any false acceptance, a wrong `about` line, exit 3, a signal or a timeout.
+add_test(NAME mutate_proofs_smoke
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/mutate_proofs.py --seconds 20 --seed 1
+                 --bin-dir $<TARGET_FILE_DIR:exactgrasp> --out ${CMAKE_CURRENT_BINARY_DIR}/mutate_proofs_smoke)
+set_tests_properties(mutate_proofs_smoke PROPERTIES TIMEOUT 600)
