@@ -275,9 +275,11 @@ def read_json_proof(data, arity, n):
         text = data.decode('utf-8')
     except UnicodeDecodeError:
         raise Unreadable('not UTF-8')
-    text = text[1:] if text.startswith('\ufeff') else text  # JSON readers skip a byte order mark
     body = []
     for line in text.split('\n'):
+        # exactgrasp's JSON parser skips a byte order mark at the start of what it parses: the
+        # file, and (each line being parsed alone) any line. Harmless: the text means the same.
+        line = line[1:] if line.startswith('\ufeff') else line
         if not line.strip():
             continue
         try:
@@ -760,6 +762,8 @@ def _cover_edit(r, rng, ctx, add):
     lines, nl, k = p
     if r.checker == 'text':
         t = lines[k].split(' ')
+        if len(t) < 5:  # a line an earlier tampering cut short
+            return False
         cs = [int(x) for x in t[5:] if _is_index(x)]
         fix_count = rng.random() < 0.8
     else:
@@ -844,7 +848,7 @@ def t_fc_to_not(r, rng, ctx):
         lines[k] = ' '.join(['n'] + list(v) + t[1:1 + r.arity])
     else:
         d = _json_line(lines[k])
-        lines[k] = _dump({'grasp': d['grasp'], 'fc': False, 'normal': [str(x) for x in v]})
+        lines[k] = _dump({'grasp': d.get('grasp', []), 'fc': False, 'normal': [str(x) for x in v]})
     if rng.random() < 0.5:
         lines.insert(k, lines[k])  # and claim it twice
     r.proof = join_lines(lines, nl)
@@ -880,6 +884,8 @@ def t_scale(r, rng, ctx):
     mul = lambda x: str(Fraction(x) * s) if re.fullmatch(r'-?[0-9]+(/[0-9]+)?', str(x)) else x
     if r.checker == 'text':
         t = lines[k].split(' ')
+        if len(t) < 4:  # a line an earlier tampering cut short
+            return False
         rng_ = range(1 + r.arity + 3, len(t)) if t[0] == 'f' else range(1, 4)
         for i in rng_:
             t[i] = mul(t[i])
