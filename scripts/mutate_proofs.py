@@ -1347,6 +1347,7 @@ def t_spacing(r, rng, ctx):
 # ---------------------------------------------------------------------------------------------
 # The judge.
 
+SANITIZER = re.compile(r'ERROR: (?:Address|Leak|Thread|Memory)Sanitizer|runtime error:|WARNING: ThreadSanitizer')
 ABOUT = re.compile(r'about (triples|pairs) of ([0-9]+) contacts, sha256 ([0-9a-f]{64})\)?')
 
 
@@ -1438,7 +1439,12 @@ class Judge:
 
     def __call__(self, r, status, out, err, paths):
         """(outcome, reason): rejected, malformed, accepted-true, or a finding: accepted-false,
-        control-rejected, broken (exit 3, a signal, a timeout, a silent exit 2)."""
+        control-rejected, broken (exit 3, a signal, a timeout, a silent exit 2, a sanitizer's report
+        whatever the status: in the sanitizer build an ASan or UBSan error exits 1)."""
+        sanitizer = SANITIZER.search(err.decode(errors='replace'))
+        if sanitizer:
+            return 'broken', 'a sanitizer report (%s), exit %s: %s' % (
+                sanitizer.group(0), status, err.decode(errors='replace')[-400:])
         if status == 0:
             why = self.claim_problem(r, out, paths)
             return ('accepted-false', why) if why else ('accepted-true', None)
@@ -1775,6 +1781,9 @@ def self_test(tools, pool, quiet):
         for status, err in ((3, b'internal error'), (-11, b''), ('timeout', b''), (2, b'')):
             got = verdict(checker, 3, True, True, flags(['--pairs']), status=status, out=b'', err=err)
             expect(got[0] == 'broken', 'exit %s is a finding: %s' % (status, got))
+        got = verdict(checker, 3, True, True, flags(['--pairs']), status=1, out=b'',
+                      err=b'==1==ERROR: AddressSanitizer: heap-buffer-overflow on address 0x1')
+        expect(got[0] == 'broken', 'a sanitizer report is a finding, whatever the status: %s' % (got,))
         got = verdict(checker, 3, True, True, status=1, out=b'incomplete\n')
         expect(got[0] == 'control-rejected', 'an honest proof rejected is a finding')
     # A short campaign through the liar: false acceptances found, kept, and the status is 1.
