@@ -212,13 +212,14 @@ const std::vector<Command>& commands() {
        "Exit status: 0 success, 2 bad input or usage.\n",
        cmd_certify},
       {"check", "re-check certificates with nothing but exact arithmetic",
-       "usage: exactgrasp check [--pairs] CONTACTS CERTIFICATES\n"
-       "       exactgrasp check --complete [--pairs] [--max-memory S] CONTACTS PROOF [GRASPS]\n\n"
+       "usage: exactgrasp check [--triples | --pairs] CONTACTS CERTIFICATES\n"
+       "       exactgrasp check --complete [--triples | --pairs] [--max-memory S] CONTACTS PROOF [GRASPS]\n\n"
        "Re-derives each grasp's boundary wrenches from CONTACTS and checks each certificate\n"
-       "exactly (the checker is independent of the oracle: verify/src/checker.cpp).\n"
+       "exactly, with the standalone checker's core (proofcheck/check_core.c, as exactgrasp-check).\n"
        "Output: 'certificates N hold H fail F', then 'fails i j k: reason' per failure and\n"
-       "'repeated i j k: lines A, B' per grasp certified twice. Every grasp has 3 contacts\n"
-       "(--pairs: 2; without either option, the first grasp's arity, 2 or 3).\n"
+       "'repeated i j k: lines A, B' per grasp certified twice, and last 'about triples of N\n"
+       "contacts, sha256 HEX'. What is claimed is yours: every grasp has 3 contacts (--triples,\n"
+       "the default) or 2 (--pairs); another arity is an error (exit 2).\n"
        "--complete: PROOF must prove every grasp of CONTACTS FC or not FC exactly one way\n"
        "(checked by proofcheck/'s core, as exactgrasp-check does); with GRASPS, the list must be\n"
        "exactly the proved-FC set. Then 'grasps G proved fc F not-fc N' and 'complete' or\n"
