@@ -207,10 +207,15 @@ TEST_SUITE("well-formed pictures") {
     REQUIRE(files.size() >= 3);
     // The page's inline pictures, each as a document of its own.
     const std::string page = d.read("r.html");
-    const std::regex svg("<svg[^]*?</svg>");
+    // A plain search, not std::regex: libstdc++'s regex executor recurses once per character
+    // and overflows the stack on a page this size under AddressSanitizer.
     std::size_t k = 0;
-    for (auto it = std::sregex_iterator(page.begin(), page.end(), svg); it != std::sregex_iterator(); ++it, ++k)
-      files.push_back(d.write("inline-" + std::to_string(k) + ".svg", (*it)[0]));
+    for (std::size_t at = page.find("<svg"); at != std::string::npos; at = page.find("<svg", at), ++k) {
+      const std::size_t end = page.find("</svg>", at);
+      REQUIRE(end != std::string::npos);
+      files.push_back(d.write("inline-" + std::to_string(k) + ".svg", page.substr(at, end + 6 - at)));
+      at = end + 6;
+    }
     CHECK(k >= 1);
     CHECK_MESSAGE(xml_problems(d, files) == "", xml_problems(d, files));
     const std::string all = d.read("all.svg");
