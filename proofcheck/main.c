@@ -175,14 +175,11 @@ int main(int argc, char **argv) {
   const unsigned long n = index_of(&pr, need(&pr, "expected the number of contacts"), 1ul << 20, "expected N < 2^20");
   no_more(&pr);
   if (arity < 2) die(&pr, "expected arity 2 or 3");
-  if (arity != claimed) {
-    printf("refused: the proof is about %s (header 'p %u %lu'), but %s are claimed (%s)\n",
-           arity == 2 ? "pairs" : "triples", arity, n, claimed == 2 ? "pairs" : "triples",
-           claimed == 2 ? "--pairs" : "--triples, the default; --pairs for pairs");
-    return 1;
-  }
+  /* A proof of the other arity is refused, after the contact file is read: the refusal, like
+   * every verdict, ends with what it is about (no grasp table is allocated for it). */
+  const int refused = arity != claimed;
   static egc *c;
-  c = egc_new(n, arity, complete);
+  c = egc_new(n, arity, complete && !refused);
   if (!c && complete) {
     char why[160];
     snprintf(why, sizeof why, "a complete proof of %lu contacts needs one byte per grasp of %u: no memory for that", n, arity);
@@ -221,6 +218,13 @@ int main(int argc, char **argv) {
   /* What the verdict is about, from the user's side: the claimed arity and the contact file read. */
   char about[160];
   snprintf(about, sizeof about, " %s of %lu contacts, sha256 %s", claimed == 2 ? "pairs" : "triples", n, digest);
+  if (refused) {
+    printf("refused: the proof is about %s (header 'p %u %lu'), but %s are claimed (%s)\n",
+           arity == 2 ? "pairs" : "triples", arity, n, claimed == 2 ? "pairs" : "triples",
+           claimed == 2 ? "--pairs" : "--triples, the default; --pairs for pairs");
+    printf("about%s\n", about);
+    return 1;
+  }
 
   static mpz_t z[9];
   for (int k = 0; k < 9; ++k) mpz_init(z[k]);
@@ -288,7 +292,7 @@ int main(int argc, char **argv) {
       if (k != arity) die(&gl, "too few indices for a grasp");
       const char *why = egc_listed(c, g);
       if (why) {
-        printf("grasp list line %lu: %s\n", gl.line, why);
+        printf("incomplete: grasp list line %lu: %s (about%s)\n", gl.line, why, about);
         return 1;
       }
     }

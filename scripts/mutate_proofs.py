@@ -277,8 +277,8 @@ def read_json_proof(data, arity, n):
         raise Unreadable('not UTF-8')
     body = []
     for line in text.split('\n'):
-        # exactgrasp's JSON parser skips a byte order mark at the start of what it parses: the
-        # file, and (each line being parsed alone) any line. Harmless: the text means the same.
+        # Read leniently: a byte order mark is skipped on any line (exactgrasp allows one only at
+        # the start of the file, and refuses it elsewhere: a rejection, never an acceptance).
         line = line[1:] if line.startswith('\ufeff') else line
         if not line.strip():
             continue

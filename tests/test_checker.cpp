@@ -150,4 +150,7 @@ TEST_CASE("certificate reader: exact numbers and clear errors") {
   fails(R"({"grasp": [0, 1, 2], "fc": false, "fc": true})", 1, "", "duplicate key 'fc'");
   fails(R"({"grasp": [0, 1, 2], "fc": false, "normal": [1, 0, 0])", 1, "", "invalid JSON");
   fails(R"([1, 2])", 1, "", "JSON object");
+  // A byte order mark: skipped at the start of the file, an error anywhere else.
+  CHECK(read_certificates("\xEF\xBB\xBF" + ok + "\n" + ok + "\n", "c.jsonl", 3).size() == 2);
+  fails(ok + "\n\n\xEF\xBB\xBF" + ok + "\n", 3, "", "byte order mark is allowed only at the start");
 }

@@ -284,6 +284,14 @@ TEST_CASE("certify --complete, check --complete and exactgrasp-check on the same
   CHECK(r.status == 0);
   CHECK(cli_test::no_about(r.out) == "certificates 10 hold 10 fail 0\ngrasps 10 proved fc 4 not-fc 6\n"
                  "complete: the grasp list is exactly the FC set\n");
+  // A grasp listed twice: incomplete, exit 1, and the verdict says what it is about (as check's).
+  dir.write("twice.txt", dir.read("fc.txt") + "2 4 3\n");
+  r = run_checker(dir, {"--complete", "box5.can", "p.txt", "twice.txt"});
+  CHECK(r.status == 1);
+  CHECK(contains(r.out, "incomplete: grasp list line 5: the grasp is listed twice (about triples of 5 contacts, sha256 "));
+  r = cli_test::run_in(dir, {"check", "--complete", "box5.txt", "p.jsonl", "twice.txt"});
+  CHECK(r.status == 1);
+  CHECK(contains(r.out, "incomplete: grasp list line 5: the grasp is listed twice (about triples of 5 contacts, sha256 "));
   // --echo prints what was parsed: the contacts, their primitive wrenches, every line.
   r = run_checker(dir, {"--echo", "box5.can", "p.txt"});
   CHECK(r.status == 0);
@@ -443,11 +451,14 @@ TEST_CASE("both checkers: the arity is the user's claim; a proof about pairs doe
   CHECK(r.status == 1);
   CHECK(cli_test::starts_with(r.out, "refused: the proof is about pairs (header 'p 2 4'), but triples are claimed"));
   CHECK_FALSE(contains(r.out, "complete"));
+  // The refusal, like every verdict, ends with what it is about: the user's claim and the contacts read.
+  const std::string digest = contacts_sha256(read_contact_file((dir.path() / "c.txt").string()));
+  const std::string last = "\nabout triples of 4 contacts, sha256 " + digest + "\n";
+  CHECK((r.out.size() > last.size() && r.out.compare(r.out.size() - last.size(), last.size(), last) == 0));
   r = run_checker(dir, {"--complete", "--triples", "c.txt", "pairs.txt"});
   CHECK(r.status == 1);
   CHECK(contains(r.out, "refused: "));
   // Claimed as pairs it is a proof about pairs, and the verdict says so: arity, n, digest.
-  const std::string digest = contacts_sha256(read_contact_file((dir.path() / "c.txt").string()));
   r = run_checker(dir, {"--complete", "--pairs", "c.txt", "pairs.txt"});
   CHECK(r.status == 0);
   CHECK(contains(r.out, "\ncomplete (about pairs of 4 contacts, sha256 " + digest + ")\n"));

@@ -58,6 +58,10 @@ std::vector<Certificate> read_certificates(std::string_view text, const std::str
       continue;
     }
     Where at{name, line_no, 1, ""};
+    // The JSON parser skips a byte order mark at the start of any text it parses; the file's
+    // format allows one only at the start of the file (docs/formats.md).
+    if (line_no > 1 && line.size() >= 3 && line.substr(0, 3) == "\xEF\xBB\xBF")
+      throw InputError(at, "a byte order mark is allowed only at the start of the file");
     const json j = parse_json_exact(line, at);
     if (!j.is_object()) throw InputError(at, "expected a JSON object per line");
     // The key names the field; an unknown one is quoted as the contact reader quotes JSON keys.
