@@ -29,11 +29,13 @@ void print_stats(const std::string& engine, const EngineStats* es, const FilterS
   std::fprintf(stderr, "stats: engine %s, %.3f s\n", engine.c_str(), seconds);
   if (es) {
     std::fprintf(stderr, "stats: FC triples %llu, FC pairs %llu, candidate triples %llu (tested exactly %llu, "
-                         "rejected %llu), anchors without frame %llu\n",
+                         "rejected %llu), anchors without frame %llu, later contacts inside an anchor's cone left "
+                         "out %llu\n",
                  static_cast<unsigned long long>(es->triples), static_cast<unsigned long long>(es->pairs),
                  static_cast<unsigned long long>(es->candidates), static_cast<unsigned long long>(es->tested),
                  static_cast<unsigned long long>(es->rejected),
-                 static_cast<unsigned long long>(es->anchors_without_frame));
+                 static_cast<unsigned long long>(es->anchors_without_frame),
+                 static_cast<unsigned long long>(es->inside_anchor));
     std::fprintf(stderr, "stats: %-46s %12s %12s %12s\n", "case", "proposed", "found", "only it");
     for (unsigned s = 0; s < EngineStats::kSources; ++s)
       std::fprintf(stderr, "stats: %-46s %12llu %12llu %12llu\n", EngineStats::kSourceNames[s],

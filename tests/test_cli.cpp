@@ -371,6 +371,11 @@ TEST_CASE("enumerate --stats: stdout unchanged, stderr only stats lines that add
     }
   CHECK(pair_found > 0);
   CHECK(pair_found + others_only <= k);
+  CHECK(contains(r.err, "later contacts inside an anchor's cone left out 0\n"));
+  // Three copies of one contact: each anchor leaves out its later copies (2 + 1), and says so.
+  dir.write("copies.txt", "0 0 1 0 1/2\n0 0 1 0 1/2\n0 0 1 0 1/2\n1 0 -1 0 1/2\n0 1 0 -1 1/2\n");
+  CHECK(contains(expect(dir, {"enumerate", "--stats", "copies.txt"}, 0).err,
+                 "later contacts inside an anchor's cone left out 3\n"));
   const Result b = expect(dir, {"enumerate", "--engine", "brute", "--stats", "box5.txt"}, 0);
   CHECK(b.out == triples);
   CHECK(contains(b.err, "stats: engine brute"));

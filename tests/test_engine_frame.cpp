@@ -137,6 +137,26 @@ TEST_CASE("frame sign exactly on the plane t' = 0 and 2^-60 off it on both sides
   CHECK(t.stats.exact > 0);  // the boundary cases ran exactly
 }
 
+TEST_CASE("dot sign (the Case (b) split's same-sense test) exactly at u·v = 0 and 2^-60 off it on both sides") {
+  // v ⟂ u exactly, then tilted toward u and away from it by 2^-60 of u; and the parallel pairs
+  // the engine asks about (w along ±w_il): same sense +1, opposite sense -1.
+  const Wrench u{Q(1), Q(2), Q(3)};
+  const Wrench on = cross(u, Wrench{Q(0), Q(0), Q(1)});
+  const Q eps(1, mpz_class(1) << 60);
+  const Wrench up = on + eps * u, down = on - eps * u;
+  const WrenchTable t(std::vector<Wrench>{u, on, up, down, Q(3, 7) * u, Q(-5, 2) * u});
+  CHECK(sgn(dot(u, on)) == 0);
+  CHECK(t.dot_sign(0, 1) == 0);
+  CHECK(t.dot_sign(0, 2) == 1);
+  CHECK(t.dot_sign(0, 3) == -1);
+  CHECK(t.dot_sign(2, 0) == 1);  // symmetric
+  CHECK(t.dot_sign(0, 4) == 1);
+  CHECK(t.dot_sign(0, 5) == -1);
+  CHECK(t.dot_sign(4, 5) == -1);
+  CHECK(t.parallel(0, 5));
+  CHECK_FALSE(t.parallel(0, 2));
+}
+
 TEST_CASE("the double kernel's frame agrees with the exact one on integer grids") {
   for (const Q& mu : {Q(1), Q(1, 2)}) {
     const ContactSet s = fuzz::grid_rectangle(2, 1, 2, mu);
