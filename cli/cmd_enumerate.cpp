@@ -133,15 +133,6 @@ struct EnumerateOutput {
   std::function<void(std::uint32_t, double, double, std::uint64_t)> progress;
 };
 
-unsigned parse_count(const std::string& text, const char* option, unsigned lo, unsigned hi) {
-  unsigned v = 0;
-  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (r.ec != std::errc() || r.ptr != text.data() + text.size() || v < lo || v > hi)
-    throw UsageError(std::string(option) + ": expected an integer from " + std::to_string(lo) + " to " +
-                     std::to_string(hi) + ", got '" + text + "'");
-  return v;
-}
-
 // --threads N (default: every core).
 unsigned output_threads(const Args& args) {
   if (auto t = args.value("--threads")) return parse_count(*t, "--threads", 1, 1024);
@@ -161,13 +152,9 @@ EnumerateOutput output_options(const Args& args, std::size_t contacts) {
   if (args.has("--one-based")) o.base = 1;
   o.threads = output_threads(args);
   o.anchors = AnchorRange{0, n};
-  if (auto sh = args.value("--shard")) {
-    const auto slash = sh->find('/');
-    if (slash == std::string::npos) throw UsageError("--shard: expected K/N (0 <= K < N), got '" + *sh + "'");
-    const unsigned N = parse_count(sh->substr(slash + 1), "--shard (N of K/N)", 1, 1u << 20);
-    const unsigned k = parse_count(sh->substr(0, slash), "--shard (K of K/N)", 0, N - 1);
-    o.anchors = shard_anchors(n, k, N);
-    o.header = k == 0 || o.format == GraspFormat::kNpy;
+  if (const auto sh = shard_option(args)) {
+    o.anchors = shard_anchors(n, sh->first, sh->second);
+    o.header = sh->first == 0 || o.format == GraspFormat::kNpy;
   }
   struct stat st {};
   if (auto path = args.value("-o")) o.seekable = ::stat(path->c_str(), &st) != 0 || S_ISREG(st.st_mode);

@@ -197,7 +197,8 @@ const std::vector<Command>& commands() {
        cmd_margin},
       {"certify", "write a certificate (proof of FC or not FC) for each grasp",
        "usage: exactgrasp certify [--pairs] [grasp-list options] [--complete] [--canonical]\n"
-       "                         [--contacts-out FILE] [-o CERTS] CONTACTS [GRASPS]\n\n"
+       "                         [--contacts-out FILE] [--shard K/N] [-o CERTS] CONTACTS [GRASPS]\n"
+       "       exactgrasp certify --merge [--pairs] [-o PROOF] CONTACTS PART...\n\n"
        "Writes one JSON-lines certificate (docs/formats.md) per grasp of GRASPS, or for every\n"
        "triple (--pairs: every pair) of CONTACTS if GRASPS is omitted: for an FC grasp strictly\n"
        "positive lambdas with sum lambda*w = 0 and three independent basis wrenches; for a\n"
@@ -207,6 +208,10 @@ const std::vector<Command>& commands() {
        "'exactgrasp check --complete' or the standalone 'exactgrasp-check' (docs/verify.md).\n"
        "--canonical: write the canonical text form that exactgrasp-check reads.\n"
        "--contacts-out FILE: also write CONTACTS in canonical text form (x y lx ly rx ry).\n"
+       "--shard K/N (with --complete): part K of N of a complete proof, for the grasps whose\n"
+       "smallest index is in shard K's anchors (enumerate --shard's cut; array jobs).\n"
+       "--merge: the parts (all JSON lines, or all canonical) joined into one complete proof:\n"
+       "every FC line, then the covers that prove a grasp no other line proves.\n"
        "GRASPS is read as verify reads it: --header, --columns LIST, --one-based, --ids (the\n"
        "certificates' grasp arrays stay 0-based: the proof format that 'check' reads).\n\n"
        "Exit status: 0 success, 2 bad input or usage.\n",

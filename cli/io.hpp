@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cstdint>
 #include <initializer_list>
+#include <optional>
+#include <utility>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -57,6 +59,12 @@ void with_output(const Args& args, F&& body) {
     check_stream(std::cout);
   }
 }
+
+// An integer option's value in [lo, hi], else UsageError naming the option.
+unsigned parse_count(const std::string& text, const char* option, unsigned lo, unsigned hi);
+
+// --shard K/N (0 <= K < N <= 2^20) as (K, N), if given; UsageError if malformed.
+std::optional<std::pair<unsigned, unsigned>> shard_option(const Args& args);
 
 // A grasp-list file (docs/formats.md) as the verifier's input.
 std::vector<ReportedGrasp> load_grasps(const std::string& path, std::size_t arity, std::size_t n);

@@ -13,6 +13,7 @@
 
 #include "cli_support.hpp"
 #include "exactgrasp/exact/reader.hpp"
+#include "exactgrasp/fuzz/corpus.hpp"
 #include "exactgrasp/fuzz/generators.hpp"
 #include "exactgrasp/verify/certificate_io.hpp"
 #include "exactgrasp/verify/checker.hpp"
@@ -206,6 +207,52 @@ TEST_CASE("covers are compact on generic sets") {
   CHECK(p.stats.grasps == 9880);
   CHECK(p.stats.not_fc > 2000);
   CHECK(covers * 20 < p.stats.not_fc);  // at least 20 times fewer lines than not-FC triples
+}
+
+TEST_CASE("sharded complete proofs (certify --shard, --merge): the merged parts are one complete proof") {
+  // Parts cut by enumerate's shards; each part's covers are chosen for its own grasps, so they
+  // overlap other parts' (concatenated, such covers prove nothing new and the check fails): the
+  // merge keeps every FC line and re-prunes the covers over all parts.
+  std::vector<ContactSet> sets;
+  fuzz::Rng rng(31);
+  fuzz::GenOptions o;
+  o.min_n = 9, o.max_n = 14;
+  for (const auto& f : fuzz::families()) sets.push_back(fuzz::generate(f, rng, o).set);
+  sets.push_back(fuzz::random_polygon(rng, 40, 7, Q(1, 3)));
+  std::size_t redundant_when_concatenated = 0, cases = 0;  // cases where plain concatenation is no proof
+  for (const ContactSet& s : sets)
+    for (const std::size_t arity : {std::size_t{2}, std::size_t{3}})
+      for (const std::uint32_t N : {2u, 3u, 5u}) {
+        CAPTURE(s.size());
+        CAPTURE(arity);
+        CAPTURE(N);
+        Prover whole(s);
+        std::string fc_whole;
+        whole.prove_complete(arity, [&](const ProofLine& l) {
+          if (l.kind == ProofLine::fc) fc_whole += whole.json_line(l) + "\n";
+        });
+        std::vector<ProofPartLine> lines;
+        std::string concatenated;
+        for (std::uint32_t k = 0; k < N; ++k) {
+          Prover p(s);
+          p.prove_complete(arity, [&](const ProofLine& l) {
+            lines.push_back({l.kind, l.contacts, p.json_line(l)});
+            concatenated += lines.back().text + "\n";
+          }, shard_anchors(static_cast<std::uint32_t>(s.size()), k, N));
+        }
+        std::string merged, fc_merged;
+        for (const ProofPartLine* l : merge_complete_parts(static_cast<std::uint32_t>(s.size()), arity, lines)) {
+          merged += l->text + "\n";
+          if (l->kind == ProofLine::fc) fc_merged += l->text + "\n";
+        }
+        CHECK(holds(s, read_certificates(merged, "merged.jsonl", s.size()), arity));
+        CHECK(fc_merged == fc_whole);  // the FC lines of the parts, in order, are the whole proof's
+        const CompleteCheck cat = check_complete(s, read_certificates(concatenated, "cat.jsonl", s.size()), arity, nullptr);
+        redundant_when_concatenated += cat.fails > 0;  // overlapping covers: later ones fail
+        ++cases;
+      }
+  CHECK(cases == 6 * sets.size());
+  CHECK(redundant_when_concatenated > 0);  // the merge is needed
 }
 
 // ---- the command line: exactgrasp check hardening, exactgrasp-check --------------------------
@@ -623,6 +670,62 @@ TEST_CASE("covers: vacuous ones prove nothing, repeated ones are refused on sigh
   CHECK(r.status == 1);
   CHECK(contains(r.out, "every grasp of the cover is already proved not FC (a redundant line)"));
   CHECK(contains(r.out, "refused on sight: an earlier cover failed"));
+}
+
+TEST_CASE("certify --complete --shard K/N, certify --merge: parts as array jobs write them, one proof both checkers accept") {
+  cli_test::TempDir dir;
+  fuzz::Rng rng(5);
+  dir.write("c.txt", fuzz::canonical_text(fuzz::random_polygon(rng, 24, 5, Q(1, 2))));
+  REQUIRE(cli_test::run_in(dir, {"enumerate", "c.txt", "-o", "fc.txt"}).status == 0);
+  REQUIRE(cli_test::run_in(dir, {"certify", "--complete", "--canonical", "--contacts-out", "can.txt", "c.txt", "-o", "whole.txt"}).status == 0);
+  std::vector<std::string> json{"certify", "--merge", "c.txt"}, text{"certify", "--merge", "c.txt"};
+  for (int k = 0; k < 4; ++k) {
+    const std::string K = std::to_string(k);
+    REQUIRE(cli_test::run_in(dir, {"certify", "--complete", "--shard", K + "/4", "c.txt", "-o", "p" + K + ".jsonl"}).status == 0);
+    REQUIRE(cli_test::run_in(dir, {"certify", "--complete", "--canonical", "--shard", K + "/4", "c.txt", "-o", "p" + K + ".txt"}).status == 0);
+    CHECK(cli_test::first_line(dir.read("p" + K + ".txt")) == "p 3 24");  // every part: a header
+    json.push_back("p" + K + ".jsonl");
+    text.push_back("p" + K + ".txt");
+  }
+  json.insert(json.end(), {"-o", "merged.jsonl"});
+  text.insert(text.end(), {"-o", "merged.txt"});
+  REQUIRE(cli_test::run_in(dir, json).status == 0);
+  REQUIRE(cli_test::run_in(dir, text).status == 0);
+  auto r = cli_test::run_in(dir, {"check", "--complete", "c.txt", "merged.jsonl", "fc.txt"});
+  CHECK(r.status == 0);
+  CHECK(contains(r.out, "\ncomplete: the grasp list is exactly the FC set (about triples of 24 contacts"));
+  r = run_checker(dir, {"--complete", "can.txt", "merged.txt", "fc.txt"});
+  CHECK(r.status == 0);
+  CHECK(contains(r.out, "\ncomplete: the grasp list is exactly the FC set (about triples of 24 contacts"));
+  // Pairs too.
+  for (int k = 0; k < 2; ++k)
+    REQUIRE(cli_test::run_in(dir, {"certify", "--pairs", "--complete", "--shard", std::to_string(k) + "/2", "c.txt", "-o",
+                                   "q" + std::to_string(k) + ".jsonl"}).status == 0);
+  REQUIRE(cli_test::run_in(dir, {"certify", "--merge", "--pairs", "c.txt", "q0.jsonl", "q1.jsonl", "-o", "pairs.jsonl"}).status == 0);
+  CHECK(cli_test::run_in(dir, {"check", "--complete", "--pairs", "c.txt", "pairs.jsonl"}).status == 0);
+  // Errors: exit 2, the file, the line; nothing written.
+  r = cli_test::run_in(dir, {"certify", "--merge", "c.txt", "p0.txt", "p1.jsonl", "-o", "bad.txt"});
+  CHECK(r.status == 2);
+  CHECK(contains(r.err, "p1.jsonl:1:1: this part is JSON lines, the first part is not"));
+  CHECK_FALSE(dir.exists("bad.txt"));
+  r = cli_test::run_in(dir, {"certify", "--merge", "--pairs", "c.txt", "p0.txt"});
+  CHECK(r.status == 2);
+  CHECK(contains(r.err, "p0.txt:1:1: the header is 'p 3 24', expected 'p 2 24'"));
+  dir.write("oob.txt", "p 3 24\ns 1 0 0 3 0 5 24\n");
+  r = cli_test::run_in(dir, {"certify", "--merge", "c.txt", "oob.txt"});
+  CHECK(r.status == 2);
+  CHECK(contains(r.err, "oob.txt:2:1: field 8: expected a contact index below 24"));
+  dir.write("desc.txt", "p 3 24\ns 1 0 0 3 5 2 7\n");
+  r = cli_test::run_in(dir, {"certify", "--merge", "c.txt", "desc.txt"});
+  CHECK(r.status == 2);
+  CHECK(contains(r.err, "desc.txt:2:1: contact indices must be distinct and ascending"));
+  r = cli_test::run_in(dir, {"certify", "--merge", "c.txt", "p0.jsonl", "p1.jsonl", "--pairs"});
+  CHECK(r.status == 2);
+  CHECK(contains(r.err, "p0.jsonl:1:1: grasp: a grasp of 3 contact(s); expected 2 (--pairs)"));
+  CHECK(cli_test::run_in(dir, {"certify", "--shard", "0/2", "c.txt"}).status == 2);
+  CHECK(cli_test::run_in(dir, {"certify", "--complete", "--shard", "2/2", "c.txt"}).status == 2);
+  CHECK(cli_test::run_in(dir, {"certify", "--merge", "--complete", "c.txt", "p0.jsonl"}).status == 2);
+  CHECK(cli_test::run_in(dir, {"certify", "--merge", "c.txt"}).status == 2);
 }
 
 TEST_CASE("exactgrasp-check --max-input: an endless or oversized input is refused at the limit") {

@@ -260,11 +260,37 @@ void Prover::prove_all(std::size_t arity, const std::function<void(const ProofLi
     }
 }
 
-void Prover::prove_complete(std::size_t arity, const std::function<void(const ProofLine&)>& out) {
+CoverCounts::CoverCounts(std::uint32_t n, std::size_t arity) : arity_(arity), count_(choose(n, arity), 0) {}
+
+bool CoverCounts::proved(const std::uint32_t* g) const { return count_[rank_of(g, arity_)] > 0; }
+
+void CoverCounts::mark(const ProofLine& l, int delta) {
+  auto bump = [&](const std::uint32_t* g) {
+    auto& c = count_[rank_of(g, arity_)];
+    if (c != kSat) c = static_cast<std::uint16_t>(c + delta);
+  };
+  if (l.kind == ProofLine::not_fc) bump(l.contacts.data());
+  else for_each_subset(l.contacts, arity_, bump);
+}
+
+std::vector<char> CoverCounts::prune(const std::vector<ProofLine>& lines) {
+  std::vector<char> keep(lines.size(), 1);
+  for (std::size_t k = lines.size(); k-- > 0;) {
+    bool needed = false;
+    if (lines[k].kind == ProofLine::not_fc)
+      needed = count_[rank_of(lines[k].contacts.data(), arity_)] < 2;
+    else
+      for_each_subset(lines[k].contacts, arity_, [&](const std::uint32_t* g) { needed |= count_[rank_of(g, arity_)] < 2; });
+    if (needed) continue;
+    keep[k] = 0;
+    mark(lines[k], -1);
+  }
+  return keep;
+}
+
+void Prover::prove_complete(std::size_t arity, const std::function<void(const ProofLine&)>& out, AnchorRange anchors) {
   const auto n = static_cast<std::uint32_t>(contacts());
-  // How many chosen lines prove each not-FC grasp (saturating: a saturated count is never lowered).
-  constexpr std::uint16_t kSat = 0xffff;
-  std::vector<std::uint16_t> count(choose(n, arity), 0);
+  CoverCounts count(n, arity);
   std::vector<ProofLine> covers;
   ProofLine line;
   std::vector<std::uint32_t> best, s;
@@ -300,21 +326,10 @@ void Prover::prove_complete(std::size_t arity, const std::function<void(const Pr
     set_plane(ba, bb, bs, line);
     return true;
   };
-  auto mark = [&](const ProofLine& l, int delta) {
-    if (l.kind == ProofLine::not_fc) {
-      auto& c = count[rank_of(l.contacts.data(), arity)];
-      if (c != kSat) c = static_cast<std::uint16_t>(c + delta);
-      return;
-    }
-    for_each_subset(l.contacts, arity, [&](const std::uint32_t* g) {
-      auto& c = count[rank_of(g, arity)];
-      if (c != kSat) c = static_cast<std::uint16_t>(c + delta);
-    });
-  };
   std::uint32_t g[3];
   auto visit = [&](const std::uint32_t* gr) {
     ++stats.grasps;
-    if (count[rank_of(gr, arity)] > 0) {
+    if (count.proved(gr)) {
       ++stats.not_fc;
       return;
     }
@@ -326,10 +341,12 @@ void Prover::prove_complete(std::size_t arity, const std::function<void(const Pr
     }
     ++stats.not_fc;
     cover_of(gr);  // false (rank ≤ 1): the grasp's own not-FC line stays
-    mark(line, 1);
+    count.mark(line, 1);
     covers.push_back(line);
   };
-  for (g[0] = 0; g[0] < n; ++g[0])
+  // The shard's grasps: those whose smallest index is one of its anchors (all of them by default).
+  const std::uint32_t end = std::min(anchors.end, n);
+  for (g[0] = anchors.begin; g[0] < end; ++g[0])
     for (g[1] = g[0] + 1; g[1] < n; ++g[1]) {
       if (arity == 2) {
         visit(g);
@@ -338,24 +355,36 @@ void Prover::prove_complete(std::size_t arity, const std::function<void(const Pr
       for (g[2] = g[1] + 1; g[2] < n; ++g[2]) visit(g);
     }
   // Prune, last first: a line every grasp of which another line also proves is dropped.
-  std::vector<char> keep(covers.size(), 1);
-  for (std::size_t k = covers.size(); k-- > 0;) {
-    bool needed = false;
-    if (covers[k].kind == ProofLine::not_fc)
-      needed = count[rank_of(covers[k].contacts.data(), arity)] < 2;
-    else
-      for_each_subset(covers[k].contacts, arity, [&](const std::uint32_t* gr) {
-        needed |= count[rank_of(gr, arity)] < 2;
-      });
-    if (needed) continue;
-    keep[k] = 0;
-    mark(covers[k], -1);
-  }
+  const std::vector<char> keep = count.prune(covers);
   for (std::size_t k = 0; k < covers.size(); ++k)
     if (keep[k]) {
       ++stats.cover_lines;
       out(covers[k]);
     }
+}
+
+std::vector<const ProofPartLine*> merge_complete_parts(std::uint32_t n, std::size_t arity,
+                                                       const std::vector<ProofPartLine>& lines) {
+  std::vector<const ProofPartLine*> out;
+  std::vector<ProofLine> covers;
+  std::vector<const ProofPartLine*> cover_of;
+  CoverCounts count(n, arity);
+  for (const auto& l : lines) {
+    if (l.kind == ProofLine::fc) {
+      out.push_back(&l);
+      continue;
+    }
+    ProofLine c;
+    c.kind = l.kind;
+    c.contacts = l.contacts;
+    count.mark(c, 1);
+    covers.push_back(std::move(c));
+    cover_of.push_back(&l);
+  }
+  const std::vector<char> keep = count.prune(covers);
+  for (std::size_t k = 0; k < covers.size(); ++k)
+    if (keep[k]) out.push_back(cover_of[k]);
+  return out;
 }
 
 std::string Prover::json_line(const ProofLine& l) const {

@@ -16,6 +16,7 @@
 
 #include "exactgrasp/exact/certificate.hpp"
 #include "exactgrasp/exact/contact.hpp"
+#include "exactgrasp/exact/triple_sink.hpp"
 #include "exactgrasp/exact/wrench_table.hpp"
 
 namespace exactgrasp {
@@ -40,6 +41,24 @@ struct ProofStats {
   std::uint64_t slow = 0;         // grasps that needed the oracle's general certify
 };
 
+// How many lines of a proof prove each not-FC grasp of `arity` contacts of n (a count per grasp,
+// saturating: a saturated count is never lowered), and the prune of complete proofs.
+class CoverCounts {
+ public:
+  CoverCounts(std::uint32_t n, std::size_t arity);
+  bool proved(const std::uint32_t* grasp) const;  // some line marked so far proves it
+  // Adds (delta 1) or removes (-1) a not_fc line's grasp or every grasp of a cover's contacts.
+  void mark(const ProofLine& l, int delta);
+  // Last first, drops each line (marked before) every grasp of which another kept line also
+  // proves: every kept line then proves a grasp no other line proves. Returns keep flags.
+  std::vector<char> prune(const std::vector<ProofLine>& lines);
+
+ private:
+  static constexpr std::uint16_t kSat = 0xffff;
+  std::size_t arity_;
+  std::vector<std::uint16_t> count_;
+};
+
 class Prover {
  public:
   explicit Prover(const ContactSet& set);
@@ -51,8 +70,10 @@ class Prover {
   void prove_all(std::size_t arity, const std::function<void(const ProofLine&)>& out);
   // A complete proof of the grasps of `arity` contacts: one fc line per FC grasp (written as it
   // goes), then a greedy cover of every other grasp by planes, pruned so that every cover proves
-  // some grasp no other line proves.
-  void prove_complete(std::size_t arity, const std::function<void(const ProofLine&)>& out);
+  // some grasp no other line proves. With `anchors` (certify --shard): the part of such a proof
+  // for the grasps whose smallest index is in the range; merge_complete_parts joins the parts.
+  void prove_complete(std::size_t arity, const std::function<void(const ProofLine&)>& out,
+                      AnchorRange anchors = {0, ~std::uint32_t{0}});
 
   // The JSON line (docs/formats.md), λ rescaled to the wrenches as read.
   std::string json_line(const ProofLine& l) const;
@@ -78,5 +99,19 @@ class Prover {
   std::vector<std::array<double, 3>> unit_;  // ŵ_i / |ŵ_i| in doubles: chooses, never decides
   std::vector<double> length_;               // |ŵ_i| in doubles
 };
+
+// One line of a part of a sharded complete proof (certify --complete --shard K/N), as the merge
+// sees it: its kind, its grasp or cover contacts (ascending), and its text, kept verbatim.
+struct ProofPartLine {
+  ProofLine::Kind kind = ProofLine::fc;
+  std::vector<std::uint32_t> contacts;
+  std::string text;
+};
+
+// The lines of one complete proof made of the parts' lines (certify --merge): every fc line, in
+// the order given, then the not-FC lines and covers that CoverCounts::prune keeps over all parts,
+// in the order given. Nothing is trusted: the merged proof is re-checked by check --complete.
+std::vector<const ProofPartLine*> merge_complete_parts(std::uint32_t n, std::size_t arity,
+                                                       const std::vector<ProofPartLine>& lines);
 
 }  // namespace exactgrasp
