@@ -6,7 +6,9 @@ packages=(cmake ninja-build g++ pkg-config libcgal-dev libgmp-dev libmpfr-dev li
           chromium  # the suite opens verify --html's page in it (tests/test_html_report.cpp)
           python3 python3-dev python3-numpy python3-pytest pybind11-dev  # the Python module
           ccache  # scripts/test.sh compiles through it
-          clang-14 libclang-rt-14-dev)  # scripts/libfuzzer.sh: clang's -fsanitize=fuzzer runtime
+          clang-14 libclang-rt-14-dev  # scripts/libfuzzer.sh: clang's -fsanitize=fuzzer runtime
+          slurm-wlm munge  # the live SLURM test (tests/slurm/run.sh, contrib/slurm/cluster.sh)
+          python3-distributed)  # Dask: the Python shards test (python/tests, docs/cluster.md)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

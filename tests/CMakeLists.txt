@@ -54,3 +54,11 @@ add_test(NAME mutate_proofs_smoke
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/mutate_proofs.py --seconds 20 --seed 1
                  --bin-dir $<TARGET_FILE_DIR:exactgrasp> --out ${CMAKE_CURRENT_BINARY_DIR}/mutate_proofs_smoke)
 set_tests_properties(mutate_proofs_smoke PROPERTIES TIMEOUT 600)
+
+# The live SLURM test (docs/cluster.md): a one-node cluster (contrib/slurm/cluster.sh, Debian's
+# slurm-wlm and munge from scripts/setup.sh) runs the shipped sbatch scripts as real array jobs:
+# enumerate shards, proof parts + merge, a fuzz campaign with a requeued task. Not under the
+# sanitizers (the CMakePresets' sanitize and tsan presets leave it out): it tests the scripts.
+add_test(NAME slurm_live
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/slurm/run.sh $<TARGET_FILE:exactgrasp> $<TARGET_FILE:exactgrasp-check>)
+set_tests_properties(slurm_live PROPERTIES TIMEOUT 900)

@@ -159,22 +159,39 @@ def _threads(threads):
     return int(threads)
 
 
-def enumerate(contacts, engine="fast", *, pairs=False, tolerance=None, threads=1):
+def _shard(shard):
+    """`shard` as (k, N) ints with 0 <= k < N <= 2^20 (`enumerate --shard k/N`), or None."""
+    if shard is None:
+        return None
+    if isinstance(shard, (str, bytes)) or not hasattr(shard, "__len__") or len(shard) != 2:
+        raise TypeError(f"shard must be a pair (k, N), got {shard!r}")
+    k, n = shard
+    for name, x in (("k", k), ("N", n)):
+        if isinstance(x, bool) or not isinstance(x, _numbers.Integral):
+            raise TypeError(f"shard: {name} must be an int, got {type(x).__name__} {x!r}")
+    if not (1 <= n <= 1 << 20 and 0 <= k < n):
+        raise InputError(f"<python>: shard: expected (k, N) with 0 <= k < N <= 2^20, got ({k}, {n})")
+    return (int(k), int(n))
+
+
+def enumerate(contacts, engine="fast", *, pairs=False, tolerance=None, threads=1, shard=None):
     """FC triples (or pairs) as a (K, 3) (or (K, 2)) int32 array, lexicographic, from an engine:
     "exact", "brute", "fast" (doubles with a tolerance: NOT exact; docs/fast.md), "double-brute".
     `threads`: the exact and fast engines' triples on that many threads, through the command
-    line's driver (`enumerate --threads`); the same array whatever the number."""
+    line's driver (`enumerate --threads`); the same array whatever the number.
+    `shard=(k, N)`: only the grasps whose smallest index is in shard k of N (`enumerate --shard
+    k/N`'s cut): the N shards' arrays, concatenated in order, are the whole array."""
     c = _as_contacts(contacts)
     if pairs:
-        return _core._fc_pairs(c, engine, _tol(tolerance))
-    return _core._fc_triples(c, engine, _tol(tolerance), _threads(threads))
+        return _core._fc_pairs(c, engine, _tol(tolerance), _shard(shard))
+    return _core._fc_triples(c, engine, _tol(tolerance), _threads(threads), _shard(shard))
 
 
-def fc_triples(contacts, engine="exact", *, tolerance=None, threads=1, callback=None):
+def fc_triples(contacts, engine="exact", *, tolerance=None, threads=1, shard=None, callback=None):
     """Every FC triple i < j < k once, lexicographic, as a (K, 3) int32 numpy array (the GIL is
-    released while the engine runs; `threads` as for enumerate). With `callback`,
+    released while the engine runs; `threads` and `shard` as for enumerate). With `callback`,
     callback(i, j, k) is called per triple."""
-    a = enumerate(contacts, engine, tolerance=tolerance, threads=threads)
+    a = enumerate(contacts, engine, tolerance=tolerance, threads=threads, shard=shard)
     if callback is None:
         return a
     for i, j, k in a.tolist():
@@ -182,9 +199,10 @@ def fc_triples(contacts, engine="exact", *, tolerance=None, threads=1, callback=
     return None
 
 
-def fc_pairs(contacts, engine="exact", *, tolerance=None, callback=None):
-    """Every FC pair j < k, lexicographic, as a (K, 2) int32 array (or to callback(j, k))."""
-    a = enumerate(contacts, engine, pairs=True, tolerance=tolerance)
+def fc_pairs(contacts, engine="exact", *, tolerance=None, shard=None, callback=None):
+    """Every FC pair j < k, lexicographic, as a (K, 2) int32 array (or to callback(j, k));
+    `shard=(k, N)`: the pairs whose first index is in shard k (as enumerate)."""
+    a = enumerate(contacts, engine, pairs=True, tolerance=tolerance, shard=shard)
     if callback is None:
         return a
     for j, k in a.tolist():

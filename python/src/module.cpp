@@ -214,13 +214,27 @@ class ArraySink final : public BufferedSink {
 // fc_triples / enumerate: the registry's threads engines (exact, fast) through the command
 // line's enumeration driver (as `enumerate --threads T`); the others on one thread, as the
 // command line runs them.
+// `shard` (k, N): only the triples whose smallest index is in shard k's anchors, as
+// `enumerate --shard k/N` (the same cut: the shards' arrays, concatenated, are the whole).
+AnchorRange shard_range(const ContactSet& set, const std::optional<std::pair<unsigned, unsigned>>& shard) {
+  const auto n = static_cast<std::uint32_t>(set.size());
+  if (!shard) return AnchorRange{0, n};
+  const auto [k, N] = *shard;
+  if (N < 1 || N > (1u << 20) || k >= N)
+    throw InputError(Where{"<python>", 0, 0, "shard"}, "shard: expected (k, N) with 0 <= k < N <= 2^20, got (" +
+                                                           std::to_string(k) + ", " + std::to_string(N) + ")");
+  return shard_anchors(n, k, N);
+}
+
 py::array_t<std::int32_t> triples_array(const ContactSet& set, const std::string& engine,
-                                        const std::optional<std::string>& tolerance, unsigned threads) {
+                                        const std::optional<std::string>& tolerance, unsigned threads,
+                                        const std::optional<std::pair<unsigned, unsigned>>& shard) {
   require_int32_indices(set);
   const EnumerateOptions o = enumerate_options(engine, tolerance);
   if (threads < 1 || threads > 1024)
     throw InputError(Where{"<python>", 0, 0, "threads"}, "threads: expected an integer from 1 to 1024, got " +
                                                              std::to_string(threads));
+  const AnchorRange anchors = shard_range(set, shard);
   check_enumeration(set, o);  // never a garbage answer: the command line's range check (fc_pairs does it too)
   const std::uint64_t n = set.size();
   const std::uint64_t all = n < 3 ? 0 : n * (n - 1) / 2 * (n - 2) / 3;  // C(n, 3), exactly
@@ -232,24 +246,31 @@ py::array_t<std::int32_t> triples_array(const ContactSet& set, const std::string
       ArraySink sink(buf, static_cast<std::uint32_t>(n));
       const auto write = [&](std::string_view b) { sink.write_buffer(b); };
       EnumerationOptions eo;
+      eo.anchors = anchors;
       EngineInput in(set, o.tolerance >= 0 ? o.tolerance : engine_row.default_tolerance);
       engine_row.enumerate(in, threads, sink, write, eo, o.stats, nullptr);
     } else {
-      fc_triples(set, [&](std::uint32_t i, std::uint32_t j, std::uint32_t k) { buf.push3(i, j, k); }, o);
+      fc_triples(set, [&](std::uint32_t i, std::uint32_t j, std::uint32_t k) {
+        if (i >= anchors.begin && i < anchors.end) buf.push3(i, j, k);
+      }, o);
     }
   }
   return buf.release(3);
 }
 
 py::array_t<std::int32_t> pairs_array(const ContactSet& set, const std::string& engine,
-                                      const std::optional<std::string>& tolerance) {
+                                      const std::optional<std::string>& tolerance,
+                                      const std::optional<std::pair<unsigned, unsigned>>& shard) {
   require_int32_indices(set);
   const EnumerateOptions o = enumerate_options(engine, tolerance);
+  const AnchorRange anchors = shard_range(set, shard);
   std::vector<Pair> pairs;
   {
     py::gil_scoped_release release;
     pairs = fc_pairs(set, o);
   }
+  // A shard's pairs: those whose first index is in its anchors (enumerate --pairs --shard).
+  std::erase_if(pairs, [&](const Pair& p) { return p[0] < anchors.begin || p[0] >= anchors.end; });
   py::array_t<std::int32_t> a({static_cast<py::ssize_t>(pairs.size()), py::ssize_t{2}});
   auto m = a.mutable_unchecked<2>();
   for (std::size_t r = 0; r < pairs.size(); ++r) {
@@ -362,8 +383,9 @@ PYBIND11_MODULE(_core, m) {
         py::arg("path"), py::arg("as_double") = false);
   m.def("_parse", [](const std::string& text, const std::string& name) { return read_contacts(text, name); });
 
-  m.def("_fc_triples", &triples_array, py::arg("contacts"), py::arg("engine"), py::arg("tolerance"), py::arg("threads"));
-  m.def("_fc_pairs", &pairs_array, py::arg("contacts"), py::arg("engine"), py::arg("tolerance"));
+  m.def("_fc_triples", &triples_array, py::arg("contacts"), py::arg("engine"), py::arg("tolerance"), py::arg("threads"),
+        py::arg("shard"));
+  m.def("_fc_pairs", &pairs_array, py::arg("contacts"), py::arg("engine"), py::arg("tolerance"), py::arg("shard"));
 
   m.def("_is_force_closure", [](const ContactSet& s, const std::vector<long long>& g) {
     const Grasp grasp = grasp_of(s, g, kPython);
