@@ -69,6 +69,9 @@ TaskPlugin=task/none
 SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
 SchedulerType=sched/backfill
+# Schedule at once (a test cluster: the defaults wait up to a minute for pending and dependent jobs).
+SchedulerParameters=sched_interval=1,bf_interval=1
+MessageTimeout=30
 JobRequeue=1
 KillWait=10
 ReturnToService=2

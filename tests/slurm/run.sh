@@ -60,7 +60,7 @@ j=$(sbatch --parsable --array=1-3 -o "log/bad-%a.out" "$slurm/enumerate.sbatch" 
 while squeue -h -j "$j" 2>/dev/null | grep -q .; do sleep 0.5; done
 grep -q "submit as an array 0-(N-1)" log/bad-1.out || fail "enumerate.sbatch accepted --array=1-3"
 [ ! -e bad ] || fail "enumerate.sbatch wrote output for --array=1-3"
-echo "slurm_live: enumerate: 5 shards (triples), 3 (pairs): byte-identical to one run ($(wc -l <one.txt) triples)"
+echo "slurm_live: [$SECONDS s] enumerate: 5 shards (triples), 3 (pairs): byte-identical to one run ($(wc -l <one.txt) triples)"
 
 # 2. complete-proof parts and the merge job, JSON lines and canonical.
 j=$(sbatch --parsable --array=0-3 -o "log/cert-%a.out" "$slurm/certify.sbatch" c.txt parts)
@@ -79,7 +79,7 @@ grep -q "^complete (about triples of 64 contacts" log/mergec.out || fail "merge.
 if cat parts/part-*.jsonl | "$EXACTGRASP" check --complete c.txt /dev/stdin >/dev/null; then
   echo "slurm_live: note: this set's parts happen to concatenate to a proof"
 fi
-echo "slurm_live: certify: 4 parts + merge job and 3 canonical parts + merge job: complete, both checkers"
+echo "slurm_live: [$SECONDS s] certify: 4 parts + merge job and 3 canonical parts + merge job: complete, both checkers"
 
 # 3. a fuzz campaign, one task requeued mid-run.
 runs=3000
@@ -94,6 +94,15 @@ until compgen -G "fz/corpus-1/state-*" >/dev/null; do
 done
 [ ! -e fz/summary-1.txt ] || fail "fuzz task 1 finished before it could be requeued (make runs larger)"
 scontrol requeue "${jf}_1"
+# SLURM holds a requeued job about two minutes before it is eligible again (as on any cluster);
+# the test lets it start as soon as it is pending.
+t=0
+until scontrol -o show job "${jf}_1" | grep -q "JobState=PENDING"; do
+  sleep 0.2
+  t=$((t + 1))
+  [ $t -lt 300 ] || fail "fuzz task 1 not pending after the requeue: $(scontrol -o show job "${jf}_1")"
+done
+scontrol update JobId="${jf}_1" StartTime=now
 wait_job "$jf" 300
 grep -q "starts (restart 1)" log/fuzz-1.out || fail "fuzz task 1 was not requeued: $(cat log/fuzz-1.out)"
 # Resumed, not restarted: its last run did fewer than the shard's cases.
@@ -107,5 +116,5 @@ for p in exact:brute fast:exact; do
   [ -n "$want" ] && [ "$want" = "$got" ] || fail "fuzz: pair $p differs in $got case(s) over the shards, $want in one run"
 done
 [ "$(sed -n 's/^pair exact:brute differ //p' merged.txt)" = 0 ] || fail "fuzz: exact:brute differed"
-echo "slurm_live: fuzz: 3 shards, task 1 requeued and resumed ($this of its $total cases after the restart): $runs cases counted once; $(head -1 merged.txt)"
+echo "slurm_live: [$SECONDS s] fuzz: 3 shards, task 1 requeued and resumed ($this of its $total cases after the restart): $runs cases counted once; $(head -1 merged.txt)"
 echo "slurm_live: passed in $SECONDS s"
