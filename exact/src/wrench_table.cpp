@@ -15,12 +15,7 @@
 namespace exactgrasp {
 namespace {
 
-// The filter's error constant: |fl(det) − det| ≤ kErr · fl(permanent), see docs/filter.md.
-constexpr double kUnit = 0x1p-53;
-constexpr double kErr = 16 * kUnit;
-// A scaled component is filterable when it has at most this many bits (so that every product
-// of three stays far from overflow; scaled components are integers, so no underflow either).
-constexpr std::size_t kMaxBits = 200;
+using filter::kMaxBits;
 
 // The primitive integer vector s·w (s > 0 rational): same signs of every triple product.
 std::array<mpz_class, 3> primitive(const Wrench& w) {
@@ -86,7 +81,7 @@ void WrenchTable::prepare() {
       for (int k = 0; k < 3; ++k) m[k] = std::max(m[k], g.abs[k]);
   // Every term of a determinant is at most max|x̃|·max|ỹ|·max|t̃| (one factor per component),
   // so the per-determinant bound 16u·P̃ is at most this (docs/filter.md, static stage).
-  static_bound_ = kErr * (6 * m[0] * m[1] * m[2]) * (1 + 0x1p-50);
+  static_bound_ = filter::kOrientErr * (6 * m[0] * m[1] * m[2]) * filter::kStaticSlack;
 }
 
 int WrenchTable::orient_slow(double d, std::size_t a, std::size_t b, std::size_t c) const {
@@ -105,7 +100,7 @@ int WrenchTable::orient_slow(double d, std::size_t a, std::size_t b, std::size_t
     ++stats.semi_static;
     // perm == 0: every term of the determinant has an exactly zero factor.
     if (perm == 0) return 0;
-    const double bound = kErr * perm;
+    const double bound = filter::kOrientErr * perm;
     if (d > bound) return 1;
     if (d < -bound) return -1;
     --stats.semi_static;
@@ -175,15 +170,14 @@ WrenchTable::FrameRow WrenchTable::frame_row(std::size_t il, std::size_t ir) con
 int WrenchTable::frame_sign(const FrameRow& f, std::size_t r) const {
   const Magnitude& m = magnitude_[r];
   if (f.ok && m.ok) {
-    // approx_[r] is a positive multiple ρ w_r rounded (relative error < 2^-52 a component), d the
-    // rounded n: |fl(d·ṽ) − ρ n·w_r| ≤ 6u·Σ|d_k||ṽ_k| in the normal range (u = 2^-53), far below
-    // 2^-40·s. s ∈ (2^-600, 2^1000) keeps every product normal or its underflow error (≤ 2^-1074
-    // each, or ≤ 2^-874 from a subnormal d_k times a 200-bit component) below the bound.
+    // ṽ = approx_[r] and d truncate the integers v (a positive multiple of w_r) and n (relative
+    // error < 2u a component): |fl(d·ṽ) − n·v| < 8u·s, a 2^10-th of the bound used; s in
+    // (kFrameMin, kFrameMax): nonzero, and no product overflows (docs/filter.md, frame_sign).
     const Approx& w = approx_[r];
     const double d = f.d[0] * w.v[0] + f.d[1] * w.v[1] + f.d[2] * w.v[2];
     const double s = std::fabs(f.d[0]) * m.abs[0] + std::fabs(f.d[1]) * m.abs[1] + std::fabs(f.d[2]) * m.abs[2];
-    if (s > 0x1p-600 && s < 0x1p+1000) {
-      const double bound = 0x1p-40 * s;
+    if (s > filter::kFrameMin && s < filter::kFrameMax) {
+      const double bound = filter::kFrameErr * s;
       if (d > bound) return 1;
       if (d < -bound) return -1;
     }

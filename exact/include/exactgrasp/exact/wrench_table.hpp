@@ -11,6 +11,7 @@
 #include <gmpxx.h>
 
 #include "exactgrasp/exact/contact.hpp"
+#include "exactgrasp/exact/filter_bounds.hpp"
 
 namespace exactgrasp {
 
@@ -46,10 +47,10 @@ class WrenchTable {
     const Magnitude& v = magnitude_[b];
     if (u.ok && v.ok) {
       const PairApprox p = pair(a, b);
-      // |fl(u_y v_t − u_t v_y) − (u_y v_t − u_t v_y)| ≤ 8u (|u_y v_t| + |u_t v_y|) (docs/filter.md)
+      // |fl(u_y v_t − u_t v_y) − (u_y v_t − u_t v_y)| < kCrossErr (|ũ_y ṽ_t| + |ũ_t ṽ_y|) (docs/filter.md)
       for (int k = 0; k < 3; ++k) {
         const int i1 = (k + 1) % 3, i2 = (k + 2) % 3;
-        const double bound = 0x1p-50 * (u.abs[i1] * v.abs[i2] + u.abs[i2] * v.abs[i1]);
+        const double bound = filter::kCrossErr * (u.abs[i1] * v.abs[i2] + u.abs[i2] * v.abs[i1]);
         if (p.c[k] > bound || p.c[k] < -bound) return false;
       }
     }
