@@ -55,6 +55,7 @@ if(EXACTGRASP_SANITIZE)
 endif()
 
 include(cmake/exactgrasp_library.cmake)
+add_subdirectory(engine)
 add_subdirectory(exact)
 add_subdirectory(fast)
 add_subdirectory(verify)

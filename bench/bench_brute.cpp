@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "exactgrasp/exact/brute_force.hpp"
+#include "exactgrasp/engine/brute_force.hpp"
 #include "exactgrasp/exact/oracle.hpp"
 #include "exactgrasp/fast/double_brute.hpp"
 #include "bench_util.hpp"

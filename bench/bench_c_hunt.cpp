@@ -14,7 +14,7 @@
 #include <cstring>
 #include <vector>
 
-#include "exactgrasp/exact/engine.hpp"
+#include "exactgrasp/engine/engine.hpp"
 #include "exactgrasp/exact/wrench_table.hpp"
 #include "exactgrasp/fuzz/generators.hpp"
 

@@ -27,42 +27,7 @@ namespace {
 
 void print_stats(const std::string& engine, const EngineStats* es, const FilterStats* fs, double seconds) {
   std::fprintf(stderr, "stats: engine %s, %.3f s\n", engine.c_str(), seconds);
-  if (es) {
-    std::fprintf(stderr, "stats: FC triples %llu, FC pairs %llu, candidate triples %llu (tested exactly %llu, "
-                         "rejected %llu), anchors without frame %llu, later contacts inside an anchor's cone left "
-                         "out %llu\n",
-                 static_cast<unsigned long long>(es->triples), static_cast<unsigned long long>(es->pairs),
-                 static_cast<unsigned long long>(es->candidates), static_cast<unsigned long long>(es->tested),
-                 static_cast<unsigned long long>(es->rejected),
-                 static_cast<unsigned long long>(es->anchors_without_frame),
-                 static_cast<unsigned long long>(es->inside_anchor));
-    std::fprintf(stderr, "stats: %-46s %12s %12s %12s\n", "case", "proposed", "found", "only it");
-    for (unsigned s = 0; s < EngineStats::kSources; ++s)
-      std::fprintf(stderr, "stats: %-46s %12llu %12llu %12llu\n", EngineStats::kSourceNames[s],
-                   static_cast<unsigned long long>(es->proposed[s]), static_cast<unsigned long long>(es->found[s]),
-                   static_cast<unsigned long long>(es->only[s]));
-    std::fprintf(stderr, "stats: (b): source %.3f s, its exact tests %.3f s; row evaluations %llu, exact tests of "
-                         "(b)-only candidates %llu (rejected %llu), rows refusing an arc's wrench %llu, contacts whose A.1 row "
-                         "disagrees with the split %llu\n",
-                 es->seconds_case_b, es->seconds_b_tests, static_cast<unsigned long long>(es->b_row_evaluations),
-                 static_cast<unsigned long long>(es->b_tested), static_cast<unsigned long long>(es->b_rejected),
-                 static_cast<unsigned long long>(es->b_arc_row_mismatch),
-                 static_cast<unsigned long long>(es->b_a1_row_mismatch));
-    std::fprintf(stderr, "stats: (b) row evaluations by condition:");
-    for (unsigned c = 0; c < static_cast<unsigned>(Condition::kCount); ++c)
-      if (es->b_evaluations[c])
-        std::fprintf(stderr, " %s %llu;", kConditionNames[c], static_cast<unsigned long long>(es->b_evaluations[c]));
-    std::fprintf(stderr, "\n");
-    std::fprintf(stderr, "stats: time: pairs %.3f s, triples %.3f s; (c) sweep looked at %llu wrenches\n",
-                 es->seconds_pairs, es->seconds_triples, static_cast<unsigned long long>(es->wedge_scanned));
-    std::fprintf(stderr, "stats: (c) by halfplane range reporting: anchors %llu, arcs %llu (abandoned for the scan %llu), "
-                         "orientations %llu\n",
-                 static_cast<unsigned long long>(es->c_tree_anchors), static_cast<unsigned long long>(es->c_tree_queries),
-                 static_cast<unsigned long long>(es->c_tree_abandoned), static_cast<unsigned long long>(es->c_tree_work));
-    std::fprintf(stderr, "stats: triples by phase: (b) and angular order %.3f s, (a) crossings %.3f s, "
-                         "(c) sweeps %.3f s, rows (exact tests, output) %.3f s\n",
-                 es->seconds_order, es->seconds_crossings, es->seconds_cones, es->seconds_rows);
-  }
+  if (es) std::fputs(stats_text(*es).c_str(), stderr);  // engine/stats.hpp
   if (fs)
     std::fprintf(stderr, "stats: orientation signs past the static filter: per-determinant filter %llu, "
                          "zero by parallel forces %llu, exact GMP %llu\n",

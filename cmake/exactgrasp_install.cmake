@@ -1,5 +1,5 @@
 # `cmake --install build --prefix P`: bin/exactgrasp, the public headers, the libraries, and the
-# CMake package lib/cmake/exactgrasp (find_package(exactgrasp) → exactgrasp::exact, ::fast,
+# CMake package lib/cmake/exactgrasp (find_package(exactgrasp) → exactgrasp::engine, ::exact, ::fast,
 # ::verify, ::fuzz and the umbrella exactgrasp::exactgrasp). docs/library.md.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -10,7 +10,7 @@ install(TARGETS ${exactgrasp_libraries} EXPORT exactgrasp-targets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS exactgrasp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(folder exact fast verify fuzz api)
+foreach(folder engine exact fast verify fuzz api)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${folder}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
           FILES_MATCHING PATTERN "*.hpp")
 endforeach()

@@ -3,10 +3,15 @@
 # both after find_package(exactgrasp) and after add_subdirectory (an ALIAS). Headers live in
 # FOLDER/include, installed to include/.
 function(exactgrasp_library name export_name)
-  target_include_directories(${name} PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-  target_compile_features(${name} PUBLIC cxx_std_20)
   get_target_property(type ${name} TYPE)
+  if(type STREQUAL "INTERFACE_LIBRARY")  # header-only (engine/)
+    set(scope INTERFACE)
+  else()
+    set(scope PUBLIC)
+  endif()
+  target_include_directories(${name} ${scope}
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+  target_compile_features(${name} ${scope} cxx_std_20)
   if(NOT type STREQUAL "INTERFACE_LIBRARY")
     target_link_libraries(${name} PRIVATE $<BUILD_INTERFACE:exactgrasp_warnings>)
   endif()

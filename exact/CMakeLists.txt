@@ -6,4 +6,4 @@ exactgrasp_library(exactgrasp_exact exact)
 # nlohmann_json is public: explain.hpp and json_exact.hpp name nlohmann::json (a consumer that
 # links exactgrasp::exact alone includes them; tests/consumer/exact_only.cpp).
 target_link_libraries(exactgrasp_exact
-  PUBLIC PkgConfig::EG_GMP PkgConfig::EG_MPFR CGAL::CGAL nlohmann_json::nlohmann_json)
+  PUBLIC exactgrasp_engine PkgConfig::EG_GMP PkgConfig::EG_MPFR CGAL::CGAL nlohmann_json::nlohmann_json)

@@ -11,7 +11,7 @@
 #include <functional>
 #include <limits>
 
-#include "exactgrasp/exact/engine.hpp"
+#include "exactgrasp/engine/engine.hpp"
 #include "exactgrasp/exactgrasp.hpp"
 #include "exactgrasp/fast/double_range.hpp"
 

@@ -131,6 +131,7 @@ class WrongClasses {
  private:
   const WrenchTable& t_;
 };
+static_assert(EngineKernel<WrongClasses>);
 
 }  // namespace
 

@@ -6,7 +6,7 @@
 #include <doctest/doctest.h>
 
 #include "exactgrasp/exact/conditions.hpp"
-#include "exactgrasp/exact/engine_frame.hpp"
+#include "exactgrasp/engine/engine_frame.hpp"
 #include "exactgrasp/exact/wrench_table.hpp"
 #include "exactgrasp/fast/double_brute.hpp"
 #include "exactgrasp/fuzz/generators.hpp"

@@ -1,7 +1,7 @@
 // The brute-force oracle (theory.md §2) and its filtered sign tests.
 #include <doctest/doctest.h>
 
-#include "exactgrasp/exact/brute_force.hpp"
+#include "exactgrasp/engine/brute_force.hpp"
 #include "exactgrasp/exact/oracle.hpp"
 #include "exactgrasp/fuzz/generators.hpp"
 

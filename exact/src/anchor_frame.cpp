@@ -12,15 +12,6 @@ using detail::IA;
 using detail::NTTag;
 using detail::sign_of;
 
-std::string to_text(const PointClass& c) {
-  std::string s = "V_";
-  s += c.side == Side::L ? "L" : (c.side == Side::R ? "R" : "M");
-  s += c.sign > 0 ? "^+" : (c.sign < 0 ? "^-" : "^0");
-  if (c.on_A) s += " at A";
-  if (c.on_B) s += " at B";
-  return s;
-}
-
 EWrench enclose(const Wrench& w) {
   EWrench r;
   r.e = w;

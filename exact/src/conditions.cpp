@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "conditions_filter.hpp"
-#include "exactgrasp/exact/brute_force.hpp"
+#include "exactgrasp/engine/brute_force.hpp"
 
 namespace exactgrasp {
 
@@ -177,6 +177,7 @@ struct SmallKernel {
   bool parallel(std::uint32_t a, std::uint32_t b) const { return cross_nonzero(w[a], w[b]) == 0; }
   std::size_t contacts() const { return w.size() / 2; }
 };
+static_assert(SignKernel<SmallKernel>);
 }  // namespace
 
 bool interior_by_spanning(const EWrench& a, std::span<const EWrench> W) {

@@ -1,6 +1,6 @@
 #include "exactgrasp/exact/oracle.hpp"
 
-#include "exactgrasp/exact/brute_force.hpp"
+#include "exactgrasp/engine/brute_force.hpp"
 
 #include <stdexcept>
 

@@ -1,6 +1,6 @@
 #include "exactgrasp/fast/double_brute.hpp"
 
-#include "exactgrasp/exact/brute_force.hpp"
+#include "exactgrasp/engine/brute_force.hpp"
 
 namespace exactgrasp::fast {
 

@@ -19,8 +19,8 @@
 
 #include <dirent.h>
 
-#include "exactgrasp/exact/brute_force.hpp"
-#include "exactgrasp/exact/engine.hpp"
+#include "exactgrasp/engine/brute_force.hpp"
+#include "exactgrasp/engine/engine.hpp"
 #include "exactgrasp/exact/exact_engine.hpp"
 #include "exactgrasp/exact/oracle.hpp"
 #include "exactgrasp/fast/engines.hpp"

@@ -2,19 +2,19 @@
 // api) and includes every header of that target, so none of them may need another library's
 // headers (Eigen, fast/, verify/) or symbols.
 #include <exactgrasp/exact/anchor_frame.hpp>
-#include <exactgrasp/exact/brute_force.hpp>
+#include <exactgrasp/engine/brute_force.hpp>
 #include <exactgrasp/exact/certificate.hpp>
 #include <exactgrasp/exact/conditions.hpp>
 #include <exactgrasp/exact/conditions_stats.hpp>
 #include <exactgrasp/exact/contact.hpp>
-#include <exactgrasp/exact/engine.hpp>
-#include <exactgrasp/exact/engine_frame.hpp>
+#include <exactgrasp/engine/engine.hpp>
+#include <exactgrasp/engine/engine_frame.hpp>
 #include <exactgrasp/exact/enumeration.hpp>
 #include <exactgrasp/exact/error.hpp>
 #include <exactgrasp/exact/exact_engine.hpp>
 #include <exactgrasp/exact/explain.hpp>
 #include <exactgrasp/exact/geometry.hpp>
-#include <exactgrasp/exact/halfplane_tree.hpp>
+#include <exactgrasp/engine/halfplane_tree.hpp>
 #include <exactgrasp/exact/json_exact.hpp>
 #include <exactgrasp/exact/oracle.hpp>
 #include <exactgrasp/exact/output_file.hpp>

@@ -22,30 +22,11 @@
 #include <optional>
 #include <string>
 
+#include "exactgrasp/engine/point_class.hpp"
+#include "exactgrasp/engine/sign_kernel.hpp"
 #include "exactgrasp/exact/geometry.hpp"
 
 namespace exactgrasp {
-
-// Side of the dual point Ω(r') with respect to the f'_y axis.
-enum class Side : std::int8_t { L = -1, M = 0, R = 1 };
-
-// The seed's nine classes V_side^sign, plus the two degenerate positions the α / β angle is
-// undefined at (dual point exactly at A or at B, with either sign).
-struct PointClass {
-  Side side = Side::M;
-  int sign = 0;          // sign of τ': +1 positive dual point, 0 point at infinity, −1 negative
-  bool on_A = false;     // d_A(r) = 0: r ∈ R·a (dual point at A); α undefined
-  bool on_B = false;     // d_B(r) = 0: r ∈ R·b (dual point at B); β undefined
-  // r is a positive multiple of a = −w_il ("coincides with A") / of b = −w_ir.
-  bool at_A() const { return on_A && sign > 0; }
-  bool at_B() const { return on_B && sign > 0; }
-  bool is(Side s, int sg) const { return side == s && sign == sg; }
-  // V_side^+ ∪ V_side^0 (positive or at infinity).
-  bool pos_or_inf(Side s) const { return side == s && sign >= 0; }
-  friend bool operator==(const PointClass&, const PointClass&) = default;
-};
-// "V_L^+", "V_M^0", … (with " at A" / " at B" appended when on_A / on_B).
-std::string to_text(const PointClass& c);
 
 // Closed enclosure [lo, hi] of a rational (lo = hi when the rational is a double).
 struct Enclosure {
@@ -121,8 +102,8 @@ int orient(const FramePoint& p, const FramePoint& q, const FramePoint& r);
 
 }  // namespace frame
 
-// The exact frame kernel: the interface the seed-form conditions (conditions.hpp) are written
-// against. A double kernel (atan2 + tolerance) or a shadow kernel provides the same members.
+// The exact frame kernel: a FrameKernel (engine/sign_kernel.hpp), the one the seed-form
+// conditions of conditions.hpp run on.
 struct ExactFrameKernel {
   using Point = FramePoint;
   static const PointClass& cls(const Point& p) { return p.cls; }
@@ -142,5 +123,7 @@ struct ExactFrameKernel {
   static int orient_B(const Point& p, const Point& q) { return frame::orient_B(p, q); }
   static int orient(const Point& p, const Point& q, const Point& r) { return frame::orient(p, q, r); }
 };
+
+static_assert(FrameKernel<ExactFrameKernel>);
 
 }  // namespace exactgrasp

@@ -22,7 +22,7 @@
 #include <thread>
 #include <vector>
 
-#include "exactgrasp/exact/engine.hpp"
+#include "exactgrasp/engine/engine.hpp"
 #include "exactgrasp/exact/triple_sink.hpp"
 
 namespace exactgrasp {
@@ -36,41 +36,6 @@ struct EnumerationOptions {
   CaseBMode case_b = CaseBMode::rows;               // docs/engine.md step 4
   CSweepMode c_sweep = CSweepMode::adaptive;        // docs/engine.md step 5
 };
-
-// Sums the counters of per-thread engines (times add up as CPU time).
-inline void add_stats(EngineStats& into, const EngineStats& s) {
-  for (unsigned k = 0; k < EngineStats::kSources; ++k) {
-    into.proposed[k] += s.proposed[k];
-    into.found[k] += s.found[k];
-    into.only[k] += s.only[k];
-  }
-  into.candidates += s.candidates;
-  into.tested += s.tested;
-  into.rejected += s.rejected;
-  into.triples += s.triples;
-  into.anchors_without_frame += s.anchors_without_frame;
-  into.inside_anchor += s.inside_anchor;
-  into.wedge_scanned += s.wedge_scanned;
-  into.c_tree_anchors += s.c_tree_anchors;
-  into.c_tree_queries += s.c_tree_queries;
-  into.c_tree_abandoned += s.c_tree_abandoned;
-  into.c_tree_work += s.c_tree_work;
-  into.seconds_triples += s.seconds_triples;
-  into.seconds_order += s.seconds_order;
-  into.seconds_crossings += s.seconds_crossings;
-  into.seconds_cones += s.seconds_cones;
-  into.seconds_rows += s.seconds_rows;
-  into.b_tested += s.b_tested;
-  into.b_rejected += s.b_rejected;
-  into.b_row_evaluations += s.b_row_evaluations;
-  into.b_arc_row_mismatch += s.b_arc_row_mismatch;
-  into.b_a1_row_mismatch += s.b_a1_row_mismatch;
-  for (unsigned c = 0; c < static_cast<unsigned>(Condition::kCount); ++c) into.b_evaluations[c] += s.b_evaluations[c];
-  into.seconds_case_b += s.seconds_case_b;
-  into.seconds_b_tests += s.seconds_b_tests;
-  // pairs, pair_candidates and seconds_pairs come from the first engine alone (the others copy
-  // its pairs).
-}
 
 // Enumerates the FC triples of anchors opt.anchors with one engine per kernel (kernels.size()
 // threads; all kernels over the same contacts), encoding them into `sink` (one thread) or into
@@ -190,7 +155,7 @@ std::uint64_t enumerate_triples(const std::vector<const K*>& kernels, BufferedSi
   join();
   if (error) std::rethrow_exception(error);
   EngineStats total = lead.stats;
-  for (const auto& e : engines) add_stats(total, e->stats);
+  for (const auto& e : engines) add_stats(total, e->stats);  // stats.hpp
   total.seconds_triples += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (stats) *stats = total;
   return triples;

@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "exactgrasp/exact/engine.hpp"
+#include "exactgrasp/engine/engine.hpp"
 #include "exactgrasp/exact/enumeration.hpp"
 #include "exactgrasp/exact/wrench_table.hpp"
 

@@ -10,6 +10,7 @@
 
 #include <gmpxx.h>
 
+#include "exactgrasp/engine/sign_kernel.hpp"
 #include "exactgrasp/exact/contact.hpp"
 
 namespace exactgrasp {
@@ -23,6 +24,7 @@ struct FilterStats {
   std::uint64_t exact = 0;
 };
 
+// The exact EngineKernel (engine/sign_kernel.hpp documents the members it provides).
 class WrenchTable {
  public:
   static constexpr bool exact_signs = true;  // every sign is exact (the engine may trust its orders)
@@ -129,5 +131,7 @@ class WrenchTable {
   std::vector<std::uint32_t> force_line_;
   double static_bound_ = 0;  // 16u · fl(6 · max|x̃| · max|ỹ| · max|t̃|) over filterable wrenches
 };
+
+static_assert(EngineKernel<WrenchTable>);
 
 }  // namespace exactgrasp

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "exactgrasp/engine/sign_kernel.hpp"
 #include "exactgrasp/exact/contact.hpp"
 
 namespace exactgrasp::fast {
@@ -24,6 +25,8 @@ namespace exactgrasp::fast {
 // decimals), far below any genuine feature of a physical contact set.
 inline constexpr double kDefaultTolerance = 1e-12;
 
+// The EngineKernel in doubles (engine/sign_kernel.hpp documents its members): |det| within the
+// tolerance counts as 0.
 class DoubleSigns {
  public:
   using V = Eigen::Vector3d;
@@ -96,6 +99,7 @@ class DoubleSigns {
   std::vector<V> w_, abs_;
   double tol_;
 };
+static_assert(EngineKernel<DoubleSigns>);
 
 std::vector<std::array<std::uint32_t, 3>> double_fc_triples(const ContactSet& set, double tolerance);
 std::vector<std::array<std::uint32_t, 2>> double_fc_pairs(const ContactSet& set, double tolerance);

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "exactgrasp/exact/contact.hpp"
-#include "exactgrasp/exact/engine.hpp"
+#include "exactgrasp/engine/engine.hpp"
 #include "exactgrasp/exact/enumeration.hpp"
 
 namespace exactgrasp::fast {

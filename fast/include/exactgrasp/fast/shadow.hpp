@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "exactgrasp/exact/engine.hpp"
+#include "exactgrasp/engine/engine.hpp"
 #include "exactgrasp/exact/wrench_table.hpp"
 #include "exactgrasp/fast/double_brute.hpp"
 
@@ -128,6 +128,7 @@ class ShadowKernel {
   mutable std::array<Count, static_cast<std::size_t>(Decision::kCount)> counts_{};
   mutable std::vector<ShadowDisagreement> kept_;
 };
+static_assert(EngineKernel<ShadowKernel>);
 
 // A whole shadow run: the fast engine's grasps, the exact engine's, and the decision counts.
 struct ShadowReport {

@@ -1,0 +1,174 @@
+// Engine<K>, the candidates: per-anchor bitmaps of candidate pairs {j, k} (the (a) and (c) slots,
+// and one slot per (b) rule), the proposals into them, and the rows streamed out in canonical
+// order, each uncertain candidate settled by the exact test and counted per source.
+//
+// A part of the class body of Engine<K>: engine.hpp includes it inside the class (one class
+// spread over part files, each holding its phase's member functions and scratch).
+#ifndef EXACTGRASP_ENGINE_PART
+#error "a part of the class body of Engine<K>: include exactgrasp/engine/engine.hpp"
+#endif
+
+  // ---- Per-anchor candidates: row j of `cand_bits_` holds the pairs {j, k}, j < k, three words
+  // per 64 columns side by side (one cache line per proposal): ----
+  enum Slot : std::size_t { kCrossSlot = 0, kConeSlot = 1, kStrictSlot = 2, kSlots = 3 };
+  //   kCrossSlot: (a) proper crossings (certain); kConeSlot: (c) a wrench in E_l;
+  //   kStrictSlot: (c) a wrench strictly inside E_l (certain).
+  std::uint64_t* cand_word(std::uint32_t j, std::uint32_t k) {
+    if (j > k) std::swap(j, k);
+    row_hi_[j] = std::max(row_hi_[j], k / 64 + 1);
+    return &cand_bits_[(j * stride_ + k / 64) * kSlots];
+  }
+  static std::uint64_t bit(std::uint32_t k) { return std::uint64_t{1} << (k % 64); }
+  // (The callers count the proposals in locals: a counter in *this would be reloaded after
+  // every store into the bitmaps.)
+  void propose_crossing(std::uint32_t j, std::uint32_t k) { cand_word(j, k)[kCrossSlot] |= bit(std::max(j, k)); }
+  void propose_cone(std::uint32_t j, std::uint32_t k, bool strict) {
+    std::uint64_t* w = cand_word(j, k);
+    const std::uint64_t b = bit(std::max(j, k));
+    w[kConeSlot] |= b;
+    if (strict) w[kStrictSlot] |= b;
+  }
+
+  // Streams the FC triples {i, j, k} row by row in canonical order, 64 values of k a step: row j
+  // is everything (FC pair {i, j}), or the FC partners of i or of j above j, and the candidates of
+  // row j, the uncertain ones settled by the exact test. Clears the candidate rows as it goes.
+  // A row is read only up to the last word that can hold anything: its highest candidate
+  // (row_hi_, kept by cand_word), the highest FC partner of i and of j (pair_hi_), or the whole
+  // row when (b) marked it or a contact in span / on the plane is proposed with every row. So an
+  // anchor with no candidate and no FC pair costs O(n), not O(n²/64): O(n + Σ_rows read n/64 +
+  // output) per anchor, no sort.
+  template <class Out>
+  void emit_rows(std::uint32_t i, Out& out) {
+    const std::uint64_t* pi = &pair_bits_[i * stride_];
+    const std::size_t last = (std::size_t{n_} - 1) / 64;
+    const std::uint64_t last_mask = ~std::uint64_t{0} >> (63 - (std::size_t{n_} - 1) % 64);
+    std::uint64_t from_pairs = 0;
+    bool every_row = false;  // a (b) contact proposed with every partner: its column is in every row
+    for (std::size_t w = 0; w < stride_ && !every_row; ++w) every_row = (span_bits_[w] | plane_bits_[w]) != 0;
+    for (std::uint32_t j = i + 1; j + 1 < n_; ++j) {
+      std::uint64_t* row = &cand_bits_[j * stride_ * kSlots];
+      const std::size_t first = (std::size_t{j} + 1) / 64;
+      const std::size_t cand_end = row_hi_[j];  // words [first, cand_end) may hold candidates
+      row_hi_[j] = 0;
+      if (is_pair(i, j)) {
+        emit_range(out, i, j, j + 1, n_);
+        from_pairs += n_ - j - 1;
+        if (cand_end > first) std::fill(row + first * kSlots, row + cand_end * kSlots, 0);
+        if (b_dirty_[j]) std::fill(&b_bits_[j * stride_ * kBSlots], &b_bits_[(j + 1) * stride_ * kBSlots], 0);
+        b_dirty_[j] = 0;
+        continue;
+      }
+      const std::uint64_t* pj = &pair_bits_[j * stride_];
+      const std::size_t end = every_row || in_span_[j] || on_plane_[j] || b_dirty_[j]
+                                  ? last + 1
+                                  : std::max({cand_end, std::size_t{pair_hi_[i]}, std::size_t{pair_hi_[j]}});
+      for (std::size_t w = first; w < end; ++w) {
+        std::uint64_t valid = w == last ? last_mask : ~std::uint64_t{0};
+        if (w == first) valid &= ~std::uint64_t{0} << ((j + 1) % 64);
+        std::uint64_t* c = row + w * kSlots;
+        const std::uint64_t pairs = (pi[w] | pj[w]) & valid;
+        const std::uint64_t free = valid & ~pairs;
+        std::uint64_t cross = c[kCrossSlot] & free, cone = c[kConeSlot] & free, strict = c[kStrictSlot] & free;
+        c[kCrossSlot] = c[kConeSlot] = c[kStrictSlot] = 0;
+        std::uint64_t span = (in_span_[j] ? valid : span_bits_[w]) & free;
+        std::uint64_t plane = (on_plane_[j] ? valid : plane_bits_[w]) & free;
+        // (b) rows: certain, one slot per condition (the rule "on the plane" in kOnPlaneSlot).
+        std::uint64_t bs[kBSlots] = {};
+        std::uint64_t brows = 0;
+        if (b_dirty_[j]) {
+          std::uint64_t* bw = &b_bits_[(j * stride_ + w) * kBSlots];
+          for (std::size_t t = 0; t < kBSlots; ++t) {
+            bs[t] = bw[t] & free, bw[t] = 0;
+            brows |= bs[t];
+          }
+        }
+        plane |= bs[kOnPlaneSlot];
+        std::uint64_t cand = cross | cone | span | plane | brows;
+        if (cand == 0 && pairs == 0) continue;
+        stats.candidates += popcount64(cand);
+        std::uint64_t uncertain = cand & ~(cross | strict | brows);
+        const std::uint64_t b_only = uncertain & (span | plane) & ~cone;
+        if (uncertain) stats.tested += popcount64(uncertain);
+        if (b_only) stats.b_tested += popcount64(b_only);
+        while (uncertain) {
+          const std::uint64_t b = uncertain & (~uncertain + 1);
+          uncertain ^= b;
+          const auto k = static_cast<std::uint32_t>(64 * w + static_cast<std::size_t>(std::countr_zero(b)));
+          const std::uint32_t idx[6] = {2 * i, 2 * i + 1, 2 * j, 2 * j + 1, 2 * k, 2 * k + 1};
+          const bool by_b = (b & b_only) != 0;
+          const auto tt = by_b ? Clock::now() : Clock::time_point{};
+          const bool fc = spans(k_, idx, 6);
+          if (by_b) stats.seconds_b_tests += seconds_since(tt);
+          if (!fc) {
+            cand ^= b, ++stats.rejected;
+            if (by_b) ++stats.b_rejected;
+          }
+        }
+        cross &= cand, cone &= cand, span &= cand, plane &= cand;
+        count_sources(cross, plane, span, cone, bs);
+        if (pairs) from_pairs += popcount64(pairs);
+        if (const std::uint64_t all = cand | pairs) emit_word(out, i, j, static_cast<std::uint32_t>(64 * w), all);
+      }
+      b_dirty_[j] = 0;
+    }
+    stats.found[EngineStats::kPair] += from_pairs;
+    stats.only[EngineStats::kPair] += from_pairs;
+    stats.triples += from_pairs;
+  }
+
+  // The output of a row: a run of k, or the set bits of one word (k = base + bit).
+  template <class Out>
+  static void emit_range(Out& out, std::uint32_t i, std::uint32_t j, std::uint32_t k0, std::uint32_t k1) {
+    if constexpr (requires { out.range(i, j, k0, k1); }) out.range(i, j, k0, k1);
+    else
+      for (std::uint32_t k = k0; k < k1; ++k) out(i, j, k);
+  }
+  template <class Out>
+  static void emit_word(Out& out, std::uint32_t i, std::uint32_t j, std::uint32_t base, std::uint64_t mask) {
+    if constexpr (requires { out.word(i, j, base, mask); }) out.word(i, j, base, mask);
+    else
+      for (; mask; mask &= mask - 1) out(i, j, base + static_cast<std::uint32_t>(std::countr_zero(mask)));
+  }
+
+  // Triples, and found / only per source, for 64 verified candidates at once (a bit set per source).
+  void count_sources(std::uint64_t cross, std::uint64_t plane, std::uint64_t span, std::uint64_t cone,
+                     const std::uint64_t* bs) {
+    const std::uint64_t by[9] = {cross,          plane,           span,           cone,         bs[kB1iSlot],
+                                 bs[kB1iiSlot],  bs[kB2iiSlot],   bs[kB2iiiSlot], bs[kEdgeSlot]};
+    static_assert(EngineStats::kCrossing == 0 && EngineStats::kOnPlane == 1 && EngineStats::kSpan == 2 &&
+                  EngineStats::kCone == 3 && EngineStats::kB1i == 4 && EngineStats::kB2iii == 7 &&
+                  EngineStats::kEdge == 8);
+    std::uint64_t all = 0, multi = 0;  // multi: proposed by two sources or more
+    for (unsigned s = 0; s < 9; ++s) multi |= all & by[s], all |= by[s];
+    if (all == 0) return;
+    stats.triples += popcount64(all);
+    for (unsigned s = 0; s < 9; ++s)
+      if (by[s]) {
+        stats.found[s] += popcount64(by[s] & all);
+        stats.only[s] += popcount64(by[s] & ~multi);
+      }
+  }
+
+  // Every pair a row certifies is FC (the row holds strictly, or the rule is an exact
+  // necessary-and-sufficient condition), so it is reported with no test, one slot per condition
+  // for --stats.
+  enum BSlot : std::size_t { kOnPlaneSlot = 0, kB1iSlot, kB1iiSlot, kB2iiSlot, kB2iiiSlot, kEdgeSlot, kBSlots };
+  // b_bits_ (n²·kBSlots/64 words, the largest bitmap) is allocated by the first proposal: a
+  // set without (b) situations never pays for it.
+  void propose_b(BSlot slot, std::uint32_t j, std::uint32_t k) {
+    if (j > k) std::swap(j, k);
+    if (b_bits_.empty()) b_bits_.assign(std::size_t{n_} * stride_ * kBSlots, 0);
+    b_bits_[(j * stride_ + k / 64) * kBSlots + slot] |= bit(k);
+    b_dirty_[j] = 1;
+  }
+  // Whether {j, k} is already reported by that slot (its other wrenches need no evaluation).
+  bool has_b(BSlot slot, std::uint32_t j, std::uint32_t k) const {
+    if (j > k) std::swap(j, k);
+    if (b_bits_.empty()) return false;
+    return (b_bits_[(j * stride_ + k / 64) * kBSlots + slot] >> (k % 64)) & 1;
+  }
+
+  std::vector<std::uint64_t> cand_bits_;         // n rows × stride_ × kSlots, zero between anchors
+  std::vector<std::uint32_t> row_hi_;            // per row: one past its highest word with a candidate (0: none)
+  std::vector<std::uint64_t> b_bits_;            // (b) rows' certain pairs: n rows × stride_ × kBSlots
+  std::vector<char> b_dirty_;                    // row j of b_bits_ has a bit set
