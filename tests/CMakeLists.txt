@@ -26,6 +26,13 @@ add_dependencies(test_proof exactgrasp exactgrasp-check)
 add_test(NAME proofcheck_links_gmp_only
          COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:exactgrasp-check> -DSANITIZE=${EXACTGRASP_SANITIZE}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/proofcheck_deps.cmake)
+# engine/ on the standard library alone (docs/engine.md): no engine header reaches GMP, CGAL, Eigen,
+# MPFR, Boost or nlohmann, each compiles alone, and the engine on an integer kernel builds with
+# engine/include only and equals the brute force.
+add_test(NAME engine_std_only
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/engine_std_only
+                 -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/engine_std_only.cmake)
+set_tests_properties(engine_std_only PROPERTIES TIMEOUT 600)
 # The library as a consumer sees it (docs/library.md): installed and found with find_package, and
 # included with add_subdirectory by a sloppy C++17 project; both build and run docs/library.md's
 # example. Not in the sanitizer build (its libraries need -fsanitize at the consumer's link).
