@@ -1,12 +1,15 @@
 // Enumeration runs (exact/enumeration.hpp, verify/grasp_writer.hpp): the output encoders against a
 // plain reference, threads and shards against the one-thread engine, byte for byte, on every
-// generator family, and the shard cuts' cover and balance.
+// generator family, and the shard cuts' cover and balance; the engine's stats summed and printed
+// (engine/stats.hpp).
 #include <doctest/doctest.h>
 
+#include <cstdio>
 #include <map>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "exactgrasp/exact/exact_engine.hpp"
 #include "exactgrasp/fast/fast_engine.hpp"
@@ -218,4 +221,96 @@ TEST_CASE("a failing write stops every thread and reaches the caller") {
                     std::runtime_error);
     CHECK(calls == 3);
   }
+}
+
+namespace {
+// The engine's --stats lines as cli/cmd_enumerate.cpp printed them before engine/stats.hpp
+// generated them (the contract of docs/formats.md, kept byte for byte).
+std::string old_stats_text(const EngineStats& s) {
+  std::string out;
+  char buf[1024];
+  auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
+  std::snprintf(buf, sizeof buf,
+                "stats: FC triples %llu, FC pairs %llu, candidate triples %llu (tested exactly %llu, rejected %llu), "
+                "anchors without frame %llu, later contacts inside an anchor's cone left out %llu\n",
+                u(s.triples), u(s.pairs), u(s.candidates), u(s.tested), u(s.rejected), u(s.anchors_without_frame),
+                u(s.inside_anchor));
+  out += buf;
+  std::snprintf(buf, sizeof buf, "stats: %-46s %12s %12s %12s\n", "case", "proposed", "found", "only it");
+  out += buf;
+  for (unsigned k = 0; k < EngineStats::kSources; ++k) {
+    std::snprintf(buf, sizeof buf, "stats: %-46s %12llu %12llu %12llu\n", EngineStats::kSourceNames[k], u(s.proposed[k]),
+                  u(s.found[k]), u(s.only[k]));
+    out += buf;
+  }
+  std::snprintf(buf, sizeof buf,
+                "stats: (b): source %.3f s, its exact tests %.3f s; row evaluations %llu, exact tests of (b)-only "
+                "candidates %llu (rejected %llu), rows refusing an arc's wrench %llu, contacts whose A.1 row disagrees "
+                "with the split %llu\n",
+                s.seconds_case_b, s.seconds_b_tests, u(s.b_row_evaluations), u(s.b_tested), u(s.b_rejected),
+                u(s.b_arc_row_mismatch), u(s.b_a1_row_mismatch));
+  out += buf;
+  out += "stats: (b) row evaluations by condition:";
+  for (unsigned c = 0; c < static_cast<unsigned>(Condition::kCount); ++c)
+    if (s.b_evaluations[c]) {
+      std::snprintf(buf, sizeof buf, " %s %llu;", kConditionNames[c], u(s.b_evaluations[c]));
+      out += buf;
+    }
+  out += "\n";
+  std::snprintf(buf, sizeof buf, "stats: time: pairs %.3f s, triples %.3f s; (c) sweep looked at %llu wrenches\n",
+                s.seconds_pairs, s.seconds_triples, u(s.wedge_scanned));
+  out += buf;
+  std::snprintf(buf, sizeof buf,
+                "stats: (c) by halfplane range reporting: anchors %llu, arcs %llu (abandoned for the scan %llu), "
+                "orientations %llu\n",
+                u(s.c_tree_anchors), u(s.c_tree_queries), u(s.c_tree_abandoned), u(s.c_tree_work));
+  out += buf;
+  std::snprintf(buf, sizeof buf,
+                "stats: triples by phase: (b) and angular order %.3f s, (a) crossings %.3f s, (c) sweeps %.3f s, rows "
+                "(exact tests, output) %.3f s\n",
+                s.seconds_order, s.seconds_crossings, s.seconds_cones, s.seconds_rows);
+  out += buf;
+  return out;
+}
+
+// Every counter a different value (counts 1001, 1002, …; times 1.125, 2.125, …; per source and
+// condition 7·k + 1, …; one condition left 0, as --stats leaves it out).
+EngineStats distinct_stats() {
+  EngineStats s;
+  std::uint64_t next = 1000;
+  double t = 0.125;
+#define EXACTGRASP_X(type, name, line, summed, before, after) \
+  if constexpr (std::is_same_v<type, double>) s.name = static_cast<type>(t += 1); else s.name = static_cast<type>(++next);
+  EXACTGRASP_ENGINE_STATS(EXACTGRASP_X)
+#undef EXACTGRASP_X
+  for (unsigned k = 0; k < EngineStats::kSources; ++k) s.proposed[k] = 7 * k + 1, s.found[k] = 7 * k + 2, s.only[k] = 7 * k + 3;
+  for (unsigned c = 1; c < static_cast<unsigned>(Condition::kCount); ++c) s.b_evaluations[c] = 100 + c;
+  return s;
+}
+}  // namespace
+
+TEST_CASE("--stats text and add_stats are generated from engine/stats.hpp's one list of counters") {
+  const EngineStats s = distinct_stats();
+  CHECK(stats_text(s) == old_stats_text(s));
+  CHECK(stats_text(EngineStats{}) == old_stats_text(EngineStats{}));
+  // Every printed counter appears in the text (the ones with line 0 are not printed).
+  const std::string text = stats_text(s);
+  CHECK(text.find("1001") != std::string::npos);
+  CHECK(text.find(std::to_string(s.pair_candidates)) == std::string::npos);
+  // add_stats sums every counter except the FC pairs' (the first engine's, the others copy them).
+  EngineStats sum = s;
+  add_stats(sum, s);
+  CHECK(sum.pairs == s.pairs);
+  CHECK(sum.pair_candidates == s.pair_candidates);
+  CHECK(sum.seconds_pairs == s.seconds_pairs);
+  CHECK(sum.triples == 2 * s.triples);
+  CHECK(sum.inside_anchor == 2 * s.inside_anchor);
+  CHECK(sum.c_tree_work == 2 * s.c_tree_work);
+  CHECK(sum.seconds_rows == 2 * s.seconds_rows);
+  CHECK(sum.b_a1_row_mismatch == 2 * s.b_a1_row_mismatch);
+  for (unsigned k = 0; k < EngineStats::kSources; ++k) {
+    CHECK(sum.proposed[k] == 2 * s.proposed[k]);
+    CHECK(sum.only[k] == 2 * s.only[k]);
+  }
+  CHECK(sum.b_evaluations[1] == 2 * s.b_evaluations[1]);
 }

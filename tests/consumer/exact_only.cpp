@@ -1,20 +1,30 @@
 // A consumer of the exact library alone: it links exactgrasp::exact (no fast, verify, fuzz or
-// api) and includes every header of that target, so none of them may need another library's
-// headers (Eigen, fast/, verify/) or symbols.
-#include <exactgrasp/exact/anchor_frame.hpp>
+// api) and includes every header of that target and of the engine package it brings
+// (exactgrasp::engine; the part files of Engine<K> come through engine.hpp), so none of them may
+// need another library's headers (Eigen, fast/, verify/) or symbols.
 #include <exactgrasp/engine/brute_force.hpp>
+#include <exactgrasp/engine/decisions.hpp>
+#include <exactgrasp/engine/engine.hpp>
+#include <exactgrasp/engine/engine_frame.hpp>
+#include <exactgrasp/engine/halfplane_tree.hpp>
+#include <exactgrasp/engine/point_class.hpp>
+#include <exactgrasp/engine/seed_rows.hpp>
+#include <exactgrasp/engine/sign_kernel.hpp>
+#include <exactgrasp/engine/stats.hpp>
+#include <exactgrasp/exact/anchor_frame.hpp>
+#include <exactgrasp/exact/brute_force.hpp>
 #include <exactgrasp/exact/certificate.hpp>
 #include <exactgrasp/exact/conditions.hpp>
 #include <exactgrasp/exact/conditions_stats.hpp>
 #include <exactgrasp/exact/contact.hpp>
-#include <exactgrasp/engine/engine.hpp>
-#include <exactgrasp/engine/engine_frame.hpp>
+#include <exactgrasp/exact/engine.hpp>
+#include <exactgrasp/exact/engine_frame.hpp>
 #include <exactgrasp/exact/enumeration.hpp>
 #include <exactgrasp/exact/error.hpp>
 #include <exactgrasp/exact/exact_engine.hpp>
 #include <exactgrasp/exact/explain.hpp>
 #include <exactgrasp/exact/geometry.hpp>
-#include <exactgrasp/engine/halfplane_tree.hpp>
+#include <exactgrasp/exact/halfplane_tree.hpp>
 #include <exactgrasp/exact/json_exact.hpp>
 #include <exactgrasp/exact/oracle.hpp>
 #include <exactgrasp/exact/output_file.hpp>

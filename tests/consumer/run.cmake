@@ -56,6 +56,7 @@ if(MODE STREQUAL "find_package")
   set(prefix ${WORK}/prefix)
   run("cmake --install" ${CMAKE_COMMAND} --install ${BUILD} --prefix ${prefix})
   foreach(f bin/exactgrasp include/exactgrasp/exactgrasp.hpp include/exactgrasp/exact/engine.hpp
+            include/exactgrasp/engine/engine.hpp include/exactgrasp/engine/case_c_cones.hpp
             lib/libexactgrasp_exact.a lib/libexactgrasp_api.a lib/cmake/exactgrasp/exactgrasp-config.cmake
             lib/cmake/exactgrasp/exactgrasp-config-version.cmake lib/cmake/exactgrasp/exactgrasp-targets.cmake)
     if(NOT EXISTS ${prefix}/${f})
