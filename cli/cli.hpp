@@ -80,6 +80,7 @@ int cmd_demo(Args&);
 int cmd_draw(Args&);
 int cmd_explain(Args&);
 int cmd_fuzz(Args&);
+int cmd_suite(Args&);
 int cmd_margin(Args&);
 
 }  // namespace exactgrasp::cli

@@ -103,6 +103,51 @@ const std::string& fuzz_help() {
       "continues).\n";
   return text;
 }
+// suite --help: the engine names come from the engine registry.
+const std::string& suite_help() {
+  static const std::string text =
+      "usage: exactgrasp suite list [--tags T[,T...]] [--case NAME[,NAME...]]\n"
+      "       exactgrasp suite show NAME\n"
+      "       exactgrasp suite run (--engine " + engine_names(nullptr, "|", "|") + " | --against 'CMD {contacts}')\n"
+      "                            [--pairs] [--tags T,...] [--case NAME,...] [--jobs J] [--timeout T]\n"
+      "                            [--tolerate-margin EPS] [--tolerate-zero] [--header] [--columns LIST]\n"
+      "                            [--one-based] [--tolerance T] [--all-tags]\n"
+      "                            [--json FILE] [--junit FILE] [--tap FILE] [--html FILE]\n"
+      "       exactgrasp suite check [--tags T,...]\n"
+      "       exactgrasp suite export DIR [--format json|text|csv] [--tags T,...]\n"
+      "       exactgrasp suite build DIR [--source SRC] [--sample K] [--jobs J]\n"
+      "every action also takes [--version v1] [--suite-dir DIR]\n\n"
+      "The frozen, versioned degenerate-case conformance suite (docs/suite.md): about 1,000 contact\n"
+      "sets of every generator family and degeneracy, each with its exact FC triples and pairs and\n"
+      "complete proofs (exactgrasp-check accepts them), tagged. Loading checks the digest (the\n"
+      "SHA-256 of SHA256SUMS, pinned per version) and every file's sum: a changed or unlisted file\n"
+      "is refused, naming it (exit 2).\n\n"
+      "  list             one case a line: NAME n=N triples=T pairs=P tags=T1,T2,...\n"
+      "  show NAME        the case's files, contacts, triples and pairs\n"
+      "  run              score a tool on every case: its FC triples (--pairs: pairs) against the\n"
+      "                   suite's, as fuzz --against runs a command ({contacts}: a JSON contact set,\n"
+      "                   {contacts.txt}: plain text; stdout a grasp list). Per case: pass, fail (with\n"
+      "                   verify's reasons), tolerated, timeout, crash (a nonzero exit or a signal);\n"
+      "                   then per tag (those with a case that did not pass; --all-tags: all) and\n"
+      "                   'RESULT: pass P fail F tolerated T timeout O crash C of N in S s'\n"
+      "  --engine NAME    a built-in engine as the tool (--tolerance T for the tolerant ones)\n"
+      "  --tags T,...     only cases with every one of these tags; --case NAME,... only these\n"
+      "  --jobs J         cases on J threads (default 1); --timeout T seconds per run (default 10)\n"
+      "  --tolerate-margin EPS, --tolerate-zero, --header, --columns LIST, --one-based   as fuzz --against\n"
+      "  --json FILE, --junit FILE, --tap FILE, --html FILE   the scorecard as JSON, JUnit XML, TAP 13\n"
+      "                   or an HTML page (each written atomically)\n"
+      "  check            every list against the exact engine and the brute force\n"
+      "  export DIR       the cases for other tools: json (one document each), text, or csv\n"
+      "  build DIR        make the version from the generators, tests/regression (--source SRC, default\n"
+      "                   the source tree) and the seed errata: byte-identical on every machine;\n"
+      "                   --sample K builds every K-th case only (the reproducibility test)\n"
+      "  --suite-dir DIR  where the versions are (default: $EXACTGRASP_SUITE_DIR, else the installed\n"
+      "                   share/exactgrasp/suite beside bin/, else the source tree's suite/)\n\n"
+      "Exit status: 0 every case passed or was tolerated (run), every list equal (check); 1 a case\n"
+      "failed, timed out or crashed, or a list differs; 2 bad input or usage, a suite file that is\n"
+      "not the frozen one, or an output that could not be written.\n";
+  return text;
+}
 }  // namespace
 
 const std::vector<Command>& commands() {
@@ -173,6 +218,9 @@ const std::vector<Command>& commands() {
       {"fuzz", "differential fuzzing of the engines (or your own tool) on degenerate contact sets",
        fuzz_help().c_str(),
        cmd_fuzz},
+      {"suite", "the frozen degenerate-case conformance suite: list, show, run a tool on it, export",
+       suite_help().c_str(),
+       cmd_suite},
       {"explain", "which case condition of the thesis algorithm makes a triple FC, per anchor",
        "usage: exactgrasp explain [--json] [--stats] CONTACTS i j k\n\n"
        "For each anchor of the triple {i, j, k} (0-based) and each case of the thesis algorithm\n"

@@ -68,9 +68,9 @@ inline std::string seconds_text(double s) {
 
 // What an outside command must print, for messages: the grasp-list format `format` describes.
 inline std::string expected_output(const ReportFormat& format) {
-  std::string s = "one FC triple per line, ";
+  std::string s = format.arity == 2 ? "one FC pair per line, " : "one FC triple per line, ";
   if (format.columns.empty())
-    s += "3 contact indices";
+    s += format.arity == 2 ? "2 contact indices" : "3 contact indices";
   else {
     s += "the contact indices in columns";
     for (const auto& c : format.columns) s += " " + c;
@@ -82,10 +82,11 @@ inline std::string expected_output(const ReportFormat& format) {
 }
 
 // An outside command (run_command): its stdout must be a grasp list of triples (docs/formats.md),
-// read as ReportReader reads verify's GRASPS with `format` (--header, --columns, --one-based).
+// or of pairs if `format.arity` is 2 (suite run --pairs), read as ReportReader reads verify's
+// GRASPS with `format` (--header, --columns, --one-based).
 // A nonzero exit status, a timeout or output the reader rejects is an Answer that failed.
 inline EngineFn command_engine(std::string command, double timeout_seconds, ReportFormat format = {}) {
-  format.arity = 3;
+  if (format.arity != 2) format.arity = 3;
   return [command, timeout_seconds, format](CaseContext& c) {
     Answer a;
     const CommandResult r = run_command(command, c.set(), c.scratch_dir().empty() ? "/tmp" : c.scratch_dir(),
@@ -107,8 +108,14 @@ inline EngineFn command_engine(std::string command, double timeout_seconds, Repo
     } else {
       try {
         ReportReader reader(std::string_view(r.out), "<stdout>", c.set(), format);
-        while (reader.next()) a.triples.push_back({reader.indices()[0], reader.indices()[1], reader.indices()[2]});
+        while (reader.next())
+          if (format.arity == 2)
+            a.pairs.push_back({reader.indices()[0], reader.indices()[1]});
+          else
+            a.triples.push_back({reader.indices()[0], reader.indices()[1], reader.indices()[2]});
         std::sort(a.triples.begin(), a.triples.end());
+        std::sort(a.pairs.begin(), a.pairs.end());
+        a.has_pairs = format.arity == 2;
       } catch (const InputError& e) {
         a.status = Answer::Status::unparsable;
         a.message = e.what();
