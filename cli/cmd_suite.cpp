@@ -513,19 +513,20 @@ CaseResult score_case(const Suite& s, const SuiteCase& c, const fuzz::Engines& e
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.tolerated = d.tolerated();
   r.duplicates = d.duplicates.size();
+  const std::string why = d.message.rfind("cmd: ", 0) == 0 ? d.message.substr(5) : d.message;
   if (d.status == fuzz::Answer::Status::timeout) {
     r.outcome = Outcome::timeout;
-    r.message = d.message;
+    r.message = why;
     return r;
   }
   if (d.status == fuzz::Answer::Status::failed) {
     r.outcome = Outcome::crash;
-    r.message = d.message;
+    r.message = why;
     return r;
   }
   if (d.status == fuzz::Answer::Status::unparsable) {
     r.outcome = Outcome::fail;
-    r.message = "unreadable output: " + d.message;
+    r.message = "unreadable output: " + why;
     return r;
   }
   r.missing = d.missing.size() + d.missing_pairs.size();
@@ -595,15 +596,15 @@ std::string junit_xml(const Suite& s, const std::string& target, const std::vect
         continue;
       }
       x += ">\n";
-      std::string body = r->message;
-      for (const auto& reason : r->reasons) body += "\n" + reason;
+      std::string body = xml_attr(r->message);  // escaped line by line: the newlines stay
+      for (const auto& reason : r->reasons) body += "\n" + xml_attr(reason);
       if (r->outcome == Outcome::fail)
-        x += "      <failure type=\"fail\" message=\"" + xml_attr(r->message) + "\">" + xml_attr(body) + "</failure>\n";
+        x += "      <failure type=\"fail\" message=\"" + xml_attr(r->message) + "\">" + body + "</failure>\n";
       else if (r->outcome == Outcome::tolerated)
-        x += "      <system-out>" + xml_attr(body) + "</system-out>\n";
+        x += "      <system-out>" + body + "</system-out>\n";
       else
         x += "      <error type=\"" + std::string(kOutcomes[static_cast<int>(r->outcome)]) + "\" message=\"" +
-             xml_attr(r->message) + "\">" + xml_attr(body) + "</error>\n";
+             xml_attr(r->message) + "\">" + body + "</error>\n";
       x += "    </testcase>\n";
     }
     x += "  </testsuite>\n";
@@ -919,7 +920,8 @@ int suite_show(Args& args) {
   throw UsageError("suite " + s.version + " has no case '" + name + "' (see 'exactgrasp suite list')");
 }
 
-// The cases as files for other tools: json (one document per case), text (the suite's own files)
+// The cases as files for other tools: json (NAME.json, a contact file, and NAME.expected.json:
+// name, tags, triples, pairs), text (the suite's own files)
 // or csv (contacts, triples and pairs with header lines); and an index of names and tags.
 int suite_export(Args& args) {
   args.expect_positionals(2, 2, "export DIR");
@@ -939,7 +941,9 @@ int suite_export(Args& args) {
     const GraspList p = read_grasp_file(s.path(*c, ".pairs"), 2, set.size());
     const std::string stem = dir + "/" + c->name;
     if (format == "json") {
-      nlohmann::json j = nlohmann::json::parse(fuzz::canonical_json(set));
+      // NAME.json is a contact file (docs/formats.md: only "contacts"); the rest beside it.
+      write_file_atomic(stem + ".json", fuzz::canonical_json(set));
+      nlohmann::json j;
       j["name"] = c->name;
       j["suite"] = s.version;
       j["tags"] = c->tags;
@@ -947,7 +951,7 @@ int suite_export(Args& args) {
       for (const auto& g : t.grasps) j["triples"].push_back(g.indices);
       j["pairs"] = nlohmann::json::array();
       for (const auto& g : p.grasps) j["pairs"].push_back(g.indices);
-      write_file_atomic(stem + ".json", j.dump() + "\n");
+      write_file_atomic(stem + ".expected.json", j.dump() + "\n");
     } else if (format == "text") {
       for (const char* ext : kCaseFiles) write_file_atomic(stem + ext, read_file(s.path(*c, ext)));
     } else {

@@ -1,4 +1,4 @@
-# `cmake --install build --prefix P`: bin/exactgrasp, the public headers, the libraries, and the
+# `cmake --install build --prefix P`: bin/exactgrasp, share/exactgrasp/suite, the public headers, the libraries, and the
 # CMake package lib/cmake/exactgrasp (find_package(exactgrasp) → exactgrasp::exact, ::fast,
 # ::verify, ::fuzz and the umbrella exactgrasp::exactgrasp). docs/library.md.
 include(GNUInstallDirs)
@@ -10,6 +10,8 @@ install(TARGETS ${exactgrasp_libraries} EXPORT exactgrasp-targets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS exactgrasp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The frozen conformance suite (docs/suite.md): bin/exactgrasp finds it at ../share/exactgrasp/suite.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/suite/ DESTINATION ${CMAKE_INSTALL_DATADIR}/exactgrasp/suite)
 foreach(folder exact fast verify fuzz api)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${folder}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
           FILES_MATCHING PATTERN "*.hpp")

@@ -54,3 +54,10 @@ add_test(NAME mutate_proofs_smoke
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/mutate_proofs.py --seconds 20 --seed 1
                  --bin-dir $<TARGET_FILE_DIR:exactgrasp> --out ${CMAKE_CURRENT_BINARY_DIR}/mutate_proofs_smoke)
 set_tests_properties(mutate_proofs_smoke PROPERTIES TIMEOUT 600)
+# The frozen suite's proofs through the standalone checker (docs/suite.md): every case's triple
+# and pair proof accepted by exactgrasp-check with the case's list, about the case's contact text.
+add_test(NAME suite_proofs
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/suite/check_proofs.sh $<TARGET_FILE:exactgrasp-check>
+                 ${PROJECT_SOURCE_DIR}/suite/v1)
+set_tests_properties(suite_proofs PROPERTIES TIMEOUT 600)
+add_dependencies(test_suite exactgrasp exactgrasp-check)

@@ -5,6 +5,7 @@
 #pragma once
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <string>
 
 #include "exactgrasp/fast/engines.hpp"
@@ -104,7 +105,11 @@ inline EngineFn command_engine(std::string command, double timeout_seconds, Repo
       a.message = "no answer within " + seconds_text(timeout_seconds) + " s (--timeout)";
     } else if (r.exit_status != 0) {
       a.status = Answer::Status::failed;
-      a.message = "exit status " + std::to_string(r.exit_status) + err_tail();
+      // 128 + N: killed by signal N (the shell's status for a child that died so, too).
+      const int sig = r.exit_status - 128;
+      a.message = "exit status " + std::to_string(r.exit_status) +
+                  (sig >= 1 && sig <= 64 ? " (signal " + std::to_string(sig) + ": " + strsignal(sig) + ")" : "") +
+                  err_tail();
     } else {
       try {
         ReportReader reader(std::string_view(r.out), "<stdout>", c.set(), format);
