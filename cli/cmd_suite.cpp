@@ -30,6 +30,7 @@
 #include "exactgrasp/exact/explain.hpp"
 #include "exactgrasp/exact/conditions_stats.hpp"
 #include "exactgrasp/exact/reader.hpp"
+#include "exactgrasp/fast/double_range.hpp"
 #include "exactgrasp/fuzz/corpus.hpp"
 #include "exactgrasp/fuzz/engines.hpp"
 #include "exactgrasp/fuzz/generators.hpp"
@@ -705,8 +706,16 @@ int suite_run(Args& args) {
     double tol = e->default_tolerance;
     if (auto t = args.value("--tolerance")) tol = parse_rational(*t, Where{"<command line>", 0, 0, "--tolerance"}).get_d();
     fuzz::EngineFn inner = fuzz::registry_engine(*e, tol);
-    // The list the run is about only: triples, or pairs with --pairs.
-    engines.add("cmd", [inner, pairs](fuzz::CaseContext& c) {
+    // The list the run is about only: triples, or pairs with --pairs. A tolerant engine refuses
+    // what `enumerate --engine NAME` refuses (exit 2 there): components out of the double range.
+    engines.add("cmd", [inner, pairs, exact = e->exact](fuzz::CaseContext& c) {
+      if (!exact)
+        if (const auto problem = fast::double_range_problem(c.set())) {
+          fuzz::Answer refused;
+          refused.status = fuzz::Answer::Status::failed;
+          refused.message = "refused (as enumerate refuses it, exit 2): " + problem->message;
+          return refused;
+        }
       fuzz::Answer a = inner(c);
       if (pairs) a.triples.clear();
       else a.pairs.clear(), a.has_pairs = false;

@@ -18,6 +18,13 @@ set_target_properties(exactgrasp_python PROPERTIES OUTPUT_NAME _core
 # pybind11's and Python's headers are not -Wshadow/-Wconversion clean: system headers.
 target_include_directories(exactgrasp_python SYSTEM PRIVATE ${pybind11_INCLUDE_DIRS} ${Python3_INCLUDE_DIRS})
 configure_file(exactgrasp/__init__.py ${EXACTGRASP_PYTHON_DIR}/exactgrasp/__init__.py COPYONLY)
+# exactgrasp.suite and its pytest plugin (docs/suite.md); in the build tree the suite is the source
+# tree's (_source_suite.py, not installed: an installed module finds share/exactgrasp/suite).
+foreach(f suite.py pytest_plugin.py)
+  configure_file(exactgrasp/${f} ${EXACTGRASP_PYTHON_DIR}/exactgrasp/${f} COPYONLY)
+endforeach()
+file(WRITE ${EXACTGRASP_PYTHON_DIR}/exactgrasp/_source_suite.py
+     "# Written by python/CMakeLists.txt: the suite of the source tree this build came from.\nSUITE_DIR = \"${PROJECT_SOURCE_DIR}/suite\"\n")
 
 # Install beside the interpreter's own site packages, relative to the prefix: with the default
 # prefix /usr/local that is /usr/local/lib/python3.X/dist-packages on Debian, on python3's path.
@@ -38,5 +45,6 @@ else:
 endif()
 if(EXACTGRASP_INSTALL)
   install(TARGETS exactgrasp_python LIBRARY DESTINATION ${EXACTGRASP_PYTHON_INSTALL_DIR}/exactgrasp)
-  install(FILES exactgrasp/__init__.py DESTINATION ${EXACTGRASP_PYTHON_INSTALL_DIR}/exactgrasp)
+  install(FILES exactgrasp/__init__.py exactgrasp/suite.py exactgrasp/pytest_plugin.py
+          DESTINATION ${EXACTGRASP_PYTHON_INSTALL_DIR}/exactgrasp)
 endif()

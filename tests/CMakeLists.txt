@@ -61,3 +61,6 @@ add_test(NAME suite_proofs
                  ${PROJECT_SOURCE_DIR}/suite/v1)
 set_tests_properties(suite_proofs PROPERTIES TIMEOUT 600)
 add_dependencies(test_suite exactgrasp exactgrasp-check)
+# The float peers as an outside command, for the scorecards of docs/suite.md.
+add_executable(suite_peer peers/peer_cli.cpp)
+target_link_libraries(suite_peer PRIVATE exactgrasp_exact exactgrasp_warnings)

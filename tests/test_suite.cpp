@@ -11,6 +11,7 @@
 
 #include "cli_support.hpp"
 #include "exactgrasp/exact/reader.hpp"
+#include "exactgrasp/fast/double_range.hpp"
 #include "exactgrasp/fast/engines.hpp"
 #include "exactgrasp/verify/grasp_list.hpp"
 #include "exactgrasp/verify/verify.hpp"
@@ -166,12 +167,20 @@ TEST_CASE("suite run --engine double-brute fails exactly the cases verify says i
     CLI_CHECK_STATUS(r, 1);
     const auto j = nlohmann::json::parse(slurp(d.path() / "score.json"));
     REQUIRE(j["cases"].size() == case_names().size());
-    std::size_t fails = 0;
+    std::size_t fails = 0, refused = 0;
     const exactgrasp::EngineEntry& e = exactgrasp::engine_entry(exactgrasp::EngineKind::double_brute);
     for (const auto& c : j["cases"]) {
       const std::string name = c["name"];
       INFO(name);
       const exactgrasp::ContactSet set = exactgrasp::read_contact_file(v1() + "/cases/" + name + ".txt");
+      // Out of the double range (the 10^+-300 cases): refused, as `enumerate --engine
+      // double-brute` refuses it (exit 2), and counted as a crash.
+      if (const auto problem = exactgrasp::fast::double_range_problem(set)) {
+        CHECK(c["outcome"] == "crash");
+        CHECK(contains(c["message"].get<std::string>(), "refused (as enumerate refuses it, exit 2): "));
+        ++refused;
+        continue;
+      }
       // The peer's own answer, through verify's library (not the suite's comparison).
       exactgrasp::EngineInput in(set, e.default_tolerance);
       std::vector<exactgrasp::ReportedGrasp> reported;
@@ -189,9 +198,11 @@ TEST_CASE("suite run --engine double-brute fails exactly the cases verify says i
       fails += wrong;
     }
     CHECK(fails > 10);  // double-brute is wrong on a good part of the degenerate cases
+    CHECK(refused == 40);  // 20 families at 10^300 and at 10^-300
     CHECK(j["totals"]["fail"] == fails);
-    CHECK(contains(r.out, "RESULT: pass " + std::to_string(case_names().size() - fails) + " fail " +
-                              std::to_string(fails) + " tolerated 0 timeout 0 crash 0 of "));
+    CHECK(contains(r.out, "RESULT: pass " + std::to_string(case_names().size() - fails - refused) + " fail " +
+                              std::to_string(fails) + " tolerated 0 timeout 0 crash " + std::to_string(refused) +
+                              " of "));
   }
 }
 
