@@ -373,3 +373,45 @@ TEST_CASE("suite export json|text|csv, suite show, and usage errors") {
     CHECK(contains(r.err, b.message));
   }
 }
+
+TEST_CASE("suite: found installed beside bin/ (share/exactgrasp/suite), or at $EXACTGRASP_SUITE_DIR") {
+  TempDir d;
+  const fs::path prefix = d.path() / "prefix";
+  fs::create_directories(prefix / "bin");
+  fs::create_directories(prefix / "share" / "exactgrasp" / "suite");
+  fs::copy_file(binary(), prefix / "bin" / "exactgrasp");
+  fs::copy(v1(), prefix / "share" / "exactgrasp" / "suite" / "v1", fs::copy_options::recursive);
+  const std::string installed = (prefix / "share" / "exactgrasp" / "suite" / "v1").string();
+  const Result r = run_tool(d, (prefix / "bin" / "exactgrasp").string(), {"suite", "list", "--tags", "family:errata"});
+  CLI_CHECK_STATUS(r, 0);
+  CHECK(contains(r.err, "(" + installed + ")"));
+  CHECK(lines_of(r.out).size() == 6);
+  // Without share/ beside bin/: the source tree the binary was built from.
+  const Result src = run_in(d, {"suite", "list", "--tags", "family:errata"});
+  CLI_CHECK_STATUS(src, 0);
+  CHECK(contains(src.err, "(" + v1() + ")"));
+  // $EXACTGRASP_SUITE_DIR wins over both; --suite-dir over it.
+  const std::string root = (prefix / "share" / "exactgrasp" / "suite").string();
+  const Result env = run_tool(d, "/usr/bin/env", {"EXACTGRASP_SUITE_DIR=" + root, binary(), "suite", "list"});
+  CLI_CHECK_STATUS(env, 0);
+  CHECK(contains(env.err, "(" + installed + ")"));
+  const Result opt = run_tool(d, "/usr/bin/env", {"EXACTGRASP_SUITE_DIR=/nonexistent", binary(), "suite", "list",
+                                                  "--suite-dir", root});
+  CLI_CHECK_STATUS(opt, 0);
+  const Result missing = run_tool(d, "/usr/bin/env", {"EXACTGRASP_SUITE_DIR=/nonexistent", binary(), "suite", "list"});
+  CLI_CHECK_STATUS(missing, 2);
+  CHECK(contains(missing.err, "/nonexistent/v1/SHA256SUMS"));
+}
+
+TEST_CASE("suite run --html: one page with the totals, the tags and every case that did not pass") {
+  TempDir d;
+  const Result r = run_in(d, {"suite", "run", "--engine", "double-brute", "--tags", "family:a1", "--html", "page.html"}, 30);
+  CLI_CHECK_STATUS(r, 1);
+  const std::string page = slurp(d.path() / "page.html");
+  CHECK(starts_with(page, "<!DOCTYPE html>"));
+  CHECK(contains(page, "exactgrasp suite v1"));
+  CHECK(contains(page, kDigest));
+  CHECK(contains(page, "<td>a1-c5810efbc7b86d61</td><td>fail</td>"));
+  CHECK(contains(page, "<td>family:a1</td>"));
+  CHECK_FALSE(contains(page, "<td>a1-03a1f2db91ccbccc</td>"));  // passed: not listed
+}
