@@ -49,6 +49,13 @@ class Args {
 // or G suffix (powers of 1024), positive and within 64 bits; else a UsageError naming `option`.
 std::uint64_t parse_size(const std::string& text, const std::string& option);
 
+// A non-negative integer option (digits only, at most 18), `dflt` when absent, at least `min`;
+// else a UsageError naming it (cmd_fuzz.cpp; fuzz and suite).
+std::uint64_t parse_count(const Args& args, const std::string& name, std::uint64_t dflt, std::uint64_t min = 0);
+// Seconds for --seconds / --timeout: an exact number whose double lies in [0.001, 1e9]; else a
+// UsageError naming `name` (cmd_fuzz.cpp; fuzz and suite).
+double parse_seconds(const std::string& name, const std::string& text);
+
 // The memory a command may plan for: --max-memory S if given (parse_size), else the machine's
 // physical memory. `named()` says which, for messages.
 struct MemoryLimit {

@@ -24,7 +24,22 @@ extern "C" void on_signal(int sig) {
   g_stop = true;
 }
 
-std::uint64_t parse_count(const Args& args, const std::string& name, std::uint64_t dflt, std::uint64_t min = 0) {
+void list_families(std::ostream& os) {
+  os << "family            case condition / degeneracy it hits exactly\n";
+  for (const auto& f : fuzz::families()) {
+    if (f.near) continue;
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%-17s ", f.name.c_str());
+    os << buf << f.condition << "\n";
+    if (!f.roles.empty()) os << "                  roles: " << f.roles << "\n";
+  }
+  os << "near-NAME         each family above moved off its degeneracy by an exact offset of relative\n"
+        "                  size 2^-30 .. 2^-60, on either side of the boundary\n";
+}
+
+}  // namespace
+
+std::uint64_t parse_count(const Args& args, const std::string& name, std::uint64_t dflt, std::uint64_t min) {
   const auto v = args.value(name);
   if (!v) return dflt;
   if (v->empty() || v->find_first_not_of("0123456789") != std::string::npos || v->size() > 18)
@@ -42,21 +57,6 @@ double parse_seconds(const std::string& name, const std::string& text) {
     throw UsageError(name + " must lie between 0.001 and 1e9 seconds, got '" + text + "'");
   return d;
 }
-
-void list_families(std::ostream& os) {
-  os << "family            case condition / degeneracy it hits exactly\n";
-  for (const auto& f : fuzz::families()) {
-    if (f.near) continue;
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%-17s ", f.name.c_str());
-    os << buf << f.condition << "\n";
-    if (!f.roles.empty()) os << "                  roles: " << f.roles << "\n";
-  }
-  os << "near-NAME         each family above moved off its degeneracy by an exact offset of relative\n"
-        "                  size 2^-30 .. 2^-60, on either side of the boundary\n";
-}
-
-}  // namespace
 
 int cmd_fuzz(Args& args) {
   for (const char* f : {"--fresh", "--no-shrink", "--quiet", "--tolerate-zero", "--header", "--one-based"}) args.flag(f);

@@ -668,6 +668,13 @@ std::string utc_timestamp() {
   return buf;
 }
 
+// --jobs J: 1 .. 256 threads (default 1).
+unsigned jobs_option(const Args& args) {
+  const std::uint64_t j = parse_count(args, "--jobs", 1, 1);
+  if (j > 256) throw UsageError("--jobs must be at most 256");
+  return static_cast<unsigned>(j);
+}
+
 void write_output(const std::string& path, const std::string& text) {
   AtomicFile f(path);
   f.stream() << text;
@@ -683,13 +690,7 @@ int suite_run(Args& args) {
   if (engine.has_value() == command.has_value())
     throw UsageError("give the tool to score: --engine NAME (" + engine_names(nullptr, " or ") +
                      ") or --against 'CMD {contacts}'");
-  double timeout = 10;
-  if (auto t = args.value("--timeout")) {
-    const Q q = parse_rational(*t, Where{"<command line>", 0, 0, "--timeout"});
-    timeout = q.get_d();
-    if (sgn(q) <= 0 || !(timeout >= 1e-3) || !(timeout <= 1e9))
-      throw UsageError("--timeout must lie between 0.001 and 1e9 seconds, got '" + *t + "'");
-  }
+  const double timeout = args.value("--timeout") ? parse_seconds("--timeout", *args.value("--timeout")) : 10;
   const MarginTolerance band = tolerance_options(args);
   ReportFormat format;
   format.arity = pairs ? 2 : 3;
@@ -704,7 +705,11 @@ int suite_run(Args& args) {
     const EngineEntry* e = find_engine(*engine);
     if (!e) throw UsageError("unknown engine '" + *engine + "' (" + engine_names(nullptr, " or ") + ")");
     double tol = e->default_tolerance;
-    if (auto t = args.value("--tolerance")) tol = parse_rational(*t, Where{"<command line>", 0, 0, "--tolerance"}).get_d();
+    if (auto t = args.value("--tolerance")) {
+      const Q q = parse_rational(*t, Where{"<command line>", 0, 0, "--tolerance"});
+      if (sgn(q) < 0) throw UsageError("--tolerance must be >= 0");
+      tol = q.get_d();
+    }
     fuzz::EngineFn inner = fuzz::registry_engine(*e, tol);
     // The list the run is about only: triples, or pairs with --pairs. A tolerant engine refuses
     // what `enumerate --engine NAME` refuses (exit 2 there): components out of the double range.
@@ -732,13 +737,7 @@ int suite_run(Args& args) {
       return band.tolerates(grasp_margin(set, Grasp(g.begin(), g.end())));
     });
   engines.add("expected", [](fuzz::CaseContext&) -> fuzz::Answer { throw std::logic_error("the suite's lists"); }, true);
-  unsigned jobs = 1;
-  if (auto j = args.value("--jobs")) {
-    if (j->empty() || j->find_first_not_of("0123456789") != std::string::npos || j->size() > 3 || std::stoul(*j) == 0 ||
-        std::stoul(*j) > 256)
-      throw UsageError("--jobs expects a number from 1 to 256, got '" + *j + "'");
-    jobs = static_cast<unsigned>(std::stoul(*j));
-  }
+  const unsigned jobs = jobs_option(args);
   const unsigned base = format.one_based ? 1 : 0;
 
   // The cases on `jobs` threads, each with its own scratch directory; results kept in suite order.
@@ -833,18 +832,8 @@ int suite_build(Args& args) {
   args.expect_positionals(2, 2, "build DIR");
   const std::string dir = args.positionals()[1];
   const std::string source = args.value("--source").value_or(fs::path(EXACTGRASP_SOURCE_SUITE_DIR).parent_path().string());
-  std::uint64_t sample = 1;
-  if (auto k = args.value("--sample")) {
-    if (k->empty() || k->find_first_not_of("0123456789") != std::string::npos || k->size() > 6 || std::stoul(*k) == 0)
-      throw UsageError("--sample expects a positive number K (every K-th case), got '" + *k + "'");
-    sample = std::stoul(*k);
-  }
-  unsigned jobs = 1;
-  if (auto j = args.value("--jobs")) {
-    if (j->empty() || j->find_first_not_of("0123456789") != std::string::npos || j->size() > 3 || std::stoul(*j) == 0)
-      throw UsageError("--jobs expects a positive number, got '" + *j + "'");
-    jobs = static_cast<unsigned>(std::stoul(*j));
-  }
+  const std::uint64_t sample = parse_count(args, "--sample", 1, 1);
+  const unsigned jobs = jobs_option(args);
   std::vector<Recipe> recipes = v1_recipes(source);
   std::vector<const Recipe*> todo;
   for (std::size_t k = 0; k < recipes.size(); k += sample) todo.push_back(&recipes[k]);
