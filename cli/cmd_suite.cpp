@@ -145,6 +145,7 @@ std::string size_tag(std::size_t n) { return n <= 8 ? "n:3-8" : n <= 32 ? "n:9-3
 
 // ---- Building a version ----------------------------------------------------------------------
 
+// How one case is made: its set and what the recipe knows of it.
 struct Recipe {
   std::string label;              // the case name's prefix
   ContactSet set;
@@ -157,6 +158,7 @@ ContactSet scaled(ContactSet set, const Q& factor) {
   return set;
 }
 
+// A contact of integers: position, left edge, right edge (docs/seed-errata.md's notation).
 Contact errata_contact(long px, long py, long lx, long ly, long rx, long ry) {
   Contact c;
   c.p = {Q(px), Q(py)};
@@ -255,6 +257,7 @@ std::vector<Recipe> v1_recipes(const std::string& source_dir) {
   return out;
 }
 
+// A case as built: its name and the bytes of its files and manifest line.
 struct BuiltCase {
   std::string name;
   std::string files[5];  // the bytes of kCaseFiles
@@ -320,6 +323,7 @@ std::string write_version(const std::string& dir, const std::string& version, st
 
 // ---- Loading a version -------------------------------------------------------------------------
 
+// A manifest line, parsed.
 struct SuiteCase {
   std::string name;
   std::size_t n = 0, triples = 0, pairs = 0;
@@ -331,6 +335,7 @@ struct SuiteCase {
   }
 };
 
+// A loaded (checked) version.
 struct Suite {
   std::string dir;  // the version directory
   std::string version, digest;
@@ -352,6 +357,7 @@ std::string suite_root(const Args& args) {
   return EXACTGRASP_SOURCE_SUITE_DIR;
 }
 
+// --version V (default the latest), a pinned version; else a UsageError.
 std::string version_option(const Args& args) {
   const std::string v = args.value("--version").value_or(kLatest);
   for (const auto& p : kPinned)
@@ -467,6 +473,7 @@ std::vector<const SuiteCase*> select_cases(const Suite& s, const Args& args) {
   return out;
 }
 
+// The case's manifest line: `NAME n=N triples=T pairs=P tags=T1,T2,...`.
 std::string manifest_text(const SuiteCase& c) {
   std::string t;
   for (const auto& x : c.tags) t += (t.empty() ? "" : ",") + x;
@@ -476,9 +483,11 @@ std::string manifest_text(const SuiteCase& c) {
 
 // ---- Running a tool on the suite ---------------------------------------------------------------
 
+// The outcomes of a case (docs/suite.md), in report order.
 enum class Outcome { pass, fail, tolerated, timeout, crash };
 constexpr const char* kOutcomes[] = {"pass", "fail", "tolerated", "timeout", "crash"};
 
+// One case's score.
 struct CaseResult {
   const SuiteCase* c = nullptr;
   Outcome outcome = Outcome::pass;
@@ -488,6 +497,7 @@ struct CaseResult {
   std::size_t missing = 0, extra = 0, tolerated = 0, duplicates = 0;
 };
 
+// Cases per outcome.
 struct Counts {
   std::size_t by[5] = {0, 0, 0, 0, 0};
   std::size_t total() const { return by[0] + by[1] + by[2] + by[3] + by[4]; }
@@ -555,8 +565,7 @@ CaseResult score_case(const Suite& s, const SuiteCase& c, const fuzz::Engines& e
   return r;
 }
 
-std::string xml_attr(const std::string& s) { return xml_escape(s); }
-
+// x with `digits` decimals (seconds in reports).
 std::string fixed(double x, int digits = 3) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, x);
@@ -564,7 +573,7 @@ std::string fixed(double x, int digits = 3) {
 }
 
 // The scorecard as JUnit XML (the structure Jenkins, GitLab and GitHub reporters read; checked
-// with xmllint against tests/data/suite/junit.xsd): one testsuite per family, one testcase per case;
+// with xmllint against tests/suite/junit.xsd): one testsuite per family, one testcase per case;
 // fail is <failure>, timeout and crash are <error>, tolerated passes with a <system-out> note.
 std::string junit_xml(const Suite& s, const std::string& target, const std::vector<CaseResult>& results,
                       const std::string& timestamp) {
@@ -583,29 +592,29 @@ std::string junit_xml(const Suite& s, const std::string& target, const std::vect
     Counts c;
     double t = 0;
     for (const auto* r : rs) ++c.by[static_cast<int>(r->outcome)], t += r->seconds;
-    x += "  <testsuite name=\"suite-" + s.version + "." + xml_attr(fam) + "\" tests=\"" + std::to_string(rs.size()) +
+    x += "  <testsuite name=\"suite-" + s.version + "." + xml_escape(fam) + "\" tests=\"" + std::to_string(rs.size()) +
          "\" failures=\"" + std::to_string(c.by[1]) + "\" errors=\"" + std::to_string(c.by[3] + c.by[4]) +
-         "\" skipped=\"0\" time=\"" + fixed(t) + "\" timestamp=\"" + timestamp + "\" hostname=\"" + xml_attr(host) +
+         "\" skipped=\"0\" time=\"" + fixed(t) + "\" timestamp=\"" + timestamp + "\" hostname=\"" + xml_escape(host) +
          "\">\n";
     x += "    <properties>\n      <property name=\"suite\" value=\"" + s.version + "\"/>\n      <property name=\"digest\" value=\"" +
-         s.digest + "\"/>\n      <property name=\"target\" value=\"" + xml_attr(target) + "\"/>\n    </properties>\n";
+         s.digest + "\"/>\n      <property name=\"target\" value=\"" + xml_escape(target) + "\"/>\n    </properties>\n";
     for (const auto* r : rs) {
-      x += "    <testcase name=\"" + xml_attr(r->c->name) + "\" classname=\"suite-" + s.version + "." + xml_attr(fam) +
+      x += "    <testcase name=\"" + xml_escape(r->c->name) + "\" classname=\"suite-" + s.version + "." + xml_escape(fam) +
            "\" time=\"" + fixed(r->seconds) + "\"";
       if (r->outcome == Outcome::pass) {
         x += "/>\n";
         continue;
       }
       x += ">\n";
-      std::string body = xml_attr(r->message);  // escaped line by line: the newlines stay
-      for (const auto& reason : r->reasons) body += "\n" + xml_attr(reason);
+      std::string body = xml_escape(r->message);  // escaped line by line: the newlines stay
+      for (const auto& reason : r->reasons) body += "\n" + xml_escape(reason);
       if (r->outcome == Outcome::fail)
-        x += "      <failure type=\"fail\" message=\"" + xml_attr(r->message) + "\">" + body + "</failure>\n";
+        x += "      <failure type=\"fail\" message=\"" + xml_escape(r->message) + "\">" + body + "</failure>\n";
       else if (r->outcome == Outcome::tolerated)
         x += "      <system-out>" + body + "</system-out>\n";
       else
         x += "      <error type=\"" + std::string(kOutcomes[static_cast<int>(r->outcome)]) + "\" message=\"" +
-             xml_attr(r->message) + "\">" + body + "</error>\n";
+             xml_escape(r->message) + "\">" + body + "</error>\n";
       x += "    </testcase>\n";
     }
     x += "  </testsuite>\n";
@@ -659,6 +668,7 @@ std::string html_page(const Suite& s, const std::string& target, const std::vect
   return h + "</table>\n</body></html>\n";
 }
 
+// Now in UTC as ISO 8601 without a zone (JUnit's timestamp).
 std::string utc_timestamp() {
   const std::time_t now = std::time(nullptr);
   std::tm tm{};
@@ -675,12 +685,14 @@ unsigned jobs_option(const Args& args) {
   return static_cast<unsigned>(j);
 }
 
+// `text` into `path`, atomically (exact/output_file.hpp).
 void write_output(const std::string& path, const std::string& text) {
   AtomicFile f(path);
   f.stream() << text;
   f.commit();
 }
 
+// suite run: the selected cases scored, the scorecard on stdout and in the files asked for.
 int suite_run(Args& args) {
   const Suite s = load_suite(args);
   const auto selected = select_cases(s, args);
@@ -828,6 +840,7 @@ int suite_run(Args& args) {
 
 // ---- build, check, list, show, export ----------------------------------------------------------
 
+// suite build DIR: the version's files from its recipes (all, or every --sample K-th).
 int suite_build(Args& args) {
   args.expect_positionals(2, 2, "build DIR");
   const std::string dir = args.positionals()[1];
@@ -896,6 +909,7 @@ int suite_check(Args& args) {
   return bad ? 1 : 0;
 }
 
+// suite list: the selected manifest lines; the digest and directory on stderr.
 int suite_list(Args& args) {
   const Suite s = load_suite(args);
   for (const SuiteCase* c : select_cases(s, args)) std::cout << manifest_text(*c) << "\n";
@@ -903,6 +917,7 @@ int suite_list(Args& args) {
   return 0;
 }
 
+// suite show NAME: one case's line, files, contacts and lists.
 int suite_show(Args& args) {
   args.expect_positionals(2, 2, "show NAME");
   const Suite s = load_suite(args);
@@ -973,6 +988,7 @@ int suite_export(Args& args) {
 
 }  // namespace
 
+// exactgrasp suite ACTION: the options of every action, then the action.
 int cmd_suite(Args& args) {
   for (const char* f : {"--pairs", "--header", "--one-based", "--tolerate-zero", "--all-tags"}) args.flag(f);
   for (const char* o : {"--suite-dir", "--version", "--tags", "--case", "--engine", "--against", "--timeout",
