@@ -55,10 +55,16 @@ add_test(NAME mutate_proofs_smoke
                  --bin-dir $<TARGET_FILE_DIR:exactgrasp> --out ${CMAKE_CURRENT_BINARY_DIR}/mutate_proofs_smoke)
 set_tests_properties(mutate_proofs_smoke PROPERTIES TIMEOUT 600)
 # The frozen suite's proofs through the standalone checker (docs/suite.md): every case's triple
-# and pair proof accepted by exactgrasp-check with the case's list, about the case's contact text.
+# and pair proof accepted by exactgrasp-check with the case's list, about the case's contact text
+# (every 10th case in the sanitizer build).
+if(EXACTGRASP_SANITIZE)
+  set(suite_proof_step 10)
+else()
+  set(suite_proof_step 1)
+endif()
 add_test(NAME suite_proofs
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/suite/check_proofs.sh $<TARGET_FILE:exactgrasp-check>
-                 ${PROJECT_SOURCE_DIR}/suite/v1)
+                 ${PROJECT_SOURCE_DIR}/suite/v1 ${suite_proof_step})
 set_tests_properties(suite_proofs PROPERTIES TIMEOUT 600)
 add_dependencies(test_suite exactgrasp exactgrasp-check)
 # The float peers as an outside command, for the scorecards of docs/suite.md.

@@ -2,13 +2,15 @@
 # Every proof of a suite version through the standalone checker (docs/suite.md): for each case of
 # VERSION_DIR/manifest, `exactgrasp-check --complete` must accept NAME.triples.proof with the list
 # NAME.triples, and `--pairs` NAME.pairs.proof with NAME.pairs, and name the case's contact text
-# (its sha256) in the verdict. Prints the count; exit 1 at the first proof refused.
-# usage: check_proofs.sh EXACTGRASP_CHECK VERSION_DIR
+# (its sha256) in the verdict. Prints the count; exit 1 at the first proof refused. STEP (default
+# 1) checks every STEP-th case only (the sanitizer build: 10).
+# usage: check_proofs.sh EXACTGRASP_CHECK VERSION_DIR [STEP]
 set -eu
 checker=$1
 dir=$2
+step=${3:-1}
 n=0
-for name in $(tail -n +2 "$dir/manifest" | cut -d' ' -f1); do
+for name in $(tail -n +2 "$dir/manifest" | cut -d' ' -f1 | awk -v s="$step" '(NR - 1) % s == 0'); do
   base=$dir/cases/$name
   sum=$(sha256sum "$base.txt" | cut -d' ' -f1)
   for arity in triples pairs; do
