@@ -418,3 +418,22 @@ TEST_CASE("suite run --html: one page with the totals, the tags and every case t
   CHECK(contains(page, "<td>family:a1</td>"));
   CHECK_FALSE(contains(page, "<td>a1-03a1f2db91ccbccc</td>"));  // passed: not listed
 }
+
+TEST_CASE("tests/suite/check_proofs.sh: accepts the committed proofs and refuses a proof with a line appended") {
+  TempDir d;
+  const std::string name = "errata-E3-missed-41472311689639ee";
+  fs::create_directories(d.path() / "v1" / "cases");
+  spit(d.path() / "v1" / "manifest", "exactgrasp suite v1\n" + name + " n=3\n");
+  for (const char* ext : {".txt", ".triples", ".pairs", ".triples.proof", ".pairs.proof"})
+    fs::copy_file(v1() + "/cases/" + name + ext, d.path() / "v1" / "cases" / (name + ext));
+  const std::string script = source_dir() + "/tests/suite/check_proofs.sh";
+  const fs::path checker = fs::path(binary()).parent_path() / "exactgrasp-check";
+  const Result ok = run_tool(d, "/bin/sh", {script, checker.string(), (d.path() / "v1").string()});
+  CLI_CHECK_STATUS(ok, 0);
+  CHECK(contains(ok.out, "1 cases: every triple and pair proof accepted by exactgrasp-check"));
+  const fs::path proof = d.path() / "v1" / "cases" / (name + ".triples.proof");
+  spit(proof, slurp(proof) + "s 1 0 0 3 0 1 2\n");
+  const Result bad = run_tool(d, "/bin/sh", {script, checker.string(), (d.path() / "v1").string()});
+  CLI_CHECK_STATUS(bad, 1);
+  CHECK(contains(bad.out, "refused: " + name + " (triples): "));
+}
