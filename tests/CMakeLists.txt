@@ -69,3 +69,20 @@ set_tests_properties(mutate_proofs_smoke PROPERTIES TIMEOUT 600)
 add_test(NAME slurm_live
          COMMAND ${PROJECT_SOURCE_DIR}/tests/slurm/run.sh $<TARGET_FILE:exactgrasp> $<TARGET_FILE:exactgrasp-check>)
 set_tests_properties(slurm_live PROPERTIES TIMEOUT 900)
+
+# The frozen suite's proofs through the standalone checker (docs/suite.md): every case's triple
+# and pair proof accepted by exactgrasp-check with the case's list, about the case's contact text
+# (every 10th case in the sanitizer build).
+if(EXACTGRASP_SANITIZE)
+  set(suite_proof_step 10)
+else()
+  set(suite_proof_step 1)
+endif()
+add_test(NAME suite_proofs
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/suite/check_proofs.sh $<TARGET_FILE:exactgrasp-check>
+                 ${PROJECT_SOURCE_DIR}/suite/v1 ${suite_proof_step})
+set_tests_properties(suite_proofs PROPERTIES TIMEOUT 600)
+add_dependencies(test_suite exactgrasp exactgrasp-check)
+# The float peers as an outside command, for the scorecards of docs/suite.md.
+add_executable(suite_peer peers/peer_cli.cpp)
+target_link_libraries(suite_peer PRIVATE exactgrasp_exact exactgrasp_warnings)
