@@ -1,0 +1,65 @@
+// The Ferrari–Canny epsilon of a grasp, exactly (docs/quality.md): eps_L1 (the hull of the union of
+// the contacts' boundary wrenches) and eps_Linf (their Minkowski sum), with the torque reference
+// point, the torque scale and the force normalisation as parameters.
+#pragma once
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "exactgrasp/exact/certificate.hpp"
+#include "exactgrasp/exact/contact.hpp"
+
+namespace exactgrasp {
+
+enum class QualityMetric { L1, Linf };
+enum class ForceNormalisation { None, UnitNormal, UnitEdge };
+
+// The parameters of docs/quality.md: wrench (f_x, f_y, ((p − center) × f) / ρ).
+struct QualityParams {
+  QualityMetric metric = QualityMetric::L1;
+  Vec2 center{Q(0), Q(0)};
+  Q torque_scale = 1;       // ρ > 0 (ignored with max_radius)
+  bool max_radius = false;  // ρ = the largest |p − center| over the set's contacts (GraspIt!-like)
+  ForceNormalisation normalisation = ForceNormalisation::UnitNormal;
+  int digits = 20;          // the enclosure of eps: width 10^-digits
+};
+
+// The quality of one grasp. Every field is exact; `approx` is for people only.
+struct Quality {
+  bool fc = false;         // eps > 0
+  bool rational = true;    // the wrenches are rational: eps2 is exact
+  Q eps2;                  // eps² (rational only; 0 when not fc)
+  std::optional<Q> eps;    // eps itself when it is rational (eps2 a rational square, or 0)
+  Q lower, upper;          // certified: lower <= eps <= upper, upper − lower <= 10^-digits
+  int digits = 0;
+  // The closest facet (fc only): its three points, named as in point_name(), and (rational only)
+  // its plane normal·x = offset with the normal outward and offset > 0.
+  std::array<std::size_t, 3> facet{};
+  Wrench normal;
+  Q offset;
+  std::size_t points = 0;  // how many points the hull was built from
+  double approx = 0;       // eps, rounded, for people
+};
+
+// eps of `grasp` (contact indices into `set`, any number >= 1) by the exact hull path. Throws
+// std::invalid_argument on parameters outside docs/quality.md (ρ <= 0, digits outside 0 … 1000).
+Quality grasp_quality(const ContactSet& set, const Grasp& grasp, const QualityParams& params);
+
+// The same by the independent oracle (support function over every candidate facet normal, no
+// hull): must equal grasp_quality in every field but the facet (tests).
+Quality grasp_quality_oracle(const ContactSet& set, const Grasp& grasp, const QualityParams& params);
+
+// The name of point k of a grasp's hull ("w_3l" for L1; "w_0l+0+w_4r" for Linf: one summand
+// per contact, 0 = the zero force), contacts numbered from index_base.
+std::string quality_point_name(const Grasp& grasp, QualityMetric metric, std::size_t k, unsigned index_base = 0);
+
+// The largest |p − center| over the set's contacts, squared (GraspIt!'s max radius, squared).
+Q max_radius_squared(const ContactSet& set, const Vec2& center);
+
+// "L1" / "Linf", "normal" / "edge" / "none".
+const char* metric_name(QualityMetric m);
+const char* normalisation_name(ForceNormalisation n);
+
+}  // namespace exactgrasp

@@ -1,0 +1,417 @@
+// The Ferrari–Canny epsilon, exactly (docs/quality.md): the wrench points of a grasp in rationals or,
+// where a square root is irrational, in CORE::Expr; the hull path (CGAL convex_hull_3 over a filtered
+// exact kernel) and the independent oracle (support function over every candidate facet normal).
+#include "exactgrasp/exact/quality.hpp"
+
+#include <CGAL/CORE_Expr.h>
+#include <CGAL/Lazy_kernel.h>
+#include <CGAL/Filtered_kernel.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/convex_hull_3.h>
+#include <CGAL/gmpxx.h>
+
+#include <stdexcept>
+
+namespace exactgrasp {
+
+namespace {
+
+using Expr = CORE::Expr;
+
+// A rational's square root if it is rational.
+std::optional<Q> rational_sqrt(const Q& q) {
+  if (sgn(q) < 0 || !mpz_perfect_square_p(q.get_num_mpz_t()) || !mpz_perfect_square_p(q.get_den_mpz_t()))
+    return std::nullopt;
+  mpz_class n, d;
+  mpz_sqrt(n.get_mpz_t(), q.get_num_mpz_t());
+  mpz_sqrt(d.get_mpz_t(), q.get_den_mpz_t());
+  return Q(n, d);
+}
+
+// Thrown by the rational pass when a square root is irrational: the Expr pass runs instead.
+struct Irrational {};
+
+// The number-type operations the templates need, for Q and Expr.
+Q lift(const Q& q, const Q*) { return q; }
+Expr lift(const Q& q, const Expr*) { return Expr(CORE::BigRat(q.get_mpq_t())); }
+Q nt_sqrt(const Q& q) {
+  auto r = rational_sqrt(q);
+  if (!r) throw Irrational{};
+  return *r;
+}
+Expr nt_sqrt(const Expr& e) { return CORE::sqrt(e); }
+int nt_sign(const Q& q) { return sgn(q); }
+int nt_sign(const Expr& e) { return e.sign(); }
+
+template <class NT>
+NT lift_as(const Q& q) {
+  return lift(q, static_cast<const NT*>(nullptr));
+}
+
+template <class NT>
+struct P3 {
+  NT x, y, t;
+};
+template <class NT>
+P3<NT> sub(const P3<NT>& a, const P3<NT>& b) {
+  return {a.x - b.x, a.y - b.y, a.t - b.t};
+}
+template <class NT>
+P3<NT> add(const P3<NT>& a, const P3<NT>& b) {
+  return {a.x + b.x, a.y + b.y, a.t + b.t};
+}
+template <class NT>
+P3<NT> cross3(const P3<NT>& a, const P3<NT>& b) {
+  return {a.y * b.t - a.t * b.y, a.t * b.x - a.x * b.t, a.x * b.y - a.y * b.x};
+}
+template <class NT>
+NT dot3(const P3<NT>& a, const P3<NT>& b) {
+  return a.x * b.x + a.y * b.y + a.t * b.t;
+}
+template <class NT>
+bool is_zero3(const P3<NT>& a) {
+  return nt_sign(a.x) == 0 && nt_sign(a.y) == 0 && nt_sign(a.t) == 0;
+}
+
+// The scales s_l, s_r of a contact's two edges: the normalised forces are s·e (docs/quality.md "The
+// force normalisation"). Each is one square root of a rational where possible (a small Expr: its
+// exact zero tests stay cheap), and the two are one shared value when the edges have equal length.
+template <class NT>
+std::array<NT, 2> edge_scales(const Contact& c, ForceNormalisation norm) {
+  const Q ll = dot(c.left, c.left), rr = dot(c.right, c.right);
+  switch (norm) {
+    case ForceNormalisation::None:
+      return {NT(1), NT(1)};
+    case ForceNormalisation::UnitEdge: {
+      const NT sl = nt_sqrt(lift_as<NT>(1 / ll));
+      return {sl, ll == rr ? sl : nt_sqrt(lift_as<NT>(1 / rr))};
+    }
+    case ForceNormalisation::UnitNormal: {
+      // n̂ ∝ b, the bisector of the unit edges; f = e / (e·n̂) = e·|b| / (e·b), e·b > 0 (cone < π).
+      if (ll == rr) {  // every n, μ contact: b = l + r, and s_l = s_r = |b| / (l·b)
+        const Vec2 b{c.left.x + c.right.x, c.left.y + c.right.y};
+        const Q lb = dot(c.left, b);
+        const NT s = nt_sqrt(lift_as<NT>(dot(b, b) / (lb * lb)));
+        return {s, s};
+      }
+      const NT sl = nt_sqrt(lift_as<NT>(ll)), sr = nt_sqrt(lift_as<NT>(rr));
+      const NT bx = lift_as<NT>(c.left.x) / sl + lift_as<NT>(c.right.x) / sr;
+      const NT by = lift_as<NT>(c.left.y) / sl + lift_as<NT>(c.right.y) / sr;
+      const NT bl = nt_sqrt(bx * bx + by * by);
+      return {bl / (lift_as<NT>(c.left.x) * bx + lift_as<NT>(c.left.y) * by),
+              bl / (lift_as<NT>(c.right.x) * bx + lift_as<NT>(c.right.y) * by)};
+    }
+  }
+  throw std::logic_error("unknown force normalisation");
+}
+
+// The points whose hull is the grasp wrench space: L1 the 2m boundary wrenches (w_{g0,l}, w_{g0,r},
+// …); Linf the 3^m sums with one summand per contact (0, w_l or w_r; the first contact's the most
+// significant base-3 digit). `wrenches` receives the 2m boundary wrenches.
+template <class NT>
+std::vector<P3<NT>> quality_points(const ContactSet& set, const Grasp& grasp, const QualityParams& params,
+                                   std::vector<P3<NT>>& wrenches) {
+  const NT rho = params.max_radius ? nt_sqrt(lift_as<NT>(max_radius_squared(set, params.center)))
+                                   : lift_as<NT>(params.torque_scale);
+  wrenches.clear();
+  for (auto g : grasp) {
+    const Contact& c = set.contacts.at(g);
+    const auto s = edge_scales<NT>(c, params.normalisation);
+    const Vec2 d{c.p.x - params.center.x, c.p.y - params.center.y};
+    for (int k = 0; k < 2; ++k) {
+      const Vec2& e = k == 0 ? c.left : c.right;
+      const NT& sk = s[static_cast<std::size_t>(k)];
+      // s·(e_x, e_y, (d × e)/ρ): the torque is linear in the force
+      const NT t = params.max_radius ? NT(lift_as<NT>(cross(d, e)) * sk / rho)
+                                     : NT(lift_as<NT>(Q(cross(d, e) / params.torque_scale)) * sk);
+      wrenches.push_back({lift_as<NT>(e.x) * sk, lift_as<NT>(e.y) * sk, t});
+    }
+  }
+  if (params.metric == QualityMetric::L1) return wrenches;
+  std::vector<P3<NT>> sums{{NT(0), NT(0), NT(0)}};
+  for (std::size_t c = 0; c < grasp.size(); ++c) {
+    std::vector<P3<NT>> next;
+    for (const auto& s : sums) {
+      next.push_back(s);
+      next.push_back(add(s, wrenches[2 * c]));
+      next.push_back(add(s, wrenches[2 * c + 1]));
+    }
+    sums = std::move(next);
+  }
+  return sums;
+}
+
+// eps² as h²/n2 with its facet; fc = false when the origin is not strictly inside.
+template <class NT>
+struct EpsResult {
+  bool fc = false;
+  NT h, n2;  // the closest facet's offset h > 0 and |N|² (N outward)
+  P3<NT> normal;
+  std::array<std::size_t, 3> facet{};
+};
+
+// Whether h1/√n1 < h2/√n2 for h1, h2 >= 0 (exact: on squares).
+template <class NT>
+bool closer(const NT& h1, const NT& n1, const NT& h2, const NT& n2) {
+  return nt_sign(h1 * h1 * n2 - h2 * h2 * n1) < 0;
+}
+
+// Whether the points span R³ affinely (a full-dimensional hull).
+template <class NT>
+bool full_dimensional(const std::vector<P3<NT>>& pts) {
+  for (std::size_t i = 1; i < pts.size(); ++i)
+    for (std::size_t j = i + 1; j < pts.size(); ++j) {
+      const P3<NT> n = cross3(sub(pts[i], pts[0]), sub(pts[j], pts[0]));
+      if (is_zero3(n)) continue;
+      for (std::size_t k = 1; k < pts.size(); ++k)
+        if (nt_sign(dot3(n, sub(pts[k], pts[0]))) != 0) return true;
+      return false;  // every point is on the plane of pts[0], pts[i], pts[j]
+    }
+  return false;
+}
+
+// The hull path: CGAL's convex_hull_3 over kernel K (exact predicates), every facet exactly.
+template <class NT, class K>
+EpsResult<NT> hull_eps(const std::vector<P3<NT>>& pts) {
+  EpsResult<NT> best;
+  if (!full_dimensional(pts)) return best;
+  using Point = typename K::Point_3;
+  std::vector<Point> cp;
+  cp.reserve(pts.size());
+  using FT = typename K::FT;
+  for (const auto& p : pts) cp.emplace_back(FT(p.x), FT(p.y), FT(p.t));
+  CGAL::Surface_mesh<Point> mesh;
+  CGAL::convex_hull_3(cp.begin(), cp.end(), mesh);
+  const auto index_of = [&](const Point& q) {
+    for (std::size_t k = 0; k < cp.size(); ++k)
+      if (cp[k] == q) return k;
+    throw std::logic_error("quality: a hull vertex is not an input point");
+  };
+  bool first = true;
+  for (auto f : mesh.faces()) {
+    std::array<std::size_t, 3> v{};
+    std::size_t n = 0;
+    for (auto vd : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
+      if (n == 3) throw std::logic_error("quality: a hull face is not a triangle");
+      v[n++] = index_of(mesh.point(vd));
+    }
+    if (n != 3) throw std::logic_error("quality: a hull face is not a triangle");
+    const P3<NT> normal = cross3(sub(pts[v[1]], pts[v[0]]), sub(pts[v[2]], pts[v[0]]));  // outward
+    const NT h = dot3(normal, pts[v[0]]);
+    if (nt_sign(h) <= 0) return EpsResult<NT>{};  // the origin is on this facet's plane or beyond
+    const NT n2 = dot3(normal, normal);
+    if (first || closer(h, n2, best.h, best.n2)) best = {true, h, n2, normal, v};
+    first = false;
+  }
+  return best;
+}
+
+// The oracle: eps = max(0, min_u h(u)/|u|) over every candidate facet normal u (both signs).
+template <class NT>
+EpsResult<NT> oracle_eps(const std::vector<P3<NT>>& pts, const std::vector<P3<NT>>& wrenches,
+                         QualityMetric metric) {
+  std::vector<P3<NT>> candidates;
+  if (metric == QualityMetric::L1) {
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      for (std::size_t j = i + 1; j < pts.size(); ++j)
+        for (std::size_t k = j + 1; k < pts.size(); ++k)
+          candidates.push_back(cross3(sub(pts[j], pts[i]), sub(pts[k], pts[i])));
+  } else {
+    std::vector<P3<NT>> edges;
+    for (std::size_t c = 0; 2 * c < wrenches.size(); ++c) {
+      edges.push_back(wrenches[2 * c]);
+      edges.push_back(wrenches[2 * c + 1]);
+      edges.push_back(sub(wrenches[2 * c + 1], wrenches[2 * c]));
+    }
+    for (std::size_t a = 0; a < edges.size(); ++a)
+      for (std::size_t b = a + 1; b < edges.size(); ++b) candidates.push_back(cross3(edges[a], edges[b]));
+  }
+  const auto support = [&](const P3<NT>& u) {
+    if (metric == QualityMetric::L1) {
+      NT h = dot3(u, pts[0]);
+      for (const auto& p : pts) {
+        NT d = dot3(u, p);
+        if (nt_sign(d - h) > 0) h = d;
+      }
+      return h;
+    }
+    NT h(0);
+    for (std::size_t c = 0; 2 * c < wrenches.size(); ++c) {
+      NT m(0);
+      for (int s = 0; s < 2; ++s) {
+        NT d = dot3(u, wrenches[2 * c + static_cast<std::size_t>(s)]);
+        if (nt_sign(d - m) > 0) m = d;
+      }
+      h = h + m;
+    }
+    return h;
+  };
+  EpsResult<NT> best;
+  bool first = true;
+  for (const auto& c : candidates) {
+    if (is_zero3(c)) continue;
+    for (int s = 0; s < 2; ++s) {
+      const P3<NT> u = s == 0 ? c : P3<NT>{-c.x, -c.y, -c.t};
+      const NT h = support(u);
+      if (nt_sign(h) <= 0) return EpsResult<NT>{};
+      const NT n2 = dot3(u, u);
+      if (first || closer(h, n2, best.h, best.n2)) best = {true, h, n2, u, {}};
+      first = false;
+    }
+  }
+  return best;  // no candidate: the points are collinear, not fc
+}
+
+// 10^d as an integer.
+mpz_class pow10(int d) {
+  mpz_class p;
+  mpz_ui_pow_ui(p.get_mpz_t(), 10, static_cast<unsigned long>(d));
+  return p;
+}
+
+// Fills the value fields from an exact rational eps² = h²/n2.
+void fill_rational(Quality& q, const EpsResult<Q>& r, int digits) {
+  q.rational = true;
+  q.digits = digits;
+  q.fc = r.fc;
+  if (!r.fc) {
+    q.eps2 = 0;
+    q.eps = Q(0);
+    q.lower = q.upper = 0;
+    return;
+  }
+  q.eps2 = r.h * r.h / r.n2;
+  q.eps = rational_sqrt(q.eps2);
+  q.normal = {r.normal.x, r.normal.y, r.normal.t};
+  q.offset = r.h;
+  q.facet = r.facet;
+  // k = floor(10^D eps) = floor(sqrt(floor(10^{2D} eps²))).
+  const mpz_class scale = pow10(digits);
+  const Q scaled = q.eps2 * Q(scale * scale);
+  mpz_class fl, k;
+  mpz_fdiv_q(fl.get_mpz_t(), scaled.get_num_mpz_t(), scaled.get_den_mpz_t());
+  mpz_sqrt(k.get_mpz_t(), fl.get_mpz_t());
+  q.lower = q.eps ? *q.eps : Q(k, scale);
+  q.upper = q.eps ? *q.eps : Q(k + 1, scale);
+  q.approx = q.eps ? q.eps->get_d() : Q((q.lower + q.upper) / 2).get_d();
+}
+
+// Fills the value fields from an algebraic eps = h/√n2: the enclosure proved by exact comparisons.
+void fill_algebraic(Quality& q, const EpsResult<Expr>& r, int digits) {
+  q.rational = false;
+  q.digits = digits;
+  q.fc = r.fc;
+  if (!r.fc) {
+    q.eps2 = 0;
+    q.eps = Q(0);
+    q.lower = q.upper = 0;
+    return;
+  }
+  q.facet = r.facet;
+  const mpz_class scale = pow10(digits);
+  const Expr s2 = lift_as<Expr>(Q(scale * scale));
+  const Expr target = r.h * r.h * s2;  // k² n2 <= target < (k+1)² n2 defines k = floor(10^D eps)
+  const Expr approx = r.h * lift_as<Expr>(Q(scale)) / CORE::sqrt(r.n2);
+  const CORE::BigRat a = approx.approx(CORE::extLong(64 + 4 * static_cast<long>(digits)), CORE::extLong(8))
+                             .BigFloatValue()
+                             .BigRatValue();
+  mpz_class k;
+  mpz_fdiv_q(k.get_mpz_t(), mpq_numref(a.get_mp()), mpq_denref(a.get_mp()));
+  if (k < 0) k = 0;
+  const auto sq = [&](const mpz_class& m) { return lift_as<Expr>(Q(m * m)) * r.n2; };
+  while (sq(k) > target) --k;
+  while (sq(k + 1) <= target) ++k;
+  q.lower = Q(k, scale);
+  const bool exact = sq(k) == target;
+  q.upper = exact ? q.lower : Q(k + 1, scale);
+  if (exact) q.eps = q.lower;
+  q.approx = Q((q.lower + q.upper) / 2).get_d();
+}
+
+using RationalKernel = CGAL::Filtered_kernel<CGAL::Simple_cartesian<mpq_class>>;
+using AlgebraicKernel = CGAL::Lazy_kernel<CGAL::Simple_cartesian<Expr>>;
+
+void check_params(const ContactSet& set, const Grasp& grasp, const QualityParams& params) {
+  if (!params.max_radius && sgn(params.torque_scale) <= 0)
+    throw std::invalid_argument("the torque scale must be > 0");
+  if (params.digits < 0 || params.digits > 1000) throw std::invalid_argument("digits must be in 0 … 1000");
+  if (grasp.empty()) throw std::invalid_argument("a grasp has at least one contact");
+  if (params.metric == QualityMetric::Linf && grasp.size() > 8)
+    throw std::invalid_argument("Linf: at most 8 contacts (3^m hull points)");
+  for (auto g : grasp)
+    if (g >= set.size()) throw std::invalid_argument("contact index out of range");
+  if (params.max_radius && sgn(max_radius_squared(set, params.center)) == 0)
+    throw std::invalid_argument("max-radius: every contact is at the center (radius 0)");
+}
+
+// Either computation (`oracle`), rational first, algebraic if a square root is irrational.
+Quality compute(const ContactSet& set, const Grasp& grasp, const QualityParams& params, bool oracle) {
+  check_params(set, grasp, params);
+  Quality q;
+  try {
+    std::vector<P3<Q>> w;
+    const auto pts = quality_points<Q>(set, grasp, params, w);
+    q.points = pts.size();
+    fill_rational(q, oracle ? oracle_eps(pts, w, params.metric) : hull_eps<Q, RationalKernel>(pts), params.digits);
+  } catch (const Irrational&) {
+    std::vector<P3<Expr>> w;
+    const auto pts = quality_points<Expr>(set, grasp, params, w);
+    q.points = pts.size();
+    fill_algebraic(q, oracle ? oracle_eps(pts, w, params.metric) : hull_eps<Expr, AlgebraicKernel>(pts),
+                   params.digits);
+  }
+  return q;
+}
+
+}  // namespace
+
+Quality grasp_quality(const ContactSet& set, const Grasp& grasp, const QualityParams& params) {
+  return compute(set, grasp, params, false);
+}
+
+Quality grasp_quality_oracle(const ContactSet& set, const Grasp& grasp, const QualityParams& params) {
+  return compute(set, grasp, params, true);
+}
+
+std::string quality_point_name(const Grasp& grasp, QualityMetric metric, std::size_t k, unsigned index_base) {
+  const auto wrench = [&](std::size_t c, std::size_t side) {
+    return "w_" + std::to_string(std::uint64_t{grasp.at(c)} + index_base) + (side == 0 ? "l" : "r");
+  };
+  if (metric == QualityMetric::L1) return wrench(k / 2, k % 2);
+  std::vector<std::size_t> digit(grasp.size());
+  for (std::size_t c = grasp.size(); c-- > 0;) {
+    digit[c] = k % 3;
+    k /= 3;
+  }
+  std::string s;
+  for (std::size_t c = 0; c < grasp.size(); ++c)
+    s += (c ? "+" : "") + (digit[c] == 0 ? std::string("0") : wrench(c, digit[c] - 1));
+  return s;
+}
+
+Q max_radius_squared(const ContactSet& set, const Vec2& center) {
+  Q best = 0;
+  for (const auto& c : set.contacts) {
+    const Vec2 d{c.p.x - center.x, c.p.y - center.y};
+    const Q r2 = dot(d, d);
+    if (r2 > best) best = r2;
+  }
+  return best;
+}
+
+const char* metric_name(QualityMetric m) { return m == QualityMetric::L1 ? "L1" : "Linf"; }
+
+const char* normalisation_name(ForceNormalisation n) {
+  switch (n) {
+    case ForceNormalisation::None:
+      return "none";
+    case ForceNormalisation::UnitEdge:
+      return "edge";
+    case ForceNormalisation::UnitNormal:
+      return "normal";
+  }
+  return "?";
+}
+
+}  // namespace exactgrasp
