@@ -36,6 +36,11 @@ void Args::parse() {
         val = argv_[++k];
       }
       values_.emplace_back(name, val);
+    } else if (std::find(pair_options_.begin(), pair_options_.end(), name) != pair_options_.end()) {
+      if (inline_value) throw UsageError(name + " takes two values: " + name + " X Y");
+      if (k + 2 >= argv_.size()) throw UsageError(name + " needs two values: " + name + " X Y");
+      values_.emplace_back(name, argv_[k + 1] + " " + argv_[k + 2]);
+      k += 2;
     } else {
       throw UsageError("unknown option '" + a + "'");
     }

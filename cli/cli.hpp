@@ -27,6 +27,8 @@ class Args {
   // Declare before parse(). `takes_value`: "--engine exact" or "--engine=exact".
   void flag(const std::string& name) { flags_.push_back(name); }
   void option(const std::string& name) { options_.push_back(name); }
+  // An option with two values ("--center X Y"); value() returns them joined by one space.
+  void option_pair(const std::string& name) { pair_options_.push_back(name); }
   void parse();
 
   bool has(const std::string& name) const;
@@ -39,7 +41,7 @@ class Args {
  private:
   std::string command_;
   std::vector<std::string> argv_;
-  std::vector<std::string> flags_, options_;
+  std::vector<std::string> flags_, options_, pair_options_;
   std::vector<std::string> set_flags_;
   std::vector<std::pair<std::string, std::string>> values_;
   std::vector<std::string> positionals_;
@@ -81,5 +83,6 @@ int cmd_draw(Args&);
 int cmd_explain(Args&);
 int cmd_fuzz(Args&);
 int cmd_margin(Args&);
+int cmd_quality(Args&);
 
 }  // namespace exactgrasp::cli

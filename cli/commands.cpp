@@ -195,6 +195,28 @@ const std::vector<Command>& commands() {
        "--one-based the output is 1-based too.\n\n"
        "Exit status: 0 success, 2 bad input or usage.\n",
        cmd_margin},
+      {"quality", "the exact Ferrari-Canny epsilon of a grasp (eps_L1, eps_Linf; docs/quality.md)",
+       "usage: exactgrasp quality [--metric L1|Linf] [--center X Y] [--torque-scale R|max-radius]\n"
+       "                          [--torque-scaling S] [--normalise normal|edge|none] [--digits D]\n"
+       "                          [--one-based | --ids] [--json] CONTACTS i [j ...]\n\n"
+       "Prints the Ferrari-Canny epsilon of the grasp (1 to 8 contacts): the radius of the largest\n"
+       "origin-centred ball in its grasp wrench space, exactly (docs/quality.md). With rational\n"
+       "wrenches 'eps^2 RATIONAL' (and 'eps RATIONAL' when it is one); always 'eps in [LOWER, UPPER]',\n"
+       "a certified enclosure of width 10^-D (exact algebraic comparisons where a unit normal or edge\n"
+       "needs a square root); then the grasp, the parameters and the closest facet.\n\n"
+       "  --metric L1|Linf        L1 (default): the hull of the union of the contacts' boundary\n"
+       "                          wrenches (GraspIt!'s L1, Dex-Net's ferrari_canny_L1); Linf: their\n"
+       "                          Minkowski sum (each finger's force at most 1)\n"
+       "  --center X Y            the torque reference point (default 0 0)\n"
+       "  --torque-scale R        divide every torque by R > 0 (GraspIt!: the object's max radius;\n"
+       "                          'max-radius': the largest distance from the center to a contact)\n"
+       "  --torque-scaling S      multiply every torque by S > 0 (Dex-Net's torque_scaling)\n"
+       "  --normalise N           normal (default): unit normal component; edge: unit-length edges;\n"
+       "                          none: the edges as given (always rational)\n"
+       "  --digits D              the enclosure's digits (default 20, at most 1000)\n"
+       "  --json                  one JSON document (docs/formats.md \"quality\")\n\n"
+       "Exit status: 0 success, 2 bad input or usage.\n",
+       cmd_quality},
       {"certify", "write a certificate (proof of FC or not FC) for each grasp",
        "usage: exactgrasp certify [--pairs] [grasp-list options] [--complete] [--canonical]\n"
        "                         [--contacts-out FILE] [-o CERTS] CONTACTS [GRASPS]\n\n"

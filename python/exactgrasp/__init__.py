@@ -25,7 +25,7 @@ __version__ = _core.__version__
 __all__ = [
     "Certificate", "CheckReport", "Contacts", "Difference", "Fraction", "Generated", "InputError", "Margin",
     "VerifyReport", "certify", "check", "contacts", "enumerate", "families", "fc_pairs", "fc_triples",
-    "generate", "is_force_closure", "margin", "parse", "read", "verify",
+    "generate", "is_force_closure", "margin", "parse", "quality", "Quality", "read", "verify",
 ]
 
 
@@ -229,6 +229,65 @@ def margin(contacts, grasp):
     """The exact signed margin of a grasp (verify's margin): Margin(exact, value, direction)."""
     exact, direction = _core._margin(_as_contacts(contacts), _grasp(grasp))
     return Margin(exact, direction)
+
+
+class Quality:
+    """The Ferrari–Canny epsilon of a grasp (docs/quality.md): `exact` is eps as a Fraction when it
+    is rational, else the certified interval (lower, upper) of Fractions, width 10^-digits; `eps2`
+    the exact eps² (a Fraction, None when the wrenches need square roots); `value` a float for
+    people; `fc` (eps > 0 iff force closure); `facet` the closest facet's three points."""
+
+    __slots__ = ("exact", "eps2", "lower", "upper", "value", "fc", "facet")
+
+    def __init__(self, fc, rational, eps2, eps, lower, upper, facet):
+        self.fc = fc
+        self.eps2 = eps2
+        self.lower = lower
+        self.upper = upper
+        self.exact = eps if eps is not None else (lower, upper)
+        self.value = float(eps) if eps is not None else float((lower + upper) / 2)
+        self.facet = tuple(facet)
+
+    def __float__(self):
+        return self.value
+
+    def __repr__(self):
+        if isinstance(self.exact, Fraction):
+            return f"Quality({self.exact} ≈ {self.value:.6g})"
+        return f"Quality([{self.lower}, {self.upper}] ≈ {self.value:.6g})"
+
+
+def _rational_text(x, name):
+    """An exact rational's text for the core: int, Fraction, float (its exact binary value),
+    Decimal or a string in the number syntax."""
+    if isinstance(x, str):
+        return x
+    if isinstance(x, (bool, _np.bool_)):
+        raise TypeError(f"{name}: a number, got {x!r}")
+    try:
+        return str(Fraction(x))
+    except (TypeError, ValueError) as e:
+        raise TypeError(f"{name}: a number, got {x!r}") from e
+
+
+def quality(contacts, grasp, metric="L1", *, center=(0, 0), torque_scale=1, torque_scaling=None,
+            normalise="normal", digits=20):
+    """The exact Ferrari–Canny epsilon of a grasp (docs/quality.md): metric "L1" or "Linf"; the
+    torque is taken about `center` and divided by `torque_scale` (GraspIt!: the object's max radius,
+    or "max-radius") or multiplied by `torque_scaling` (Dex-Net); forces normalised to a unit
+    normal component ("normal"), unit length ("edge") or as given ("none"). Returns a Quality."""
+    if torque_scaling is not None:
+        if torque_scale != 1:
+            raise ValueError("give torque_scale (divides) or torque_scaling (multiplies), not both")
+        s = Fraction(_rational_text(torque_scaling, "torque_scaling"))
+        if s <= 0:
+            raise ValueError("torque_scaling must be > 0")
+        torque_scale = 1 / s
+    ts = "max-radius" if torque_scale == "max-radius" else _rational_text(torque_scale, "torque_scale")
+    cx, cy = center
+    r = _core._quality(_as_contacts(contacts), _grasp(grasp), metric, _rational_text(cx, "center[0]"),
+                       _rational_text(cy, "center[1]"), ts, normalise, int(digits))
+    return Quality(*r)
 
 
 def certify(contacts, grasps=None, *, pairs=False):

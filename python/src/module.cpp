@@ -20,6 +20,7 @@
 #include <optional>
 
 #include "exactgrasp/exact/exact_engine.hpp"
+#include "exactgrasp/exact/quality.hpp"
 #include "exactgrasp/exactgrasp.hpp"
 #include "exactgrasp/fast/engines.hpp"
 #include "exactgrasp/verify/certificate_io.hpp"
@@ -378,6 +379,38 @@ PYBIND11_MODULE(_core, m) {
       mg = margin(s, grasp);
     }
     return py::make_tuple(to_fraction(mg.value), wrench_fractions(mg.direction));
+  });
+
+  // The Ferrari–Canny epsilon (docs/quality.md). Rationals arrive as text in the number syntax.
+  m.def("_quality", [](const ContactSet& s, const std::vector<long long>& g, const std::string& metric,
+                       const std::string& cx, const std::string& cy, const std::string& torque_scale,
+                       const std::string& normalise, int digits) {
+    const Grasp grasp = grasp_of(s, g, kPython);
+    QualityParams p;
+    if (metric == "L1") p.metric = QualityMetric::L1;
+    else if (metric == "Linf") p.metric = QualityMetric::Linf;
+    else throw py::value_error("metric is 'L1' or 'Linf', got '" + metric + "'");
+    if (normalise == "normal") p.normalisation = ForceNormalisation::UnitNormal;
+    else if (normalise == "edge") p.normalisation = ForceNormalisation::UnitEdge;
+    else if (normalise == "none") p.normalisation = ForceNormalisation::None;
+    else throw py::value_error("normalise is 'normal', 'edge' or 'none', got '" + normalise + "'");
+    p.center = {parse_rational(cx, Where{"<python>", 0, 0, "center[0]"}),
+                parse_rational(cy, Where{"<python>", 0, 0, "center[1]"})};
+    if (torque_scale == "max-radius") p.max_radius = true;
+    else p.torque_scale = parse_rational(torque_scale, Where{"<python>", 0, 0, "torque_scale"});
+    p.digits = digits;
+    Quality q;
+    try {
+      py::gil_scoped_release release;
+      q = grasp_quality(s, grasp, p);
+    } catch (const std::invalid_argument& e) {
+      throw py::value_error(e.what());
+    }
+    py::list facet;
+    if (q.fc)
+      for (auto k : q.facet) facet.append(quality_point_name(grasp, p.metric, k));
+    return py::make_tuple(q.fc, q.rational, q.rational ? to_fraction(q.eps2) : py::none(),
+                          q.eps ? to_fraction(*q.eps) : py::none(), to_fraction(q.lower), to_fraction(q.upper), facet);
   });
 
   py::class_<Certificate>(m, "Certificate", "A proof that a grasp is (fc) or is not force closure.")

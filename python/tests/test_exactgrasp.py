@@ -779,3 +779,56 @@ def test_margin_rank_deficient_line_of_action_is_zero():
     for g in ([0, 2], [0, 3], [1, 2], [1, 3], [0, 1, 2]):
         assert eg.margin(c, g).exact == 0
         assert not eg.is_force_closure(c, g)
+
+
+# ---- quality (docs/quality.md) ----
+
+def _pair(y=0):
+    # the antipodal pair of tests/test_quality.cpp: FC iff |y| < 1
+    return eg.contacts([[0, 0], [2, y]], [[1, 0], [-1, 0]], [Fraction(1, 2), Fraction(1, 2)])
+
+
+def test_quality_exact_fraction_and_interval():
+    q = eg.quality(_pair(), [0, 1], center=(1, 0))
+    assert q.fc and q.exact == Fraction(1, 3) and q.eps2 == Fraction(1, 9)
+    assert isinstance(q.exact, Fraction) and abs(q.value - 1 / 3) < 1e-15
+    # unit edges: eps = 2 / (3 sqrt 5), algebraic: a certified interval of width 10^-30
+    a = eg.quality(_pair(), [0, 1], center=(1, 0), normalise="edge", digits=30)
+    lo, hi = a.exact
+    assert a.eps2 is None and hi - lo == Fraction(1, 10 ** 30)
+    assert lo * lo <= Fraction(4, 45) < hi * hi
+    # Dex-Net's torque_scaling S is torque_scale 1/S
+    assert eg.quality(_pair(), [0, 1], torque_scaling=2).exact == eg.quality(_pair(), [0, 1], torque_scale=Fraction(1, 2)).exact
+
+
+def test_quality_boundary_and_fc():
+    d = Fraction(1, 2 ** 60)
+    for metric in ("L1", "Linf"):
+        assert eg.quality(_pair(1), [0, 1], metric).exact == 0
+        assert not eg.quality(_pair(1), [0, 1], metric).fc
+        assert eg.quality(_pair(1 - d), [0, 1], metric).fc
+        assert eg.quality(_pair(1 + d), [0, 1], metric).exact == 0
+
+
+def test_quality_agrees_with_the_cli_and_is_fc_on_families():
+    for family in eg.families()[:12]:
+        c = eg.generate(family, 3, min_n=3, max_n=5).contacts
+        for g in ([0, 1, 2],):
+            q = eg.quality(c, g, "Linf", normalise="none")
+            assert q.fc == eg.is_force_closure(c, g), (family, g)
+    p = os.path.join(SOURCE, "tests", "data", "cli", "box5.txt")
+    out = json.loads(cli("quality", "--json", "--metric", "Linf", "--center", "1/2", "0", p, "0", "1", "2").stdout)
+    q = eg.quality(eg.read(p), [0, 1, 2], "Linf", center=(Fraction(1, 2), 0))
+    assert Fraction(out["lower"]) == q.lower and Fraction(out["upper"]) == q.upper
+    assert Fraction(out["eps2"]) == q.eps2
+
+
+def test_quality_bad_arguments():
+    with pytest.raises(ValueError):
+        eg.quality(_pair(), [0, 1], "L2")
+    with pytest.raises(ValueError):
+        eg.quality(_pair(), [0, 1], torque_scale=0)
+    with pytest.raises(ValueError):
+        eg.quality(_pair(), [0, 1], normalise="unit")
+    with pytest.raises(TypeError):
+        eg.quality(_pair(), [0, 1], center=(True, 0))

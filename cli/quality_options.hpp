@@ -1,0 +1,21 @@
+// The quality options shared by quality, enumerate --top/--min-quality (defined in cmd_quality.cpp):
+// the metric and its parameters of docs/quality.md.
+#pragma once
+#include <string>
+
+#include "cli.hpp"
+#include "exactgrasp/exact/quality.hpp"
+
+namespace exactgrasp::cli {
+
+// --metric L1|Linf, --center X Y, --torque-scale R|max-radius, --torque-scaling S,
+// --normalise normal|edge|none, --digits D.
+void declare_quality_options(Args& args);
+// The parameters those options give (UsageError on a bad value or a contradiction).
+QualityParams quality_options(const Args& args);
+// "center (X, Y), torque scale R, normalise N": the parameters in words, for reports.
+std::string quality_parameters_text(const QualityParams& p);
+// q (a multiple of 10^-digits) as a fixed-point decimal with `digits` digits after the point.
+std::string fixed_decimal(const Q& q, int digits);
+
+}  // namespace exactgrasp::cli
