@@ -24,6 +24,13 @@ Q two_pow(int e) {
   return q;
 }
 
+// Whether q is in lowest terms with a positive denominator.
+bool canonical(const Q& q) {
+  Q c = q;
+  c.canonicalize();
+  return c.get_num() == q.get_num() && c.get_den() == q.get_den();
+}
+
 // Contacts from (x, y, nx, ny, mu) rows.
 ContactSet make_set(const std::vector<std::array<Q, 5>>& rows) {
   ContactSet s;
@@ -54,6 +61,7 @@ void check_agrees(const ContactSet& set, const Grasp& g, const QualityParams& p)
   CHECK(a.eps.has_value() == b.eps.has_value());
   if (a.eps && b.eps) CHECK(*a.eps == *b.eps);
   CHECK(a.lower <= a.upper);
+  for (const Q* x : {&a.lower, &a.upper, &a.eps2}) CHECK(canonical(*x));  // the project's invariant
   if (a.fc && a.rational) {
     // the closest facet: its plane at distance eps, every point on its inner side
     CHECK(a.offset * a.offset / dot(a.normal, a.normal) == a.eps2);

@@ -19,6 +19,13 @@ namespace {
 
 using Expr = CORE::Expr;
 
+// n/d, canonical (mpq_class(n, d) is not).
+Q fraction(const mpz_class& n, const mpz_class& d) {
+  Q q(n, d);
+  q.canonicalize();
+  return q;
+}
+
 // A rational's square root if it is rational.
 std::optional<Q> rational_sqrt(const Q& q) {
   if (sgn(q) < 0 || !mpz_perfect_square_p(q.get_num_mpz_t()) || !mpz_perfect_square_p(q.get_den_mpz_t()))
@@ -26,7 +33,7 @@ std::optional<Q> rational_sqrt(const Q& q) {
   mpz_class n, d;
   mpz_sqrt(n.get_mpz_t(), q.get_num_mpz_t());
   mpz_sqrt(d.get_mpz_t(), q.get_den_mpz_t());
-  return Q(n, d);
+  return fraction(n, d);
 }
 
 // Thrown by the rational pass when a square root is irrational: the Expr pass runs instead.
@@ -292,8 +299,8 @@ void fill_rational(Quality& q, const EpsResult<Q>& r, int digits) {
   mpz_class fl, k;
   mpz_fdiv_q(fl.get_mpz_t(), scaled.get_num_mpz_t(), scaled.get_den_mpz_t());
   mpz_sqrt(k.get_mpz_t(), fl.get_mpz_t());
-  q.lower = q.eps ? *q.eps : Q(k, scale);
-  q.upper = q.eps ? *q.eps : Q(k + 1, scale);
+  q.lower = q.eps ? *q.eps : fraction(k, scale);
+  q.upper = q.eps ? *q.eps : fraction(k + 1, scale);
   q.approx = q.eps ? q.eps->get_d() : Q((q.lower + q.upper) / 2).get_d();
 }
 
@@ -322,9 +329,9 @@ void fill_algebraic(Quality& q, const EpsResult<Expr>& r, int digits) {
   const auto sq = [&](const mpz_class& m) { return lift_as<Expr>(Q(m * m)) * r.n2; };
   while (sq(k) > target) --k;
   while (sq(k + 1) <= target) ++k;
-  q.lower = Q(k, scale);
+  q.lower = fraction(k, scale);
   const bool exact = sq(k) == target;
-  q.upper = exact ? q.lower : Q(k + 1, scale);
+  q.upper = exact ? q.lower : fraction(k + 1, scale);
   if (exact) q.eps = q.lower;
   q.approx = Q((q.lower + q.upper) / 2).get_d();
 }

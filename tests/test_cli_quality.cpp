@@ -1,0 +1,153 @@
+// exactgrasp quality (docs/formats.md "quality", docs/quality.md): the exact value, the certified
+// enclosure, the closest facet, the JSON document, agreement with the library, and every bad input
+// an exit 2 naming the option or the file and line.
+#include <doctest/doctest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_support.hpp"
+#include "exactgrasp/exact/quality.hpp"
+#include "exactgrasp/exact/reader.hpp"
+
+using namespace cli_test;
+
+namespace {
+
+Result expect(const TempDir& dir, const std::vector<std::string>& args, int status) {
+  Result r = run_in(dir, args, default_timeout() * 4);
+  CLI_REQUIRE_CLEAN(r);
+  REQUIRE_MESSAGE(r.status == status, r);
+  return r;
+}
+
+// The antipodal pair of tests/test_quality.cpp and a third contact above it.
+const char* kPair = "0 0 1 0 1/2\n2 0 -1 0 1/2\n1 1 0 -1 1/2\n";
+
+// The arguments as one line, for messages.
+std::string r_args(const std::vector<std::string>& args) {
+  std::string s;
+  for (const auto& a : args) s += (s.empty() ? "" : " ") + a;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("quality: the exact value, its enclosure and the closest facet") {
+  TempDir dir;
+  dir.write("p.txt", kPair);
+  const Result r = expect(dir, {"quality", "--center", "1", "0", "p.txt", "0", "1"}, 0);
+  CHECK(r.out ==
+        "quality L1 (~0.33333)\n"
+        "eps^2 1/9\n"
+        "eps 1/3\n"
+        "eps in [0.33333333333333333333, 0.33333333333333333333]\n"
+        "grasp 0 1: force closure\n"
+        "parameters center (1, 0), torque scale 1, normalise normal\n"
+        "closest facet w_1r, w_0r, w_0l on the plane (1, 2, 2).w = 1\n");
+  CHECK(r.err.empty());
+  // 1-based: the grasp and the facet's names follow --one-based
+  const Result one = expect(dir, {"quality", "--one-based", "--center", "1", "0", "p.txt", "1", "2"}, 0);
+  CHECK(contains(one.out, "grasp 1 2: force closure"));
+  CHECK(contains(one.out, "closest facet w_2r, w_1r, w_1l"));
+  // algebraic: unit edges, an enclosure certified by exact comparisons, no eps^2 line
+  const Result a = expect(dir, {"quality", "--normalise", "edge", "--center", "1", "0", "--digits", "10", "p.txt", "0", "1"}, 0);
+  CHECK(a.out ==
+        "quality L1 (~0.29814)\n"
+        "eps in [0.2981423969, 0.2981423970]: certified by exact algebraic comparisons (the wrenches need square roots)\n"
+        "grasp 0 1: force closure\n"
+        "parameters center (1, 0), torque scale 1, normalise edge\n"
+        "closest facet w_1r, w_0r, w_0l\n");
+  // not FC: eps = 0, no facet
+  dir.write("b.txt", "0 0 1 0 1/2\n2 1 -1 0 1/2\n");
+  const Result b = expect(dir, {"quality", "--metric", "Linf", "b.txt", "0", "1"}, 0);
+  CHECK(contains(b.out, "eps^2 0\neps 0\neps in [0.00000000000000000000, 0.00000000000000000000]\n"));
+  CHECK(contains(b.out, "grasp 0 1: not force closure (eps = 0)\n"));
+  CHECK_FALSE(contains(b.out, "closest facet"));
+}
+
+TEST_CASE("quality --json equals the library on every option") {
+  TempDir dir;
+  dir.write("p.txt", kPair);
+  const exactgrasp::ContactSet set = exactgrasp::read_contacts(kPair, "p.txt");
+  struct Case {
+    std::vector<std::string> opts;
+    exactgrasp::QualityParams params;
+  };
+  std::vector<Case> cases;
+  for (const char* m : {"L1", "Linf"})
+    for (const char* n : {"normal", "edge", "none"}) {
+      exactgrasp::QualityParams p;
+      p.metric = std::string(m) == "L1" ? exactgrasp::QualityMetric::L1 : exactgrasp::QualityMetric::Linf;
+      p.normalisation = std::string(n) == "normal" ? exactgrasp::ForceNormalisation::UnitNormal
+                        : std::string(n) == "edge" ? exactgrasp::ForceNormalisation::UnitEdge
+                                                   : exactgrasp::ForceNormalisation::None;
+      p.center = {exactgrasp::Q(1, 2), exactgrasp::Q(1, 3)};
+      p.torque_scale = exactgrasp::Q(3, 2);
+      cases.push_back({{"--metric", m, "--normalise", n, "--center", "1/2", "1/3", "--torque-scale", "1.5"}, p});
+      p.torque_scale = exactgrasp::Q(1, 4);
+      cases.push_back({{"--metric", m, "--normalise", n, "--center", "0.5", "1/3", "--torque-scaling", "4"}, p});
+      p.max_radius = true;
+      cases.push_back({{"--metric", m, "--normalise", n, "--center", "1/2", "1/3", "--torque-scale", "max-radius"}, p});
+    }
+  for (const auto& c : cases) {
+    std::vector<std::string> args = {"quality", "--json"};
+    args.insert(args.end(), c.opts.begin(), c.opts.end());
+    for (const char* x : {"p.txt", "0", "1", "2"}) args.push_back(x);
+    CAPTURE(r_args(args));
+    const auto j = nlohmann::json::parse(expect(dir, args, 0).out);
+    const exactgrasp::Quality q = exactgrasp::grasp_quality(set, {0, 1, 2}, c.params);
+    CHECK(j["format"] == "exactgrasp-quality/1");
+    CHECK(j["fc"] == q.fc);
+    CHECK(j["rational"] == q.rational);
+    CHECK(exactgrasp::parse_rational(j["lower"].get<std::string>(), {}) == q.lower);
+    CHECK(exactgrasp::parse_rational(j["upper"].get<std::string>(), {}) == q.upper);
+    if (q.rational) CHECK(j["eps2"] == q.eps2.get_str());
+    else CHECK(j["eps2"].is_null());
+    CHECK(j["facet"].size() == (q.fc ? 3u : 0u));
+  }
+}
+
+TEST_CASE("quality: bad input and usage exit 2 naming the option, file and line") {
+  TempDir dir;
+  dir.write("p.txt", kPair);
+  dir.write("bad.txt", "0 0 1 0 1/2\n2 0 -1 0 -1\n");
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {{"quality", "--metric", "L2", "p.txt", "0", "1"}, "--metric is L1 or Linf, got 'L2'"},
+      {{"quality", "--normalise", "unit", "p.txt", "0", "1"}, "--normalise is normal, edge or none"},
+      {{"quality", "--torque-scale", "0", "p.txt", "0", "1"}, "--torque-scale needs R > 0"},
+      {{"quality", "--torque-scale", "-1/2", "p.txt", "0", "1"}, "--torque-scale needs R > 0"},
+      {{"quality", "--torque-scaling", "0", "p.txt", "0", "1"}, "--torque-scaling needs S > 0"},
+      {{"quality", "--torque-scale", "2", "--torque-scaling", "2", "p.txt", "0", "1"}, "give one"},
+      {{"quality", "--torque-scale", "x", "p.txt", "0", "1"}, "--torque-scale: expected a number"},
+      {{"quality", "--digits", "1001", "p.txt", "0", "1"}, "--digits needs an integer from 0 to 1000"},
+      {{"quality", "--digits", "-1", "p.txt", "0", "1"}, "--digits needs an integer from 0 to 1000"},
+      {{"quality", "--center", "1", "0", "p.txt", "0"}, ""},  // one contact is fine (not FC): see below
+      {{"quality", "--center", "1/0", "0", "p.txt", "0", "1"}, "--center X: expected a number"},
+      {{"quality", "p.txt", "0", "3"}, "<command line>:1:3: index 2: contact index 3 is out of range"},
+      {{"quality", "p.txt", "0", "0"}, "<command line>"},
+      {{"quality", "p.txt"}, "expected CONTACTS i [j ...] (1 to 8 contacts), got 1 argument(s)"},
+      {{"quality", "bad.txt", "0", "1"}, "bad.txt:2:"},
+      {{"quality", "missing.txt", "0", "1"}, "missing.txt"},
+      {{"quality", "p.txt", "0", "1", "--center", "1"}, "--center needs two values"},
+      {{"quality", "--center=1,0", "p.txt", "0", "1"}, "--center takes two values"},
+  };
+  for (const auto& c : cases) {
+    CAPTURE(r_args(c.args));
+    const Result r = run_in(dir, c.args);
+    CLI_REQUIRE_CLEAN(r);
+    if (c.message.empty()) {
+      CHECK(r.status == 0);
+      CHECK(contains(r.out, "not force closure (eps = 0)"));
+      continue;
+    }
+    CHECK_MESSAGE(r.status == 2, r);
+    CHECK_MESSAGE(r.out.empty(), r);
+    CHECK_MESSAGE(contains(r.err, c.message), r);
+    CHECK_MESSAGE(starts_with(r.err, "exactgrasp quality: "), r);
+  }
+  CHECK(dir.entries() == std::vector<std::string>{"bad.txt", "p.txt"});
+}
