@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "io.hpp"
+#include "quality_options.hpp"
 #include "exactgrasp/exact/exact_engine.hpp"
 #include "exactgrasp/exact/oracle.hpp"
 #include "exactgrasp/exact/reader.hpp"
@@ -114,6 +115,37 @@ void append_margins(const std::string& list, const ContactSet& set, std::uint32_
     for (std::uint64_t x; fields >> x;) g.push_back(static_cast<std::uint32_t>(x - base));
     const Q m = grasp_margin(set, g);
     buf += line + " " + m.get_str() + " " + to_decimal(m) + "\n";
+    if (buf.size() > (1u << 16)) out << buf, buf.clear();
+  }
+  out << buf;
+}
+
+// enumerate --quality/--top/--min-quality: the grasps of the canonical list with their exact eps
+// (docs/quality.md), "i j k LOWER UPPER": those with eps >= min, then (top) the best K by exact eps,
+// ties in the list's (lexicographic) order; without top in the list's order.
+void append_quality(const std::string& list, const ContactSet& set, std::uint32_t base, const QualityParams& params,
+                    const std::optional<Q>& min, const std::optional<std::uint64_t>& top, std::ostream& out) {
+  struct Row {
+    std::string line;
+    Quality q;
+  };
+  std::vector<Row> rows;
+  std::istringstream lines(list);
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream fields(line);
+    Grasp g;
+    for (std::uint64_t x; fields >> x;) g.push_back(static_cast<std::uint32_t>(x - base));
+    Quality q = grasp_quality(set, g, params);
+    if (min && q.exact.compare(*min) < 0) continue;
+    rows.push_back({line, std::move(q)});
+  }
+  if (top) {
+    std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.q.exact.compare(b.q.exact) > 0; });
+    if (rows.size() > *top) rows.resize(static_cast<std::size_t>(*top));
+  }
+  std::string buf;
+  for (const auto& r : rows) {
+    buf += r.line + " " + fixed_decimal(r.q.lower, params.digits) + " " + fixed_decimal(r.q.upper, params.digits) + "\n";
     if (buf.size() > (1u << 16)) out << buf, buf.clear();
   }
   out << buf;
@@ -252,6 +284,9 @@ int cmd_enumerate(Args& args) {
   args.option("--shard");
   args.option("--max-memory");
   args.flag("--margins");
+  declare_quality_options(args, "--quality");
+  args.option("--top");
+  args.option("--min-quality");
   args.parse();
   args.expect_positionals(1, 1, "CONTACTS");
   const std::string engine = args.value("--engine").value_or(engines()[0].name);
@@ -319,6 +354,27 @@ int cmd_enumerate(Args& args) {
   const bool margins = args.has("--margins");
   if (margins && o.format != GraspFormat::kText)
     throw UsageError("--margins writes text lines: it takes no --count or --format");
+  // --quality METRIC (and its parameters), --min-quality Q, --top K (docs/formats.md "enumerate --quality")
+  const bool quality = has_quality_options(args, "--quality") || args.value("--top") || args.value("--min-quality");
+  std::optional<Q> min_quality;
+  std::optional<std::uint64_t> top;
+  QualityParams qparams;
+  if (quality) {
+    if (o.format != GraspFormat::kText || margins)
+      throw UsageError("--quality, --top and --min-quality write text lines: they take no --count, --format or --margins");
+    if (o.anchors.begin != 0 || o.anchors.end != n)
+      throw UsageError("--quality, --top and --min-quality rank the whole set: they take no --shard");
+    qparams = quality_options(args, "--quality");
+    if (auto m = args.value("--min-quality")) {
+      min_quality = parse_rational(*m, Where{"<command line>", 0, 0, "--min-quality"});
+      if (sgn(*min_quality) < 0) throw UsageError("--min-quality needs Q >= 0, got '" + *m + "'");
+    }
+    if (auto t = args.value("--top")) {
+      if (t->empty() || t->size() > 18 || t->find_first_not_of("0123456789") != std::string::npos || std::stoull(*t) == 0)
+        throw UsageError("--top needs a positive integer K, got '" + *t + "'");
+      top = std::stoull(*t);
+    }
+  }
   const auto body = [&](std::ostream& os) {
     auto write = [&](std::string_view b) {  // stops the run at the first failed write
       os.write(b.data(), static_cast<std::streamsize>(b.size()));
@@ -384,6 +440,11 @@ int cmd_enumerate(Args& args) {
     run(*sink, write, true);
   };
   with_output(args, [&](std::ostream& out) {
+    if (quality) {
+      std::ostringstream list;  // the grasp list, then the grasps kept with their eps
+      body(list);
+      return append_quality(list.str(), set, o.base, qparams, min_quality, top, out);
+    }
     if (!margins) return body(out);
     std::ostringstream list;  // the grasp list, then each line with its margin
     body(list);

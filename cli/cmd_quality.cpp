@@ -13,8 +13,8 @@
 
 namespace exactgrasp::cli {
 
-void declare_quality_options(Args& args) {
-  args.option("--metric");
+void declare_quality_options(Args& args, const std::string& metric_option) {
+  args.option(metric_option);
   args.option_pair("--center");
   args.option("--torque-scale");
   args.option("--torque-scaling");
@@ -22,12 +22,18 @@ void declare_quality_options(Args& args) {
   args.option("--digits");
 }
 
-QualityParams quality_options(const Args& args) {
+bool has_quality_options(const Args& args, const std::string& metric_option) {
+  for (const std::string o : {metric_option.c_str(), "--center", "--torque-scale", "--torque-scaling", "--normalise", "--digits"})
+    if (args.value(o)) return true;
+  return false;
+}
+
+QualityParams quality_options(const Args& args, const std::string& metric_option) {
   QualityParams p;
-  if (auto m = args.value("--metric")) {
+  if (auto m = args.value(metric_option)) {
     if (*m == "L1") p.metric = QualityMetric::L1;
     else if (*m == "Linf") p.metric = QualityMetric::Linf;
-    else throw UsageError("--metric is L1 or Linf, got '" + *m + "'");
+    else throw UsageError(metric_option + " is L1 or Linf, got '" + *m + "'");
   }
   if (auto c = args.value("--center")) {
     const auto sp = c->find(' ');

@@ -15,7 +15,8 @@ const std::string& enumerate_help() {
       "usage: exactgrasp enumerate [--engine " + engine_names(nullptr, "|", "|") + "] [--tolerance T] [--pairs]\n"
       "                           [--stats] [--shadow [--json]] [--as-double] [--count | --format F]\n"
       "                           [--one-based] [--threads N] [--shard K/N] [--progress] [--max-memory S]\n"
-      "                           [--margins] [--c-sweep M] [-o FILE] CONTACTS\n\n"
+      "                           [--margins] [--c-sweep M] [--quality L1|Linf] [--top K]\n"
+      "                           [--min-quality Q] [quality options] [-o FILE] CONTACTS\n\n"
       "Prints the canonical grasp list (docs/formats.md) of all force-closure triples of\n"
       "CONTACTS (.json, or .txt/.csv plain text), or with --pairs of all FC pairs.\n\n" +
       engine_help_lines(25) +
@@ -51,6 +52,13 @@ const std::string& enumerate_help() {
       "  --margins              each line 'i j k MARGIN DECIMAL': the grasp's exact margin\n"
       "                         (docs/formats.md) and its decimal (verify --columns 1,2,3 reads it);\n"
       "                         text format only\n"
+      "  --quality L1|Linf      each line 'i j k LOWER UPPER': the grasp's Ferrari-Canny epsilon, a\n"
+      "                         certified enclosure (exact when LOWER = UPPER; docs/quality.md);\n"
+      "                         with --center X Y, --torque-scale R|max-radius, --torque-scaling S,\n"
+      "                         --normalise normal|edge|none, --digits D as for 'exactgrasp quality'\n"
+      "  --min-quality Q        only the grasps with eps >= Q (exact comparison; implies --quality L1)\n"
+      "  --top K                the K grasps of largest eps, best first, by exact comparison; ties in\n"
+      "                         lexicographic order (implies --quality L1; no --shard)\n"
       "  -o FILE                write FILE atomically instead of stdout\n\n"
       "The " + engine_names(is_exact_engine, " and ") + " engines print the same list; " +
       engine_names(is_tolerant_engine, " and ") + " may differ from it\n"

@@ -8,11 +8,13 @@
 
 namespace exactgrasp::cli {
 
-// --metric L1|Linf, --center X Y, --torque-scale R|max-radius, --torque-scaling S,
-// --normalise normal|edge|none, --digits D.
-void declare_quality_options(Args& args);
+// --metric L1|Linf (named `metric_option`: enumerate's is --quality), --center X Y,
+// --torque-scale R|max-radius, --torque-scaling S, --normalise normal|edge|none, --digits D.
+void declare_quality_options(Args& args, const std::string& metric_option = "--metric");
 // The parameters those options give (UsageError on a bad value or a contradiction).
-QualityParams quality_options(const Args& args);
+QualityParams quality_options(const Args& args, const std::string& metric_option = "--metric");
+// Whether any of those options is given.
+bool has_quality_options(const Args& args, const std::string& metric_option = "--metric");
 // "center (X, Y), torque scale R, normalise N": the parameters in words, for reports.
 std::string quality_parameters_text(const QualityParams& p);
 // q (a multiple of 10^-digits) as a fixed-point decimal with `digits` digits after the point.

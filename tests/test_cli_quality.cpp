@@ -151,3 +151,52 @@ TEST_CASE("quality: bad input and usage exit 2 naming the option, file and line"
   }
   CHECK(dir.entries() == std::vector<std::string>{"bad.txt", "p.txt"});
 }
+
+TEST_CASE("enumerate --min-quality: exactly on eps = Q and 2^-60 off both sides; --top K with ties") {
+  TempDir dir;
+  dir.copy("cli/box5.txt", "box5.txt");
+  const std::vector<std::string> c = {"enumerate", "--center", "2", "1", "--digits", "5", "box5.txt"};
+  const auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = c;
+    a.insert(a.end() - 1, extra.begin(), extra.end());
+    return expect(dir, a, 0).out;
+  };
+  // eps of {0, 1, 2} is 1/2 exactly about (2, 1); the other FC triples have eps = sqrt(1/6)
+  CHECK(with({"--quality", "L1"}) == "0 1 2 0.50000 0.50000\n0 3 4 0.40824 0.40825\n1 3 4 0.40824 0.40825\n"
+                                     "2 3 4 0.40824 0.40825\n");
+  CHECK(with({"--min-quality", "1/2"}) == "0 1 2 0.50000 0.50000\n");
+  CHECK(with({"--min-quality", "576460752303423487/1152921504606846976"}) == "0 1 2 0.50000 0.50000\n");  // 1/2 - 2^-60
+  CHECK(with({"--min-quality", "576460752303423489/1152921504606846976"}).empty());                      // 1/2 + 2^-60
+  // an algebraic threshold's neighbours: sqrt(1/6) lies in (0.40824, 0.40825)
+  CHECK(lines_of(with({"--min-quality", "0.40824"})).size() == 4);
+  CHECK(lines_of(with({"--min-quality", "0.40825"})).size() == 1);
+  // --min-quality 0: every FC triple (eps > 0 iff FC), in the canonical order
+  std::string fc;
+  for (const auto& l : lines_of(with({"--min-quality", "0"}))) fc += l.substr(0, 5) + "\n";
+  CHECK(fc == expect(dir, {"enumerate", "box5.txt"}, 0).out);
+  // --top: best first; the three equal values (exact ties) in lexicographic order
+  CHECK(with({"--top", "1"}) == "0 1 2 0.50000 0.50000\n");
+  CHECK(with({"--top", "3"}) == "0 1 2 0.50000 0.50000\n0 3 4 0.40824 0.40825\n1 3 4 0.40824 0.40825\n");
+  CHECK(with({"--top", "99"}) == with({"--quality", "L1"}));
+  // about the origin the order differs: the ranking depends on the center (docs/quality.md)
+  const std::string origin = expect(dir, {"enumerate", "--top", "4", "--digits", "5", "box5.txt"}, 0).out;
+  CHECK(lines_of(origin).size() == 4);
+  CHECK(origin != with({"--top", "4"}));
+  // usage errors
+  for (const auto& bad : std::vector<std::vector<std::string>>{
+           {"enumerate", "--top", "0", "box5.txt"},
+           {"enumerate", "--top", "x", "box5.txt"},
+           {"enumerate", "--min-quality", "-1", "box5.txt"},
+           {"enumerate", "--min-quality", "abc", "box5.txt"},
+           {"enumerate", "--top", "2", "--shard", "1/2", "box5.txt"},
+           {"enumerate", "--top", "2", "--count", "box5.txt"},
+           {"enumerate", "--top", "2", "--margins", "box5.txt"},
+           {"enumerate", "--quality", "L3", "box5.txt"}}) {
+    CAPTURE(r_args(bad));
+    const Result r = run_in(dir, bad);
+    CLI_REQUIRE_CLEAN(r);
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+    CHECK(starts_with(r.err, "exactgrasp enumerate: "));
+  }
+}

@@ -282,3 +282,31 @@ TEST_CASE("every fuzz family: the hull path = the oracle, and eps > 0 iff FC (is
   CHECK(not_fc > 100);
   CHECK(algebraic > 10);
 }
+
+TEST_CASE("exact comparisons of eps: thresholds at r and 2^-60 off, ties between algebraic values") {
+  const ContactSet s = pair_at(0);
+  QualityParams p = params(QualityMetric::L1);
+  p.center = {1, 0};
+  const Q r(1, 3), d = two_pow(-60);
+  const Quality q = grasp_quality(s, {0, 1}, p);
+  CHECK(q.exact.compare(r) == 0);
+  CHECK(q.exact.compare(Q(r + d)) < 0);
+  CHECK(q.exact.compare(Q(r - d)) > 0);
+  CHECK(q.exact.compare(Q(-1)) > 0);
+  // algebraic: eps = 2/(3 sqrt 5) against its own enclosure, and a tie with an equal value
+  p.normalisation = ForceNormalisation::UnitEdge;
+  const Quality a = grasp_quality(s, {0, 1}, p);
+  CHECK(a.exact.compare(a.lower) > 0);
+  CHECK(a.exact.compare(a.upper) < 0);
+  CHECK(a.exact.compare(q.exact) < 0);  // 2/(3 sqrt 5) < 1/3
+  CHECK(q.exact.compare(a.exact) > 0);
+  // the mirrored pair (contacts listed the other way round in the set) has the same eps exactly
+  const ContactSet m = make_set({{2, 0, -1, 0, Q(1, 2)}, {0, 0, 1, 0, Q(1, 2)}});
+  const Quality b = grasp_quality(m, {0, 1}, p);
+  CHECK(a.exact.compare(b.exact) == 0);
+  CHECK(b.exact.compare(a.exact) == 0);
+  // not FC compares as 0
+  const Quality z = grasp_quality(pair_at(1), {0, 1}, p);
+  CHECK(z.exact.compare(Q(0)) == 0);
+  CHECK(a.exact.compare(z.exact) > 0);
+}

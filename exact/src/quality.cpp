@@ -15,6 +15,13 @@
 
 namespace exactgrasp {
 
+// eps² = h2 / n2: rational (h2 = eps², n2 = 1, `rational`) or algebraic.
+struct ExactEps::Rep {
+  bool rational = true;
+  Q eps2;
+  CORE::Expr h2, n2;
+};
+
 namespace {
 
 using Expr = CORE::Expr;
@@ -290,6 +297,7 @@ void fill_rational(Quality& q, const EpsResult<Q>& r, int digits) {
   }
   q.eps2 = r.h * r.h / r.n2;
   q.eps = rational_sqrt(q.eps2);
+  q.exact.rep = std::make_shared<const ExactEps::Rep>(ExactEps::Rep{true, q.eps2, Expr(), Expr()});
   q.normal = {r.normal.x, r.normal.y, r.normal.t};
   q.offset = r.h;
   q.facet = r.facet;
@@ -316,6 +324,7 @@ void fill_algebraic(Quality& q, const EpsResult<Expr>& r, int digits) {
     return;
   }
   q.facet = r.facet;
+  q.exact.rep = std::make_shared<const ExactEps::Rep>(ExactEps::Rep{false, Q(0), r.h * r.h, r.n2});
   const mpz_class scale = pow10(digits);
   const Expr s2 = lift_as<Expr>(Q(scale * scale));
   const Expr target = r.h * r.h * s2;  // k² n2 <= target < (k+1)² n2 defines k = floor(10^D eps)
@@ -372,6 +381,23 @@ Quality compute(const ContactSet& set, const Grasp& grasp, const QualityParams& 
 }
 
 }  // namespace
+
+int ExactEps::compare(const ExactEps& other) const {
+  const Rep zero;
+  const Rep& a = rep ? *rep : zero;
+  const Rep& b = other.rep ? *other.rep : zero;
+  if (a.rational && b.rational) return sgn(a.eps2 - b.eps2);
+  const auto h2 = [](const Rep& x) { return x.rational ? lift_as<Expr>(x.eps2) : x.h2; };
+  const auto n2 = [](const Rep& x) { return x.rational ? Expr(1) : x.n2; };
+  return (h2(a) * n2(b) - h2(b) * n2(a)).sign();
+}
+
+int ExactEps::compare(const Q& r) const {
+  if (sgn(r) < 0) return 1;
+  ExactEps other;
+  other.rep = std::make_shared<const Rep>(Rep{true, r * r, Expr(), Expr()});
+  return compare(other);
+}
 
 Quality grasp_quality(const ContactSet& set, const Grasp& grasp, const QualityParams& params) {
   return compute(set, grasp, params, false);

@@ -4,6 +4,7 @@
 #pragma once
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +27,19 @@ struct QualityParams {
   int digits = 20;          // the enclosure of eps: width 10^-digits
 };
 
+// eps itself, exactly, for comparisons (ranking, thresholds): eps² as a rational, or for
+// square-root wrenches as an exact algebraic quotient (CORE::Expr, hidden in quality.cpp).
+class ExactEps {
+ public:
+  // sign(eps − other), exact (two algebraic values that are equal compare 0).
+  int compare(const ExactEps& other) const;
+  // sign(eps − r), exact.
+  int compare(const Q& r) const;
+
+  struct Rep;
+  std::shared_ptr<const Rep> rep;  // null: eps = 0
+};
+
 // The quality of one grasp. Every field is exact; `approx` is for people only.
 struct Quality {
   bool fc = false;         // eps > 0
@@ -41,6 +55,7 @@ struct Quality {
   Q offset;
   std::size_t points = 0;  // how many points the hull was built from
   double approx = 0;       // eps, rounded, for people
+  ExactEps exact;          // eps for exact comparisons
 };
 
 // eps of `grasp` (contact indices into `set`, any number >= 1) by the exact hull path. Throws
