@@ -5,11 +5,13 @@
 #include <system_error>
 
 #include "grasp_options.hpp"
+#include "quality_options.hpp"
 #include "io.hpp"
 #include "exactgrasp/exact/reader.hpp"
 #include "exactgrasp/verify/draw.hpp"
 #include "exactgrasp/verify/grasp_list.hpp"
 #include "exactgrasp/verify/html_report.hpp"
+#include "exactgrasp/verify/quality_check.hpp"
 #include "exactgrasp/verify/report_reader.hpp"
 #include "exactgrasp/verify/report_writer.hpp"
 #include "exactgrasp/verify/verify.hpp"
@@ -74,6 +76,9 @@ int cmd_verify(Args& args) {
   args.option("--html");
   declare_grasp_format(args);
   args.flag("--as-double");
+  args.option("--quality-column");
+  args.option("--tolerate-quality");
+  declare_quality_options(args);
   args.parse();
   args.expect_positionals(2, 2, "CONTACTS GRASPS");
   const std::size_t max_explained = count_option(args, "--max-explained", 1000);
@@ -81,8 +86,28 @@ int cmd_verify(Args& args) {
   const std::string& grasps_path = args.positionals()[1];
   const ContactSet set = read_contact_file(contacts_path, ReadOptions{args.has("--as-double")});
   const std::size_t arity = args.has("--pairs") ? 2 : 3;
-  const ReportFormat format = grasp_format(args, set, arity);
+  ReportFormat format = grasp_format(args, set, arity);
   const MarginTolerance tolerance = tolerance_options(args);
+  // --quality-column NAME: the planner's quality values against the exact eps (docs/formats.md)
+  const auto quality_column = args.value("--quality-column");
+  if (!quality_column && (args.value("--tolerate-quality") || has_quality_options(args)))
+    throw UsageError("--tolerate-quality and the quality options go with --quality-column NAME");
+  if (quality_column && format.columns.empty())
+    throw UsageError("--quality-column needs --columns (the fields that hold the contact indices)");
+  if (quality_column && args.has("--json"))
+    throw UsageError("--quality-column writes its section in the text report only (not with --json)");
+  Q quality_tolerance = 0;
+  QualityParams quality_params;
+  if (quality_column) {
+    format.value_column = *quality_column;
+    if (format.value_column.empty()) throw UsageError("--quality-column needs a column name or number");
+    quality_params = quality_options(args);
+    if (auto e = args.value("--tolerate-quality")) {
+      quality_tolerance = parse_rational(*e, Where{"<command line>", 0, 0, "--tolerate-quality"});
+      if (sgn(quality_tolerance) < 0) throw UsageError("--tolerate-quality needs EPS >= 0, got '" + *e + "'");
+    }
+  }
+  std::vector<ReportedQuality> reported_quality;
   const unsigned base = format.one_based ? 1 : 0;
   std::optional<std::filesystem::path> draw_dir;
   if (auto d = args.value("--draw")) {
@@ -106,6 +131,8 @@ int cmd_verify(Args& args) {
     while (reader.next()) {
       v.add(reader.indices(), reader.line());
       if (margins) listed.push_back({Grasp(reader.indices(), reader.indices() + arity), reader.line()});
+      if (quality_column)
+        reported_quality.push_back({Grasp(reader.indices(), reader.indices() + arity), reader.line(), reader.value()});
     }
   }
   v.finish();
@@ -164,9 +191,15 @@ int cmd_verify(Args& args) {
     write_json_report(std::cout, v, opt, hook);
   else
     write_text_report(std::cout, v, opt, hook);
+  bool quality_off = false;
+  if (quality_column) {
+    const QualityCheck qc = check_quality(set, std::move(reported_quality), quality_params, quality_tolerance);
+    std::cout << quality_check_text(qc, quality_params, quality_tolerance, base);
+    quality_off = qc.off > 0;
+  }
   std::cout.flush();
   check_stream(std::cout);
-  return v.counts().missing || v.counts().extra ? 1 : 0;  // tolerated and unlisted do not count
+  return v.counts().missing || v.counts().extra || quality_off ? 1 : 0;  // tolerated and unlisted do not count
 }
 
 }  // namespace exactgrasp::cli

@@ -15,9 +15,5 @@ void declare_quality_options(Args& args, const std::string& metric_option = "--m
 QualityParams quality_options(const Args& args, const std::string& metric_option = "--metric");
 // Whether any of those options is given.
 bool has_quality_options(const Args& args, const std::string& metric_option = "--metric");
-// "center (X, Y), torque scale R, normalise N": the parameters in words, for reports.
-std::string quality_parameters_text(const QualityParams& p);
-// q (a multiple of 10^-digits) as a fixed-point decimal with `digits` digits after the point.
-std::string fixed_decimal(const Q& q, int digits);
 
 }  // namespace exactgrasp::cli

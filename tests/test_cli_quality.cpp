@@ -200,3 +200,63 @@ TEST_CASE("enumerate --min-quality: exactly on eps = Q and 2^-60 off both sides;
     CHECK(starts_with(r.err, "exactgrasp enumerate: "));
   }
 }
+
+TEST_CASE("verify --quality-column: values off by more than EPS, the Kendall distance, exit statuses") {
+  TempDir dir;
+  dir.copy("cli/box5.txt", "box5.txt");
+  // about (2, 1): eps{0,1,2} = 1/2, the other three sqrt(1/6) = 0.4082482...
+  dir.write("theirs.csv", "i,j,k,quality\n0,1,2,0.5\n0,3,4,0.4082\n1,3,4,0.41\n2,3,4,0.45\n");
+  const std::vector<std::string> base = {"verify", "--columns", "i,j,k", "--quality-column", "quality", "--center", "2", "1",
+                                         "--digits", "6"};
+  const auto run = [&](std::vector<std::string> extra, const std::string& list, int status) {
+    std::vector<std::string> a = base;
+    a.insert(a.end(), extra.begin(), extra.end());
+    a.push_back("box5.txt");
+    a.push_back(list);
+    return expect(dir, a, status).out;
+  };
+  CHECK(run({"--tolerate-quality", "0.001"}, "theirs.csv", 1) ==
+        "missing 0 extra 0 agree 4\n"
+        "quality L1 listed 4 off 2 inversions 0 of 6 pairs (exact ties 3, reported ties 0)\n"
+        "quality-off 1 3 4  reported 41/100  exact in [0.408248, 0.408249]  line 4\n"
+        "quality-off 2 3 4  reported 9/20  exact in [0.408248, 0.408249]  line 5\n"
+        "quality-tolerance |reported - eps| <= 1/1000 (--tolerate-quality), parameters center (2, 1), torque scale 1, "
+        "normalise normal\n");
+  // within the band everywhere: exit 0
+  CHECK(contains(run({"--tolerate-quality", "0.05"}, "theirs.csv", 0), " off 0 inversions 0 of 6 pairs"));
+  // an inverted ranking: {0,1,2} (the best) reported below the others
+  dir.write("inv.csv", "i,j,k,quality\n0,1,2,0.1\n0,3,4,0.4\n1,3,4,0.4\n2,3,4,0.4\n");
+  const std::string inv = run({"--tolerate-quality", "1"}, "inv.csv", 0);
+  CHECK(contains(inv, "quality L1 listed 4 off 0 inversions 3 of 6 pairs (exact ties 3, reported ties 0)\n"));
+  // the exact value on the band's edge: |1/2 - 0.5| = 0 <= 0, and 1/2 + 2^-60 is off
+  dir.write("edge.csv", "i,j,k,quality\n0,1,2,1/2\n");
+  CHECK(contains(run({"--subset"}, "edge.csv", 0), " off 0 "));
+  dir.write("edge2.csv", "i,j,k,quality\n0,1,2,576460752303423489/1152921504606846976\n");
+  CHECK(contains(run({"--subset"}, "edge2.csv", 1), "quality-off 0 1 2  reported 576460752303423489/1152921504606846976  exact 1/2  line 2\n"));
+  // errors: exit 2, nothing on stdout
+  dir.write("bad.csv", "i,j,k,quality\n0,1,2,0.5\n0,3,4,x\n");
+  dir.write("short.csv", "i,j,k,quality\n0,1,2\n");
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {{"verify", "--columns", "i,j,k", "--quality-column", "quality", "box5.txt", "bad.csv"}, "bad.csv:3:7: column 4 (quality): expected a number"},
+      {{"verify", "--columns", "i,j,k", "--quality-column", "q", "box5.txt", "theirs.csv"}, "theirs.csv:1:1: header: no column named 'q'"},
+      {{"verify", "--header", "--columns", "1,2,3", "--quality-column", "4", "box5.txt", "short.csv"}, "short.csv:2:6: column 4: missing field: the quality value is read from field 4"},
+      {{"verify", "--columns", "1,2,3", "--quality-column", "3", "box5.txt", "theirs.csv"}, "also a contact column"},
+      {{"verify", "--quality-column", "quality", "box5.txt", "theirs.csv"}, "--quality-column needs --columns"},
+      {{"verify", "--tolerate-quality", "1", "box5.txt", "theirs.csv"}, "go with --quality-column"},
+      {{"verify", "--metric", "Linf", "box5.txt", "theirs.csv"}, "go with --quality-column"},
+      {{"verify", "--columns", "i,j,k", "--quality-column", "quality", "--tolerate-quality", "-1", "box5.txt", "theirs.csv"}, "--tolerate-quality needs EPS >= 0"},
+      {{"verify", "--columns", "i,j,k", "--quality-column", "quality", "--json", "box5.txt", "theirs.csv"}, "not with --json"},
+  };
+  for (const auto& c : cases) {
+    CAPTURE(r_args(c.args));
+    const Result r = run_in(dir, c.args);
+    CLI_REQUIRE_CLEAN(r);
+    CHECK_MESSAGE(r.status == 2, r);
+    CHECK_MESSAGE(r.out.empty(), r);
+    CHECK_MESSAGE(contains(r.err, c.message), r);
+  }
+}

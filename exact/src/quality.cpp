@@ -433,6 +433,27 @@ Q max_radius_squared(const ContactSet& set, const Vec2& center) {
   return best;
 }
 
+std::string quality_parameters_text(const QualityParams& p) {
+  return "center (" + p.center.x.get_str() + ", " + p.center.y.get_str() + "), torque scale " +
+         (p.max_radius ? std::string("max-radius") : p.torque_scale.get_str()) + ", normalise " +
+         normalisation_name(p.normalisation);
+}
+
+std::string fixed_decimal(const Q& q, int digits) {
+  mpz_class scale;
+  mpz_ui_pow_ui(scale.get_mpz_t(), 10, static_cast<unsigned long>(digits));
+  const Q scaled = q * Q(scale);
+  mpz_class k;
+  mpz_fdiv_q(k.get_mpz_t(), scaled.get_num_mpz_t(), scaled.get_den_mpz_t());
+  std::string s = k.get_str();
+  const bool negative = !s.empty() && s[0] == '-';
+  if (negative) s.erase(0, 1);
+  if (digits == 0) return (negative ? "-" : "") + s;
+  if (s.size() <= static_cast<std::size_t>(digits)) s.insert(0, static_cast<std::size_t>(digits) + 1 - s.size(), '0');
+  s.insert(s.size() - static_cast<std::size_t>(digits), ".");
+  return (negative ? "-" : "") + s;
+}
+
 const char* metric_name(QualityMetric m) { return m == QualityMetric::L1 ? "L1" : "Linf"; }
 
 const char* normalisation_name(ForceNormalisation n) {

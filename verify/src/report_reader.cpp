@@ -112,6 +112,24 @@ void ReportReader::init(const ContactSet& set) {
                            "field " + format_.columns[a] + " is listed twice");
     max_column_ = *std::max_element(column_pos_.begin(), column_pos_.end());
   }
+  if (!format_.value_column.empty()) {
+    const std::string& c = format_.value_column;
+    if (format_.columns.empty())
+      throw InputError(Where{"--quality-column", 0, 0, ""},
+                       "a value column needs --columns (which fields hold the contact indices)");
+    if (all_digits(c)) {
+      if (c.size() > 9 || std::stoul(c) == 0)
+        throw InputError(Where{"--quality-column", 0, 0, ""}, "expected a field number from 1, got " + quote_excerpt(c));
+      value_pos_ = std::stoul(c) - 1;
+      value_label_ = "column " + c;
+      for (std::size_t a = 0; a < format_.arity; ++a)
+        if (all_digits(format_.columns[a]) && column_pos_[a] == value_pos_)
+          throw InputError(Where{"--quality-column", 0, 0, ""}, "field " + c + " is also a contact column (--columns)");
+    } else {
+      format_.header = true;
+      value_label_ = "column ? (" + quote_excerpt(c) + ")";
+    }
+  }
   header_pending_ = format_.header;
 }
 
@@ -272,6 +290,23 @@ void ReportReader::header_line(const char* b, const char*) {
     column_label_[a] = "column " + std::to_string(found + 1) + " (" + quote_excerpt(c) + ")";
   }
   max_column_ = column_pos_.empty() ? 0 : *std::max_element(column_pos_.begin(), column_pos_.end());
+  if (!format_.value_column.empty() && !all_digits(format_.value_column)) {
+    const std::string& c = format_.value_column;
+    std::size_t found = names.size(), hits = 0;
+    for (std::size_t k = 0; k < names.size(); ++k)
+      if (names[k] == c) {
+        if (!hits) found = k;
+        ++hits;
+      }
+    if (hits != 1)
+      fail(b, b, "header", std::string(hits ? "the header names more than one column '" : "no column named '") +
+                               quote_excerpt(c) + "' in the header (--quality-column)");
+    value_pos_ = found;
+    value_label_ = "column " + std::to_string(found + 1) + " (" + quote_excerpt(c) + ")";
+    for (std::size_t a = 0; a < column_pos_.size(); ++a)
+      if (column_pos_[a] == value_pos_)
+        fail(b, fields_[found].first, "header", "the column '" + quote_excerpt(c) + "' is also a contact column (--columns)");
+  }
   for (std::size_t a = 0; a < column_pos_.size(); ++a)
     for (std::size_t k = 0; k < a; ++k)
       if (column_pos_[a] == column_pos_[k])
@@ -355,6 +390,18 @@ bool ReportReader::parse_line(const char* b, const char* e) {
       } catch (const FieldProblem& err) {
         fail(b, fb, column_label_[a], err.message);
       }
+    }
+  }
+  if (!format_.value_column.empty()) {
+    if (value_pos_ >= k)
+      fail(b, line_end_field, value_label_,
+           "missing field: the quality value is read from field " + std::to_string(value_pos_ + 1) +
+               " (--quality-column), this line has " + count(k) + (k == 1 ? " field" : " fields"));
+    const auto [fb, fe] = fields_[value_pos_];
+    try {
+      value_ = parse_rational(std::string_view(fb, static_cast<std::size_t>(fe - fb)), Where{name_, line_no_, 0, value_label_});
+    } catch (const InputError& err) {
+      fail(b, fb, value_label_, err.message());
     }
   }
   // Ascending (insertion sort: arity is tiny).

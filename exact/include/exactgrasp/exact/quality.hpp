@@ -73,6 +73,11 @@ std::string quality_point_name(const Grasp& grasp, QualityMetric metric, std::si
 // The largest |p − center| over the set's contacts, squared (GraspIt!'s max radius, squared).
 Q max_radius_squared(const ContactSet& set, const Vec2& center);
 
+// "center (X, Y), torque scale R, normalise N": the parameters in words, for reports.
+std::string quality_parameters_text(const QualityParams& p);
+// floor(q·10^digits)/10^digits as a fixed-point decimal with exactly `digits` digits after the point.
+std::string fixed_decimal(const Q& q, int digits);
+
 // "L1" / "Linf", "normal" / "edge" / "none".
 const char* metric_name(QualityMetric m);
 const char* normalisation_name(ForceNormalisation n);

@@ -15,6 +15,8 @@
 //              ignored, even empty ones. Without columns a line is exactly `arity` fields.
 //   one_based  indices count from 1 (0 is an error).
 //   ids        each field is the `id` of a contact of the set instead of an index.
+//   value_column  (with columns) one more field holding an exact rational per line (verify
+//              --quality-column: a planner's quality value), a field number or a header name.
 // A field wrapped in double quotes ("i", "thumb") is read without them in header names and ids.
 // Every error is an InputError naming file, line, column and field: "index K" (plain lists, the
 // K-th field of the line) or "column C" / "column C (name)" (with columns).
@@ -40,6 +42,7 @@ struct ReportFormat {
   bool one_based = false;
   bool ids = false;
   std::vector<std::string> columns;  // empty: the whole line is the grasp
+  std::string value_column;          // empty: none
 };
 
 // "2,3,4" or "i,j,k" (or a mix) into ReportFormat::columns. InputError (file "--columns") if an
@@ -68,6 +71,8 @@ class ReportReader {
   std::size_t arity() const { return format_.arity; }
   // Lines that held a grasp so far.
   std::uint64_t count() const { return count_; }
+  // The current line's value_column field, read as an exact rational.
+  const Q& value() const { return value_; }
 
  private:
   void init(const ContactSet& set);
@@ -88,6 +93,9 @@ class ReportReader {
   std::vector<std::string> column_label_;   // "column 3 (j)"
   std::size_t max_column_ = 0;
   bool header_pending_ = false;
+  std::size_t value_pos_ = 0;               // 0-based field position of value_column
+  std::string value_label_;                 // "column 4 (quality)"
+  Q value_;
 
   std::FILE* file_ = nullptr;
   std::vector<char> buf_;
