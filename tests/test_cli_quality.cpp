@@ -3,11 +3,16 @@
 // an exit 2 naming the option or the file and line.
 #include <doctest/doctest.h>
 
+#include <cstdlib>
+#include <map>
+
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
 #include "exactgrasp/exact/quality.hpp"
 #include "exactgrasp/exact/reader.hpp"
+#include "exactgrasp/fuzz/corpus.hpp"
+#include "exactgrasp/fuzz/generators.hpp"
 
 using namespace cli_test;
 
@@ -259,4 +264,56 @@ TEST_CASE("verify --quality-column: values off by more than EPS, the Kendall dis
     CHECK_MESSAGE(r.out.empty(), r);
     CHECK_MESSAGE(contains(r.err, c.message), r);
   }
+}
+
+TEST_CASE("the float peers (GraspIt!, Dex-Net) against the exact eps on every family") {
+  // Each exact family's first case, written as JSON; the peer's values are checked
+  // by verify --quality-column with EPS = 1e-9. A peer may be off on degenerate hulls (that is
+  // what the verifier is for): the run must be clean (exit 0 or 1), and on the generic family
+  // the peers must agree.
+  TempDir dir;
+  std::size_t cases = 0, off_cases = 0, listed = 0, off = 0;
+  std::map<std::string, std::size_t> off_by_family;
+  for (const auto& fam : exactgrasp::fuzz::families()) {
+    if (fam.near) continue;  // the exact degeneracies (their near- copies: docs/benchmarks.md)
+    exactgrasp::fuzz::Rng rng(5);
+    exactgrasp::fuzz::GenOptions o;
+    o.max_n = 6;
+    const auto g = exactgrasp::fuzz::generate(fam, rng, o);
+    dir.write("c.json", exactgrasp::fuzz::canonical_json(g.set));
+    for (const std::string conv : {"dexnet", "graspit"}) {
+      CAPTURE(fam.name);
+      CAPTURE(conv);
+      const std::string peer = source_dir() + "/tests/peers/float_quality.py";
+      const std::string cmd = "cd '" + dir.path().string() + "' && /usr/bin/python3 '" + peer + "' --convention " + conv +
+                              " c.json > q.csv";
+      REQUIRE(std::system(cmd.c_str()) == 0);
+      std::vector<std::string> args = {"verify", "--subset", "--columns", "i,j,k", "--quality-column", "quality",
+                                       "--tolerate-quality", "1e-9"};
+      if (conv == "graspit") args.insert(args.end(), {"--torque-scale", "max-radius"});
+      args.insert(args.end(), {"c.json", "q.csv"});
+      const Result r = run_in(dir, args, 120.0);
+      CLI_REQUIRE_CLEAN(r);
+      CHECK_MESSAGE((r.status == 0 || r.status == 1), r);
+      const auto lines = lines_of(r.out);
+      std::size_t n_off = 0, n_listed = 0;
+      for (const auto& l : lines) {
+        if (starts_with(l, "quality-off ")) ++n_off;
+        if (starts_with(l, "quality L1 listed ")) n_listed = std::stoul(l.substr(18));
+      }
+      ++cases;
+      listed += n_listed;
+      off += n_off;
+      if (n_off) ++off_cases, ++off_by_family[fam.name];
+      if (fam.name == "generic") CHECK_MESSAGE(n_off == 0, r);
+    }
+  }
+  std::string names;
+  for (const auto& [k, v] : off_by_family) names += " " + k;
+  MESSAGE("float peers: " << cases << " runs, " << listed << " grasps listed, " << off << " off by > 1e-9 in "
+                          << off_cases << " runs:" << names);
+  CHECK(listed > 0);
+  // the peers' brute-force hull with a tolerance misses the facet of two frictionless contacts on
+  // one line of action: an eps of ~0.88 for a grasp that is not FC, which verify must catch
+  CHECK(off_by_family.count("line-of-action") == 1);
 }

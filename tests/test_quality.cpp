@@ -310,3 +310,41 @@ TEST_CASE("exact comparisons of eps: thresholds at r and 2^-60 off, ties between
   CHECK(z.exact.compare(Q(0)) == 0);
   CHECK(a.exact.compare(z.exact) > 0);
 }
+
+TEST_CASE("ties between algebraic values: equal eps by one closest facet, decided without an Expr zero test") {
+  // A generic set's FC triples share closest facets (a facet of two contacts' wrenches): such
+  // pairs are equal; every comparison agrees with the enclosures and is antisymmetric.
+  fuzz::GenOptions o;
+  o.min_n = 14;
+  o.max_n = 14;
+  std::vector<Quality> qs;
+  std::vector<ContactSet> sets;  // kept alive: the Qualities are compared after
+  for (std::uint64_t seed = 1; qs.size() < 12 && seed < 40; ++seed) {
+    fuzz::Rng rng(seed);
+    sets.push_back(fuzz::generate(*fuzz::find_family("generic"), rng, o).set);
+    const ContactSet& set = sets.back();
+    const WrenchTable t(set);
+    qs.clear();
+    const auto n = static_cast<std::uint32_t>(set.size());
+    for (std::uint32_t i = 0; i < n; ++i)
+      for (std::uint32_t j = i + 1; j < n; ++j)
+        for (std::uint32_t k = j + 1; k < n; ++k)
+          if (is_force_closure(t, std::vector<std::uint32_t>{i, j, k})) qs.push_back(grasp_quality(set, {i, j, k}, QualityParams{}));
+  }
+  REQUIRE(qs.size() >= 12);
+  std::size_t ties = 0;
+  for (std::size_t a = 0; a < qs.size(); ++a)
+    for (std::size_t b = 0; b < qs.size(); ++b) {
+      CHECK_FALSE(qs[a].rational);
+      const int c = qs[a].exact.compare(qs[b].exact);
+      CHECK(c == -qs[b].exact.compare(qs[a].exact));
+      if (c < 0) CHECK(qs[a].lower <= qs[b].upper);
+      if (c > 0) CHECK(qs[a].upper >= qs[b].lower);
+      if (c == 0) {
+        CHECK(qs[a].lower == qs[b].lower);  // equal values have equal enclosures
+        if (a != b) ++ties;
+      }
+    }
+  MESSAGE(qs.size() << " FC triples, " << ties / 2 << " tied pairs");
+  CHECK(ties > 0);
+}

@@ -11,7 +11,10 @@
 #include <CGAL/convex_hull_3.h>
 #include <CGAL/gmpxx.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <stdexcept>
+#include <type_traits>
 
 namespace exactgrasp {
 
@@ -20,6 +23,11 @@ struct ExactEps::Rep {
   bool rational = true;
   Q eps2;
   CORE::Expr h2, n2;
+  Q lower, upper;  // lower <= eps <= upper (the certified enclosure): decides most comparisons
+  // The closest facet's plane as the wrench points spanning it (with the set and parameters): two
+  // values with one key are the distance of the origin to one plane, equal without an Expr test
+  // (a tie proved exactly costs CORE a separation bound, seconds on large rationals).
+  std::string facet_key;
 };
 
 namespace {
@@ -171,6 +179,16 @@ bool closer(const NT& h1, const NT& n1, const NT& h2, const NT& n2) {
   return nt_sign(h1 * h1 * n2 - h2 * h2 * n1) < 0;
 }
 
+// Whether two points are copies of one another (shared Expr representations); false for other kernels.
+template <class Point>
+bool same_object(const Point& a, const Point& b) {
+  if constexpr (std::is_same_v<std::decay_t<decltype(a.x())>, Expr>)
+    return &a.x().getRep() == &b.x().getRep() && &a.y().getRep() == &b.y().getRep() &&
+           &a.z().getRep() == &b.z().getRep();
+  else
+    return false;
+}
+
 // Whether the points span R³ affinely (a full-dimensional hull).
 template <class NT>
 bool full_dimensional(const std::vector<P3<NT>>& pts) {
@@ -198,6 +216,10 @@ EpsResult<NT> hull_eps(const std::vector<P3<NT>>& pts) {
   CGAL::Surface_mesh<Point> mesh;
   CGAL::convex_hull_3(cp.begin(), cp.end(), mesh);
   const auto index_of = [&](const Point& q) {
+    // The hull's points are copies of the input's: for Expr the same shared representation, found
+    // without an exact zero test (which costs a separation bound); else by exact equality.
+    for (std::size_t k = 0; k < cp.size(); ++k)
+      if (same_object(cp[k], q)) return k;
     for (std::size_t k = 0; k < cp.size(); ++k)
       if (cp[k] == q) return k;
     throw std::logic_error("quality: a hull vertex is not an input point");
@@ -297,7 +319,7 @@ void fill_rational(Quality& q, const EpsResult<Q>& r, int digits) {
   }
   q.eps2 = r.h * r.h / r.n2;
   q.eps = rational_sqrt(q.eps2);
-  q.exact.rep = std::make_shared<const ExactEps::Rep>(ExactEps::Rep{true, q.eps2, Expr(), Expr()});
+  q.exact.rep = std::make_shared<const ExactEps::Rep>(ExactEps::Rep{true, q.eps2, Expr(), Expr(), Q(0), Q(0), std::string()});
   q.normal = {r.normal.x, r.normal.y, r.normal.t};
   q.offset = r.h;
   q.facet = r.facet;
@@ -324,7 +346,6 @@ void fill_algebraic(Quality& q, const EpsResult<Expr>& r, int digits) {
     return;
   }
   q.facet = r.facet;
-  q.exact.rep = std::make_shared<const ExactEps::Rep>(ExactEps::Rep{false, Q(0), r.h * r.h, r.n2});
   const mpz_class scale = pow10(digits);
   const Expr s2 = lift_as<Expr>(Q(scale * scale));
   const Expr target = r.h * r.h * s2;  // k² n2 <= target < (k+1)² n2 defines k = floor(10^D eps)
@@ -342,6 +363,7 @@ void fill_algebraic(Quality& q, const EpsResult<Expr>& r, int digits) {
   const bool exact = sq(k) == target;
   q.upper = exact ? q.lower : fraction(k + 1, scale);
   if (exact) q.eps = q.lower;
+  q.exact.rep = std::make_shared<const ExactEps::Rep>(ExactEps::Rep{false, Q(0), r.h * r.h, r.n2, q.lower, q.upper, std::string()});
   q.approx = Q((q.lower + q.upper) / 2).get_d();
 }
 
@@ -376,6 +398,41 @@ Quality compute(const ContactSet& set, const Grasp& grasp, const QualityParams& 
     q.points = pts.size();
     fill_algebraic(q, oracle ? oracle_eps(pts, w, params.metric) : hull_eps<Expr, AlgebraicKernel>(pts),
                    params.digits);
+    if (q.fc && !oracle) {
+      // The facet's three points as sorted sums of boundary forces (each by its contact's exact
+      // position and edge: the key is the points' content, not their names; zero summands dropped).
+      const auto force_text = [&](std::size_t c, std::size_t side) {
+        const Contact& ct = set.contacts[grasp[c]];
+        const Vec2& e = side == 0 ? ct.left : ct.right;
+        const Vec2& o = side == 0 ? ct.right : ct.left;  // the normalisation reads both edges
+        return ct.p.x.get_str() + "," + ct.p.y.get_str() + "," + e.x.get_str() + "," + e.y.get_str() + "," +
+               o.x.get_str() + "," + o.y.get_str() + "," + std::to_string(side);
+      };
+      std::vector<std::string> points;
+      for (auto k : q.facet) {
+        std::vector<std::string> terms;
+        if (params.metric == QualityMetric::L1) {
+          terms.push_back(force_text(k / 2, k % 2));
+        } else {
+          std::size_t rest = k;
+          for (std::size_t c = grasp.size(); c-- > 0;) {
+            if (rest % 3) terms.push_back(force_text(c, rest % 3 - 1));
+            rest /= 3;
+          }
+        }
+        std::sort(terms.begin(), terms.end());
+        std::string joined;
+        for (const auto& t : terms) joined += t + "+";
+        points.push_back(joined);
+      }
+      std::sort(points.begin(), points.end());
+      std::string key = std::string(metric_name(params.metric)) + "|" + quality_parameters_text(params);
+      if (params.max_radius) key += "|rho2=" + max_radius_squared(set, params.center).get_str();  // ρ is the set's
+      for (const auto& pt : points) key += "|" + pt;
+      auto rep = std::make_shared<ExactEps::Rep>(*q.exact.rep);
+      rep->facet_key = key;
+      q.exact.rep = rep;
+    }
   }
   return q;
 }
@@ -387,6 +444,16 @@ int ExactEps::compare(const ExactEps& other) const {
   const Rep& a = rep ? *rep : zero;
   const Rep& b = other.rep ? *other.rep : zero;
   if (a.rational && b.rational) return sgn(a.eps2 - b.eps2);
+  // An algebraic value's enclosure decides when it is apart from the other value (exact bounds).
+  const auto below = [](const Rep& x, const Rep& y) {  // eps_x < eps_y proved by x's upper bound
+    return !x.rational && (y.rational ? x.upper * x.upper < y.eps2 : x.upper < y.lower && !y.rational);
+  };
+  const auto above = [](const Rep& x, const Rep& y) {  // eps_x > eps_y proved by x's lower bound
+    return !x.rational && (y.rational ? x.lower * x.lower > y.eps2 : x.lower > y.upper && !y.rational);
+  };
+  if (below(a, b) || above(b, a)) return -1;
+  if (above(a, b) || below(b, a)) return 1;
+  if (!a.facet_key.empty() && a.facet_key == b.facet_key) return 0;
   const auto h2 = [](const Rep& x) { return x.rational ? lift_as<Expr>(x.eps2) : x.h2; };
   const auto n2 = [](const Rep& x) { return x.rational ? Expr(1) : x.n2; };
   return (h2(a) * n2(b) - h2(b) * n2(a)).sign();
@@ -395,7 +462,7 @@ int ExactEps::compare(const ExactEps& other) const {
 int ExactEps::compare(const Q& r) const {
   if (sgn(r) < 0) return 1;
   ExactEps other;
-  other.rep = std::make_shared<const Rep>(Rep{true, r * r, Expr(), Expr()});
+  other.rep = std::make_shared<const Rep>(Rep{true, r * r, Expr(), Expr(), Q(0), Q(0), std::string()});
   return compare(other);
 }
 
