@@ -125,27 +125,22 @@ void append_margins(const std::string& list, const ContactSet& set, std::uint32_
 // ties in the list's (lexicographic) order; without top in the list's order.
 void append_quality(const std::string& list, const ContactSet& set, std::uint32_t base, const QualityParams& params,
                     const std::optional<Q>& min, const std::optional<std::uint64_t>& top, std::ostream& out) {
-  struct Row {
-    std::string line;
-    Quality q;
-  };
-  std::vector<Row> rows;
+  std::vector<std::string> text;
+  std::vector<Grasp> grasps;
   std::istringstream lines(list);
   for (std::string line; std::getline(lines, line);) {
     std::istringstream fields(line);
     Grasp g;
     for (std::uint64_t x; fields >> x;) g.push_back(static_cast<std::uint32_t>(x - base));
-    Quality q = grasp_quality(set, g, params);
-    if (min && q.exact.compare(*min) < 0) continue;
-    rows.push_back({line, std::move(q)});
+    text.push_back(line);
+    grasps.push_back(std::move(g));
   }
-  if (top) {
-    std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.q.exact.compare(b.q.exact) > 0; });
-    if (rows.size() > *top) rows.resize(static_cast<std::size_t>(*top));
-  }
+  std::vector<Quality> values;
+  const std::vector<std::size_t> kept = rank_by_quality(set, grasps, params, min, top, &values);
   std::string buf;
-  for (const auto& r : rows) {
-    buf += r.line + " " + fixed_decimal(r.q.lower, params.digits) + " " + fixed_decimal(r.q.upper, params.digits) + "\n";
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    buf += text[kept[k]] + " " + fixed_decimal(values[k].lower, params.digits) + " " +
+           fixed_decimal(values[k].upper, params.digits) + "\n";
     if (buf.size() > (1u << 16)) out << buf, buf.clear();
   }
   out << buf;

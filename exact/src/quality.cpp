@@ -474,6 +474,31 @@ Quality grasp_quality_oracle(const ContactSet& set, const Grasp& grasp, const Qu
   return compute(set, grasp, params, true);
 }
 
+std::vector<std::size_t> rank_by_quality(const ContactSet& set, const std::vector<Grasp>& grasps,
+                                         const QualityParams& params, const std::optional<Q>& min,
+                                         const std::optional<std::uint64_t>& top, std::vector<Quality>* values) {
+  std::vector<std::size_t> kept;
+  std::vector<Quality> q;
+  for (std::size_t k = 0; k < grasps.size(); ++k) {
+    Quality v = grasp_quality(set, grasps[k], params);
+    if (min && v.exact.compare(*min) < 0) continue;
+    kept.push_back(k);
+    q.push_back(std::move(v));
+  }
+  std::vector<std::size_t> order(kept.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  if (top) {
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return q[a].exact.compare(q[b].exact) > 0; });
+    if (order.size() > *top) order.resize(static_cast<std::size_t>(*top));
+  }
+  std::vector<std::size_t> out;
+  for (auto k : order) {
+    out.push_back(kept[k]);
+    if (values) values->push_back(q[k]);
+  }
+  return out;
+}
+
 std::string quality_point_name(const Grasp& grasp, QualityMetric metric, std::size_t k, unsigned index_base) {
   const auto wrench = [&](std::size_t c, std::size_t side) {
     return "w_" + std::to_string(std::uint64_t{grasp.at(c)} + index_base) + (side == 0 ? "l" : "r");

@@ -170,11 +170,30 @@ def enumerate(contacts, engine="fast", *, pairs=False, tolerance=None, threads=1
     return _core._fc_triples(c, engine, _tol(tolerance), _threads(threads))
 
 
-def fc_triples(contacts, engine="exact", *, tolerance=None, threads=1, callback=None):
+def fc_triples(contacts, engine="exact", *, tolerance=None, threads=1, callback=None, min_quality=None, top=None,
+               quality="L1", center=(0, 0), torque_scale=1, torque_scaling=None, normalise="normal"):
     """Every FC triple i < j < k once, lexicographic, as a (K, 3) int32 numpy array (the GIL is
     released while the engine runs; `threads` as for enumerate). With `callback`,
-    callback(i, j, k) is called per triple."""
+    callback(i, j, k) is called per triple. With `min_quality` Q and/or `top` K (enumerate
+    --min-quality / --top): only the triples with exact eps >= Q (docs/quality.md: `quality` is
+    the metric, the other parameters as for quality()), and the K of largest eps, best first, ties
+    in lexicographic order."""
     a = enumerate(contacts, engine, tolerance=tolerance, threads=threads)
+    if min_quality is not None or top is not None:
+        if top is not None and (isinstance(top, bool) or not isinstance(top, _numbers.Integral) or top <= 0):
+            raise ValueError(f"top must be a positive integer, got {top!r}")
+        if torque_scaling is not None:
+            if torque_scale != 1:
+                raise ValueError("give torque_scale (divides) or torque_scaling (multiplies), not both")
+            torque_scale = 1 / Fraction(_rational_text(torque_scaling, "torque_scaling"))
+        ts = "max-radius" if torque_scale == "max-radius" else _rational_text(torque_scale, "torque_scale")
+        mq = "" if min_quality is None else _rational_text(min_quality, "min_quality")
+        if min_quality is not None and Fraction(mq) < 0:
+            raise ValueError("min_quality must be >= 0")
+        cx, cy = center
+        kept = _core._rank_by_quality(_as_contacts(contacts), a.tolist(), quality, _rational_text(cx, "center[0]"),
+                                      _rational_text(cy, "center[1]"), ts, normalise, mq, int(top or 0))
+        a = a[_np.asarray(kept, dtype=_np.int64)] if kept else a[:0]
     if callback is None:
         return a
     for i, j, k in a.tolist():

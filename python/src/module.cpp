@@ -382,10 +382,9 @@ PYBIND11_MODULE(_core, m) {
   });
 
   // The Ferrari–Canny epsilon (docs/quality.md). Rationals arrive as text in the number syntax.
-  m.def("_quality", [](const ContactSet& s, const std::vector<long long>& g, const std::string& metric,
-                       const std::string& cx, const std::string& cy, const std::string& torque_scale,
-                       const std::string& normalise, int digits) {
-    const Grasp grasp = grasp_of(s, g, kPython);
+  // The parameters of docs/quality.md from the Python layer's texts (ValueError on bad names).
+  const auto quality_params = [](const std::string& metric, const std::string& cx, const std::string& cy,
+                                 const std::string& torque_scale, const std::string& normalise, int digits) {
     QualityParams p;
     if (metric == "L1") p.metric = QualityMetric::L1;
     else if (metric == "Linf") p.metric = QualityMetric::Linf;
@@ -399,6 +398,13 @@ PYBIND11_MODULE(_core, m) {
     if (torque_scale == "max-radius") p.max_radius = true;
     else p.torque_scale = parse_rational(torque_scale, Where{"<python>", 0, 0, "torque_scale"});
     p.digits = digits;
+    return p;
+  };
+  m.def("_quality", [quality_params](const ContactSet& s, const std::vector<long long>& g, const std::string& metric,
+                                     const std::string& cx, const std::string& cy, const std::string& torque_scale,
+                                     const std::string& normalise, int digits) {
+    const Grasp grasp = grasp_of(s, g, kPython);
+    const QualityParams p = quality_params(metric, cx, cy, torque_scale, normalise, digits);
     Quality q;
     try {
       py::gil_scoped_release release;
@@ -411,6 +417,28 @@ PYBIND11_MODULE(_core, m) {
       for (auto k : q.facet) facet.append(quality_point_name(grasp, p.metric, k));
     return py::make_tuple(q.fc, q.rational, q.rational ? to_fraction(q.eps2) : py::none(),
                           q.eps ? to_fraction(*q.eps) : py::none(), to_fraction(q.lower), to_fraction(q.upper), facet);
+  });
+
+  // fc_triples(min_quality=, top=): positions of the kept triples (rank_by_quality).
+  m.def("_rank_by_quality", [quality_params](const ContactSet& s, const std::vector<std::vector<long long>>& grasps,
+                                             const std::string& metric, const std::string& cx, const std::string& cy,
+                                             const std::string& torque_scale, const std::string& normalise,
+                                             const std::string& min_quality, long long top) {
+    const QualityParams p = quality_params(metric, cx, cy, torque_scale, normalise, 20);
+    std::vector<Grasp> gs;
+    for (const auto& g : grasps) gs.push_back(grasp_of(s, g, kPython));
+    std::optional<Q> min;
+    if (!min_quality.empty()) min = parse_rational(min_quality, Where{"<python>", 0, 0, "min_quality"});
+    std::optional<std::uint64_t> t;
+    if (top > 0) t = static_cast<std::uint64_t>(top);
+    std::vector<std::size_t> kept;
+    try {
+      py::gil_scoped_release release;
+      kept = rank_by_quality(s, gs, p, min, t);
+    } catch (const std::invalid_argument& e) {
+      throw py::value_error(e.what());
+    }
+    return kept;
   });
 
   py::class_<Certificate>(m, "Certificate", "A proof that a grasp is (fc) or is not force closure.")

@@ -832,3 +832,24 @@ def test_quality_bad_arguments():
         eg.quality(_pair(), [0, 1], normalise="unit")
     with pytest.raises(TypeError):
         eg.quality(_pair(), [0, 1], center=(True, 0))
+
+
+def test_fc_triples_min_quality_and_top_equal_the_cli():
+    p = os.path.join(SOURCE, "tests", "data", "cli", "box5.txt")
+    c = eg.read(p)
+    # about (2, 1): {0,1,2} has eps 1/2 exactly, the other three sqrt(1/6): ties in lexicographic order
+    assert rows(eg.fc_triples(c, top=3, center=(2, 1))) == [[0, 1, 2], [0, 3, 4], [1, 3, 4]]
+    assert rows(eg.fc_triples(c, min_quality=Fraction(1, 2), center=(2, 1))) == [[0, 1, 2]]
+    d = Fraction(1, 2 ** 60)
+    assert rows(eg.fc_triples(c, min_quality=Fraction(1, 2) + d, center=(2, 1))) == []
+    assert rows(eg.fc_triples(c, min_quality=Fraction(1, 2) - d, center=(2, 1))) == [[0, 1, 2]]
+    assert rows(eg.fc_triples(c, min_quality=0)) == rows(eg.fc_triples(c))
+    for opts in (["--top", "4"], ["--min-quality", "0.3", "--quality", "Linf"]):
+        out = cli("enumerate", *opts, p).stdout
+        want = [list(map(int, line.split()[:3])) for line in out.splitlines()]
+        kw = {"top": 4} if opts[0] == "--top" else {"min_quality": Fraction(3, 10), "quality": "Linf"}
+        assert rows(eg.fc_triples(c, **kw)) == want
+    with pytest.raises(ValueError):
+        eg.fc_triples(c, top=0)
+    with pytest.raises(ValueError):
+        eg.fc_triples(c, min_quality=-1)

@@ -4,6 +4,7 @@
 #pragma once
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -72,6 +73,14 @@ std::string quality_point_name(const Grasp& grasp, QualityMetric metric, std::si
 
 // The largest |p − center| over the set's contacts, squared (GraspIt!'s max radius, squared).
 Q max_radius_squared(const ContactSet& set, const Vec2& center);
+
+// The grasps kept by a quality threshold and ranking (enumerate --min-quality/--top, Python
+// fc_triples): positions into `grasps` of those with eps >= *min (all without min), then, with
+// `top`, the *top of largest eps, best first, ties (equal eps exactly) in the order of `grasps`;
+// without top in the order of `grasps`. `values` (if given) receives each kept grasp's Quality.
+std::vector<std::size_t> rank_by_quality(const ContactSet& set, const std::vector<Grasp>& grasps,
+                                         const QualityParams& params, const std::optional<Q>& min,
+                                         const std::optional<std::uint64_t>& top, std::vector<Quality>* values = nullptr);
 
 // "center (X, Y), torque scale R, normalise N": the parameters in words, for reports.
 std::string quality_parameters_text(const QualityParams& p);
