@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "io.hpp"
+#include "quality_options.hpp"
 #include "exactgrasp/exact/exact_engine.hpp"
 #include "exactgrasp/exact/oracle.hpp"
 #include "exactgrasp/exact/reader.hpp"
@@ -81,6 +82,32 @@ void append_margins(const std::string& list, const ContactSet& set, std::uint32_
     for (std::uint64_t x; fields >> x;) g.push_back(static_cast<std::uint32_t>(x - base));
     const Q m = grasp_margin(set, g);
     buf += line + " " + m.get_str() + " " + to_decimal(m) + "\n";
+    if (buf.size() > (1u << 16)) out << buf, buf.clear();
+  }
+  out << buf;
+}
+
+// enumerate --quality/--top/--min-quality: the grasps of the canonical list with their exact eps
+// (docs/quality.md), "i j k LOWER UPPER": those with eps >= min, then (top) the best K by exact eps,
+// ties in the list's (lexicographic) order; without top in the list's order.
+void append_quality(const std::string& list, const ContactSet& set, std::uint32_t base, const QualityParams& params,
+                    const std::optional<Q>& min, const std::optional<std::uint64_t>& top, std::ostream& out) {
+  std::vector<std::string> text;
+  std::vector<Grasp> grasps;
+  std::istringstream lines(list);
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream fields(line);
+    Grasp g;
+    for (std::uint64_t x; fields >> x;) g.push_back(static_cast<std::uint32_t>(x - base));
+    text.push_back(line);
+    grasps.push_back(std::move(g));
+  }
+  std::vector<Quality> values;
+  const std::vector<std::size_t> kept = rank_by_quality(set, grasps, params, min, top, &values);
+  std::string buf;
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    buf += text[kept[k]] + " " + fixed_decimal(values[k].lower, params.digits) + " " +
+           fixed_decimal(values[k].upper, params.digits) + "\n";
     if (buf.size() > (1u << 16)) out << buf, buf.clear();
   }
   out << buf;
@@ -206,6 +233,9 @@ int cmd_enumerate(Args& args) {
   args.option("--shard");
   args.option("--max-memory");
   args.flag("--margins");
+  declare_quality_options(args, "--quality");
+  args.option("--top");
+  args.option("--min-quality");
   args.parse();
   args.expect_positionals(1, 1, "CONTACTS");
   const std::string engine = args.value("--engine").value_or(engines()[0].name);
@@ -273,6 +303,27 @@ int cmd_enumerate(Args& args) {
   const bool margins = args.has("--margins");
   if (margins && o.format != GraspFormat::kText)
     throw UsageError("--margins writes text lines: it takes no --count or --format");
+  // --quality METRIC (and its parameters), --min-quality Q, --top K (docs/formats.md "enumerate --quality")
+  const bool quality = has_quality_options(args, "--quality") || args.value("--top") || args.value("--min-quality");
+  std::optional<Q> min_quality;
+  std::optional<std::uint64_t> top;
+  QualityParams qparams;
+  if (quality) {
+    if (o.format != GraspFormat::kText || margins)
+      throw UsageError("--quality, --top and --min-quality write text lines: they take no --count, --format or --margins");
+    if (o.anchors.begin != 0 || o.anchors.end != n)
+      throw UsageError("--quality, --top and --min-quality rank the whole set: they take no --shard");
+    qparams = quality_options(args, "--quality");
+    if (auto m = args.value("--min-quality")) {
+      min_quality = parse_rational(*m, Where{"<command line>", 0, 0, "--min-quality"});
+      if (sgn(*min_quality) < 0) throw UsageError("--min-quality needs Q >= 0, got '" + *m + "'");
+    }
+    if (auto t = args.value("--top")) {
+      if (t->empty() || t->size() > 18 || t->find_first_not_of("0123456789") != std::string::npos || std::stoull(*t) == 0)
+        throw UsageError("--top needs a positive integer K, got '" + *t + "'");
+      top = std::stoull(*t);
+    }
+  }
   const auto body = [&](std::ostream& os) {
     auto write = [&](std::string_view b) {  // stops the run at the first failed write
       os.write(b.data(), static_cast<std::streamsize>(b.size()));
@@ -338,6 +389,11 @@ int cmd_enumerate(Args& args) {
     run(*sink, write, true);
   };
   with_output(args, [&](std::ostream& out) {
+    if (quality) {
+      std::ostringstream list;  // the grasp list, then the grasps kept with their eps
+      body(list);
+      return append_quality(list.str(), set, o.base, qparams, min_quality, top, out);
+    }
     if (!margins) return body(out);
     std::ostringstream list;  // the grasp list, then each line with its margin
     body(list);

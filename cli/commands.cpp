@@ -15,7 +15,8 @@ const std::string& enumerate_help() {
       "usage: exactgrasp enumerate [--engine " + engine_names(nullptr, "|", "|") + "] [--tolerance T] [--pairs]\n"
       "                           [--stats] [--shadow [--json]] [--as-double] [--count | --format F]\n"
       "                           [--one-based] [--threads N] [--shard K/N] [--progress] [--max-memory S]\n"
-      "                           [--margins] [--c-sweep M] [-o FILE] CONTACTS\n\n"
+      "                           [--margins] [--c-sweep M] [--quality L1|Linf] [--top K]\n"
+      "                           [--min-quality Q] [quality options] [-o FILE] CONTACTS\n\n"
       "Prints the canonical grasp list (docs/formats.md) of all force-closure triples of\n"
       "CONTACTS (.json, or .txt/.csv plain text), or with --pairs of all FC pairs.\n\n" +
       engine_help_lines(25) +
@@ -51,6 +52,13 @@ const std::string& enumerate_help() {
       "  --margins              each line 'i j k MARGIN DECIMAL': the grasp's exact margin\n"
       "                         (docs/formats.md) and its decimal (verify --columns 1,2,3 reads it);\n"
       "                         text format only\n"
+      "  --quality L1|Linf      each line 'i j k LOWER UPPER': the grasp's Ferrari-Canny epsilon, a\n"
+      "                         certified enclosure (exact when LOWER = UPPER; docs/quality.md);\n"
+      "                         with --center X Y, --torque-scale R|max-radius, --torque-scaling S,\n"
+      "                         --normalise normal|edge|none, --digits D as for 'exactgrasp quality'\n"
+      "  --min-quality Q        only the grasps with eps >= Q (exact comparison; implies --quality L1)\n"
+      "  --top K                the K grasps of largest eps, best first, by exact comparison; ties in\n"
+      "                         lexicographic order (implies --quality L1; no --shard)\n"
       "  -o FILE                write FILE atomically instead of stdout\n\n"
       "The " + engine_names(is_exact_engine, " and ") + " engines print the same list; " +
       engine_names(is_tolerant_engine, " and ") + " may differ from it\n"
@@ -160,6 +168,7 @@ const std::vector<Command>& commands() {
        "usage: exactgrasp verify [--pairs] [grasp-list options] [--tolerate-margin EPS] [--tolerate-zero]\n"
        "                         [--subset] [--margins] [--conditions] [--max-explained N] [--json]\n"
        "                         [--certificates FILE] [--draw DIR] [--html FILE] [--as-double]\n"
+       "                         [--quality-column C [--tolerate-quality EPS] [quality options]]\n"
        "                         CONTACTS GRASPS\n\n"
        "Compares GRASPS (one grasp per line, 0-based contact indices; docs/formats.md) with\n"
        "the exact set of force-closure triples (--pairs: FC pairs) of CONTACTS.\n"
@@ -191,6 +200,12 @@ const std::vector<Command>& commands() {
        "                      ('listed i j k  margin ...'), and whether the list is ranked by margin\n"
        "  --conditions        add the thesis algorithm's case conditions on their boundary (the\n"
        "                      algorithm author's view; 'exactgrasp explain' shows them all)\n"
+       "  --quality-column C  (with --columns) field C (a number or header name) holds the planner's\n"
+       "                      quality value: after the report, 'quality ... off N inversions I of P\n"
+       "                      pairs', one 'quality-off' line per grasp with |value - eps| > EPS\n"
+       "                      (--tolerate-quality, default 0), the exact eps of docs/quality.md\n"
+       "                      (--metric, --center X Y, --torque-scale, --torque-scaling, --normalise,\n"
+       "                      --digits as for 'exactgrasp quality'); any such grasp makes the exit 1\n"
        "Reports:\n"
        "  --max-explained N   explain the first N differences (default 1000); all are listed\n"
        "  --json              one JSON document on stdout instead (docs/formats.md)\n"
@@ -244,6 +259,28 @@ const std::vector<Command>& commands() {
        "--one-based the output is 1-based too.\n\n"
        "Exit status: 0 success, 2 bad input or usage.\n",
        cmd_margin},
+      {"quality", "the exact Ferrari-Canny epsilon of a grasp (eps_L1, eps_Linf; docs/quality.md)",
+       "usage: exactgrasp quality [--metric L1|Linf] [--center X Y] [--torque-scale R|max-radius]\n"
+       "                          [--torque-scaling S] [--normalise normal|edge|none] [--digits D]\n"
+       "                          [--one-based | --ids] [--json] CONTACTS i [j ...]\n\n"
+       "Prints the Ferrari-Canny epsilon of the grasp (1 to 8 contacts): the radius of the largest\n"
+       "origin-centred ball in its grasp wrench space, exactly (docs/quality.md). With rational\n"
+       "wrenches 'eps^2 RATIONAL' (and 'eps RATIONAL' when it is one); always 'eps in [LOWER, UPPER]',\n"
+       "a certified enclosure of width 10^-D (exact algebraic comparisons where a unit normal or edge\n"
+       "needs a square root); then the grasp, the parameters and the closest facet.\n\n"
+       "  --metric L1|Linf        L1 (default): the hull of the union of the contacts' boundary\n"
+       "                          wrenches (GraspIt!'s L1, Dex-Net's ferrari_canny_L1); Linf: their\n"
+       "                          Minkowski sum (each finger's force at most 1)\n"
+       "  --center X Y            the torque reference point (default 0 0)\n"
+       "  --torque-scale R        divide every torque by R > 0 (GraspIt!: the object's max radius;\n"
+       "                          'max-radius': the largest distance from the center to a contact)\n"
+       "  --torque-scaling S      multiply every torque by S > 0 (Dex-Net's torque_scaling)\n"
+       "  --normalise N           normal (default): unit normal component; edge: unit-length edges;\n"
+       "                          none: the edges as given (always rational)\n"
+       "  --digits D              the enclosure's digits (default 20, at most 1000)\n"
+       "  --json                  one JSON document (docs/formats.md \"quality\")\n\n"
+       "Exit status: 0 success, 2 bad input or usage.\n",
+       cmd_quality},
       {"certify", "write a certificate (proof of FC or not FC) for each grasp",
        "usage: exactgrasp certify [--pairs] [grasp-list options] [--complete] [--canonical]\n"
        "                         [--contacts-out FILE] [--shard K/N] [-o CERTS] CONTACTS [GRASPS]\n"
