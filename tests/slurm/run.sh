@@ -82,9 +82,11 @@ fi
 echo "slurm_live: [$SECONDS s] certify: 4 parts + merge job and 3 canonical parts + merge job: complete, both checkers"
 
 # 3. a fuzz campaign, one task requeued mid-run.
-runs=3000
-"$EXACTGRASP" fuzz --runs $runs --seed 5 --engines exact:brute,fast:exact --quiet >one-fuzz.txt || true
-jf=$(sbatch --parsable --array=0-2 -o "log/fuzz-%a.out" "$slurm/fuzz.sbatch" fz $runs --seed 5 --engines exact:brute,fast:exact)
+# Enough cases that a shard runs for seconds even on a fast idle machine (about 8,000 cases/s a
+# core here): the task must be caught after its first state save (1 s) and before its end.
+runs=90000
+"$EXACTGRASP" fuzz --runs $runs --seed 5 --engines exact:brute,fast:exact --no-shrink --quiet >one-fuzz.txt || true
+jf=$(sbatch --parsable --array=0-2 -o "log/fuzz-%a.out" "$slurm/fuzz.sbatch" fz $runs --seed 5 --engines exact:brute,fast:exact --no-shrink)
 # Requeue task 1 once it has saved a state (it saves every second) and before it is done.
 t=0
 until compgen -G "fz/corpus-1/state-*" >/dev/null; do
