@@ -39,8 +39,6 @@ Result run_tool(const TempDir& d, const std::string& program, const std::vector<
   return run_in(d.path(), args, timeout, std::string(), program);
 }
 
-bool have(const std::string& program) { return fs::exists(program); }
-
 }  // namespace
 
 TEST_CASE("suite v1: the pinned digest is sha256sum of SHA256SUMS, and sha256sum -c holds for every file") {
@@ -270,14 +268,33 @@ TEST_CASE("suite run --against: a peer that aborts, segfaults, hangs or prints g
   CHECK(starts_with(tap[4], "not ok 3 - " + errata[2] + " # timeout: "));
   CHECK(tap.back() == "ok 6 - " + errata[5]);
   // JUnit XML: valid against the schema (Debian's xmllint), and read by a Python consumer.
-  if (have("/usr/bin/xmllint")) {
+  // (libxml2-utils and python3-junitparser come from scripts/setup.sh: never skipped.)
+  {
     const Result x = run_tool(d, "/usr/bin/xmllint",
                               {"--noout", "--schema", source_dir() + "/tests/suite/junit.xsd", "score.xml"});
     CHECK_MESSAGE(x.status == 0, x);
     CHECK(contains(x.err, "score.xml validates"));
-  } else {
-    MESSAGE("xmllint (libxml2-utils) is not installed: the schema check is skipped");
   }
+  // A real consumer: Debian's junitparser (what CI result plugins are built on) reads the same
+  // counts and outcomes.
+  spit(d.path() / "junit.py",
+       "from junitparser import JUnitXml\n"
+       "for s in JUnitXml.fromfile('score.xml'):\n"
+       "    print(s.name, s.tests, s.failures, s.errors)\n"
+       "    for c in s:\n"
+       "        print(c.name, ' '.join(type(r).__name__ + ':' + str(r.type) for r in c.result) or 'pass')\n");
+  const Result jp = run_tool(d, "/usr/bin/python3", {"junit.py"});
+  CLI_CHECK_STATUS(jp, 0);
+  const auto jl = lines_of(jp.out);
+  REQUIRE(jl.size() == 7);
+  CHECK(starts_with(jl[0], "suite-v1"));
+  CHECK(contains(jl[0], " 6 1 3"));
+  CHECK(jl[1] == errata[0] + " Error:crash");
+  CHECK(jl[2] == errata[1] + " Error:crash");
+  CHECK(jl[3] == errata[2] + " Error:timeout");
+  CHECK(starts_with(jl[4], errata[3] + " Failure:"));
+  CHECK(jl[5] == errata[4] + " pass");
+  CHECK(jl[6] == errata[5] + " pass");
   spit(d.path() / "read.py",
        "import sys, xml.etree.ElementTree as ET\n"
        "root = ET.parse('score.xml').getroot()\n"
@@ -314,8 +331,7 @@ TEST_CASE("suite run on a wrong peer: fail with verify's reasons, one-based if a
   CHECK(fc == 3);  // docs/seed-errata.md: three "missed" (FC) and three "unsound" (not FC)
   CHECK(contains(r.out, "  extra 1 2 3: reason "));
   CHECK(contains(r.out, "RESULT: pass 3 fail 3 tolerated 0 timeout 0 crash 0 of 6 in "));
-  if (have("/usr/bin/xmllint"))
-    CLI_CHECK_STATUS(run_tool(d, "/usr/bin/xmllint",
+  CLI_CHECK_STATUS(run_tool(d, "/usr/bin/xmllint",
                               {"--noout", "--schema", source_dir() + "/tests/suite/junit.xsd", "score.xml"}),
                      0);
 }
