@@ -306,17 +306,22 @@ mpz_class pow10(int d) {
   return p;
 }
 
+// The fields every value has; false (eps = 0 exactly, nothing more to fill) for a grasp that is
+// not force closure.
+bool fill_common(Quality& q, bool rational, bool fc, int digits) {
+  q.rational = rational;
+  q.digits = digits;
+  q.fc = fc;
+  if (fc) return true;
+  q.eps2 = 0;
+  q.eps = Q(0);
+  q.lower = q.upper = 0;
+  return false;
+}
+
 // Fills the value fields from an exact rational eps² = h²/n2.
 void fill_rational(Quality& q, const EpsResult<Q>& r, int digits) {
-  q.rational = true;
-  q.digits = digits;
-  q.fc = r.fc;
-  if (!r.fc) {
-    q.eps2 = 0;
-    q.eps = Q(0);
-    q.lower = q.upper = 0;
-    return;
-  }
+  if (!fill_common(q, true, r.fc, digits)) return;
   q.eps2 = r.h * r.h / r.n2;
   q.eps = rational_sqrt(q.eps2);
   q.exact.rep = std::make_shared<const ExactEps::Rep>(ExactEps::Rep{true, q.eps2, Expr(), Expr(), Q(0), Q(0), std::string()});
@@ -336,15 +341,7 @@ void fill_rational(Quality& q, const EpsResult<Q>& r, int digits) {
 
 // Fills the value fields from an algebraic eps = h/√n2: the enclosure proved by exact comparisons.
 void fill_algebraic(Quality& q, const EpsResult<Expr>& r, int digits) {
-  q.rational = false;
-  q.digits = digits;
-  q.fc = r.fc;
-  if (!r.fc) {
-    q.eps2 = 0;
-    q.eps = Q(0);
-    q.lower = q.upper = 0;
-    return;
-  }
+  if (!fill_common(q, false, r.fc, digits)) return;
   q.facet = r.facet;
   const mpz_class scale = pow10(digits);
   const Expr s2 = lift_as<Expr>(Q(scale * scale));
