@@ -91,6 +91,7 @@ int merge_parts(Args& args, const ContactSet& set, std::size_t arity) {
         continue;
       }
       ProofPartLine l;
+      if (f.empty()) throw InputError(Where{path, line_no, 1, "field 1"}, "empty line");
       if (f[0] == "f") {
         l.kind = ProofLine::fc;
         l.contacts = part_indices(f, 1, arity, n, true, at);

@@ -715,6 +715,10 @@ TEST_CASE("certify --complete --shard K/N, certify --merge: parts as array jobs 
   r = cli_test::run_in(dir, {"certify", "--merge", "c.txt", "oob.txt"});
   CHECK(r.status == 2);
   CHECK(contains(r.err, "oob.txt:2:1: field 8: expected a contact index below 24"));
+  dir.write("blank.txt", "p 3 24\n\ns 1 0 0 3 0 5 7\n");  // an empty line: an error, never a crash
+  r = cli_test::run_in(dir, {"certify", "--merge", "c.txt", "blank.txt"});
+  CHECK(r.status == 2);
+  CHECK(contains(r.err, "blank.txt:2:1: field 1: empty line"));
   dir.write("desc.txt", "p 3 24\ns 1 0 0 3 5 2 7\n");
   r = cli_test::run_in(dir, {"certify", "--merge", "c.txt", "desc.txt"});
   CHECK(r.status == 2);
