@@ -276,6 +276,25 @@ TEST_CASE("the canonical JSON reads back as the same contact set") {
   }
 }
 
+TEST_CASE("every family reaches large n, and ends: grid families refine their grid") {
+  // A rejection loop that waits for a small grid with n points never ended for n > 26 (the
+  // rectangle) or n > 30 (the L-shape): `fuzz --max-n 40` hung, and SIGTERM waited for it.
+  for (const std::size_t n : {27u, 31u, 60u, 200u}) {
+    fuzz::GenOptions o;
+    o.min_n = o.max_n = n;
+    for (const auto& fam : fuzz::families()) {
+      CAPTURE(fam.name);
+      CAPTURE(n);
+      for (std::uint64_t s = 0; s < 3; ++s) {
+        fuzz::Rng rng(7000 + s);
+        const Generated g = fuzz::generate(fam, rng, o);
+        check_valid(g, o);
+        if (fam.name == "rectangle" || fam.name == "lshape") CHECK(g.set.size() == n);
+      }
+    }
+  }
+}
+
 TEST_CASE("grid families are grid-sampled") {
   const fuzz::GenOptions o;
   for (std::size_t s = 0; s < 40; ++s) {

@@ -573,6 +573,9 @@ Generated make_line_of_action(Rng& g, const GenOptions& o) {
   return b.finish("line-of-action");
 }
 
+// Draws of a small grid before a grid family refines one to reach its n contacts.
+constexpr int kGridTries = 64;
+
 // Picks `n` of the contacts of a set (in order), at random.
 void take_subset(Builder& b, const ContactSet& s, std::size_t n) {
   std::vector<std::size_t> idx(s.size());
@@ -591,10 +594,16 @@ std::size_t draw_n(Rng& g, const GenOptions& o) {
 Generated make_rectangle(Rng& g, const GenOptions& o) {
   Builder b{g, o, {}, {}, -1};
   const std::size_t n = draw_n(g, o);
-  for (;;) {
-    const ContactSet s = grid_rectangle(static_cast<int>(g.between(1, 3)), static_cast<int>(g.between(1, 2)),
-                                        static_cast<int>(g.between(1, 3)), nice_mu(g));
-    if (s.size() < n) continue;
+  // Small grids first; when none of kGridTries has n points (n above the small grids' 26), the
+  // last shape's grid is refined until it has: a rejection loop alone never ends for large n.
+  for (int tries = 1;; ++tries) {
+    // Drawn in the order the generator has always drawn them (the corpus and suite v1 depend on it).
+    const Q mu = nice_mu(g);
+    int per_unit = static_cast<int>(g.between(1, 3));
+    const int h = static_cast<int>(g.between(1, 2)), w = static_cast<int>(g.between(1, 3));
+    ContactSet s = grid_rectangle(w, h, per_unit, mu);
+    if (s.size() < n && tries < kGridTries) continue;
+    while (s.size() < n) s = grid_rectangle(w, h, ++per_unit, mu);
     take_subset(b, s, n);
     break;
   }
@@ -624,11 +633,15 @@ ContactSet grid_polygon(const std::vector<Vec2>& v, int per_unit, const Q& mu) {
 Generated make_lshape(Rng& g, const GenOptions& o) {
   Builder b{g, o, {}, {}, -1};
   const std::size_t n = draw_n(g, o);
-  for (;;) {
+  // As make_rectangle: small grids first, then the last shape's grid refined until it has n points.
+  for (int tries = 1;; ++tries) {
     const std::int64_t W = g.between(2, 3), H = g.between(2, 3), w = g.between(1, W - 1), h = g.between(1, H - 1);
     const std::vector<Vec2> v = {{Q(0), Q(0)}, {Q(W), Q(0)}, {Q(W), Q(h)}, {Q(w), Q(h)}, {Q(w), Q(H)}, {Q(0), Q(H)}};
-    const ContactSet s = grid_polygon(v, static_cast<int>(g.between(1, 3)), nice_mu(g));
-    if (s.size() < n) continue;
+    const Q mu = nice_mu(g);  // drawn before per_unit, as the generator always has
+    int per_unit = static_cast<int>(g.between(1, 3));
+    ContactSet s = grid_polygon(v, per_unit, mu);
+    if (s.size() < n && tries < kGridTries) continue;
+    while (s.size() < n) s = grid_polygon(v, ++per_unit, mu);
     take_subset(b, s, n);
     break;
   }
