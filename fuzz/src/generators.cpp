@@ -173,6 +173,20 @@ Vec2 small_dir(Rng& g) {
     if (!is_zero(v)) return v;
   }
 }
+// Draws that once sat in one argument list, where C++ leaves their order unspecified: GCC drew
+// them right to left, and the corpus and suite v1 were made so. Each is now drawn in that order
+// explicitly, so every compiler makes the same cases ("case i is the same on every machine").
+// num/den with den drawn first.
+Q draw_rat(Rng& g, std::int64_t nlo, std::int64_t nhi, std::int64_t dlo, std::int64_t dhi) {
+  const std::int64_t den = g.between(dlo, dhi);
+  return rat(g.between(nlo, nhi), den);
+}
+// v rotated by the angle of (den + i·num)² (see rotate), num's sign `sign`, den drawn first.
+Vec2 draw_rotate(Rng& g, const Vec2& v, int sign, std::int64_t nlo, std::int64_t nhi, std::int64_t dlo,
+                 std::int64_t dhi) {
+  const std::int64_t den = g.between(dlo, dhi);
+  return rotate(v, sign * g.between(nlo, nhi), den);
+}
 // The friction coefficients a grid-sampled object is given.
 Q nice_mu(Rng& g, bool allow_zero = true) {
   static const int num[] = {1, 1, 1, 1, 2, 3, 0};
@@ -187,12 +201,13 @@ Contact random_contact(Rng& g, bool frictional = true) {
   if (g.below(4) == 0) {
     // Explicit edges: a direction and a rotation of it by (0, π).
     const Vec2 r = small_dir(g);
-    const Vec2 l = rotate(r, g.between(1, 4), g.between(1, 4));
+    const Vec2 l = draw_rotate(g, r, 1, 1, 4, 1, 4);
     Contact c;
     c.p = p, c.left = l, c.right = r;
     return c;
   }
-  return contact_from_normal(p, small_dir(g), frictional ? nice_mu(g, false) : nice_mu(g));
+  const Q mu = frictional ? nice_mu(g, false) : nice_mu(g);  // drawn before the normal (see draw_rat)
+  return contact_from_normal(p, small_dir(g), mu);
 }
 
 // Builder of a generated case: the constructed contacts, then filler, then a shuffle.
@@ -250,8 +265,8 @@ Generated make_a1(Rng& g, const GenOptions& o) {
   Contact ck;
   ck.p = ci.p + nonzero_q(g, 2, 3) * e;
   // −e rotated by (0, π/2) both ways: strictly inside a cone of angle < π.
-  ck.left = rotate(neg(e), g.between(1, 3), g.between(4, 6));
-  ck.right = rotate(neg(e), -g.between(1, 3), g.between(4, 6));
+  ck.left = draw_rotate(g, neg(e), 1, 1, 3, 4, 6);
+  ck.right = draw_rotate(g, neg(e), -1, 1, 3, 4, 6);
   const auto k = b.add(ck);
   b.roles = {2 * i + static_cast<std::uint32_t>(side), 2 * k, 2 * k + 1};
   b.moved = k;
@@ -272,16 +287,16 @@ Generated make_edge_line(Rng& g, const GenOptions& o) {
   ck.p = ci.p + nonzero_q(g, 2, 3) * e;
   switch (g.below(3)) {
     case 0:  // cone around +e
-      ck.left = rotate(e, g.between(1, 3), g.between(4, 6));
-      ck.right = rotate(e, -g.between(1, 3), g.between(4, 6));
+      ck.left = draw_rotate(g, e, 1, 1, 3, 4, 6);
+      ck.right = draw_rotate(g, e, -1, 1, 3, 4, 6);
       break;
     case 1:  // a cone beside −e that does not contain it (counter-clockwise or clockwise of it)
       if (g.coin()) {
-        ck.right = rotate(neg(e), g.between(1, 3), g.between(7, 9));
-        ck.left = rotate(ck.right, g.between(1, 3), g.between(4, 6));
+        ck.right = draw_rotate(g, neg(e), 1, 1, 3, 7, 9);
+        ck.left = draw_rotate(g, ck.right, 1, 1, 3, 4, 6);
       } else {
-        ck.left = rotate(neg(e), -g.between(1, 3), g.between(7, 9));
-        ck.right = rotate(ck.left, -g.between(1, 3), g.between(4, 6));
+        ck.left = draw_rotate(g, neg(e), -1, 1, 3, 7, 9);
+        ck.right = draw_rotate(g, ck.left, -1, 1, 3, 4, 6);
       }
       break;
     default: {  // a frictionless contact along ±e
@@ -332,7 +347,7 @@ Generated make_a3(Rng& g, const GenOptions& o) {
   const int side = g.coin() ? 0 : 1;
   const Vec2 e = side == 0 ? ci.left : ci.right;
   const Vec2 p = ci.p + nonzero_q(g, 2, 3) * e;
-  const Vec2 m = rat(g.between(1, 3), g.between(1, 2)) * neg(e);
+  const Vec2 m = draw_rat(g, 1, 3, 1, 2) * neg(e);
   const Wrench pw = wrench_of(m, p);
   const bool left = g.coin();
   Contact ck = contact_with_wrench(g, pw, left);
@@ -349,7 +364,10 @@ Generated make_a3(Rng& g, const GenOptions& o) {
 std::vector<Vec2> random_convex(Rng& g, std::size_t want, std::int64_t r) {
   for (;;) {
     std::vector<std::pair<std::int64_t, std::int64_t>> pts;
-    for (std::size_t k = 0; k < want + 3; ++k) pts.emplace_back(g.between(-r, r), g.between(-r, r));
+    for (std::size_t k = 0; k < want + 3; ++k) {
+      const std::int64_t y = g.between(-r, r);  // y first (see draw_rat)
+      pts.emplace_back(g.between(-r, r), y);
+    }
     std::sort(pts.begin(), pts.end());
     pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
     if (pts.size() < 3) continue;
@@ -471,7 +489,8 @@ Generated make_equal_angle(Rng& g, const GenOptions& o, int side, const char* fa
     const auto j = b.add(random_contact(g));
     const int us = g.coin() ? 0 : 1;
     const Wrench u = b.w(j, us);
-    const Wrench v = nonzero_q(g, 2, 3) * a + nonzero_q(g, 2, 3) * u;
+    const Q su = nonzero_q(g, 2, 3);  // the right term first (see draw_rat)
+    const Wrench v = nonzero_q(g, 2, 3) * a + su * u;
     if ((sgn(v.x) == 0 && sgn(v.y) == 0) || is_zero(cross(u, v))) continue;
     const bool left = g.coin();
     const auto m = b.add(contact_with_wrench(g, v, left));
@@ -510,7 +529,7 @@ Generated make_duplicates(Rng& g, const GenOptions& o) {
   const auto c = static_cast<std::uint32_t>(g.below(base));
   Contact d = b.out.set.contacts[c];
   if (g.coin()) {
-    const Q s = rat(g.between(2, 3), g.between(1, 2));
+    const Q s = draw_rat(g, 2, 3, 1, 2);
     d.left = s * d.left, d.right = s * d.right;
   }
   const auto dd = b.add(d);
@@ -538,14 +557,16 @@ Generated make_mu0(Rng& g, const GenOptions& o) {
                                                            static_cast<std::int64_t>(std::max<std::size_t>(o.max_n, 3))));
   for (std::size_t k = 0; k < n; ++k) {
     if (all || g.below(2) == 0) {
-      const auto id = b.add(contact_from_normal(small_point(g), small_dir(g), Q(0)));
+      const Vec2 nrm = small_dir(g);  // the normal before the point (see draw_rat)
+      const auto id = b.add(contact_from_normal(small_point(g), nrm, Q(0)));
       b.roles.push_back(2 * id);
     } else {
       b.add(random_contact(g));
     }
   }
   if (b.roles.empty()) {
-    const auto id = b.add(contact_from_normal(small_point(g), small_dir(g), Q(0)));
+    const Vec2 nrm = small_dir(g);  // the normal before the point (see draw_rat)
+    const auto id = b.add(contact_from_normal(small_point(g), nrm, Q(0)));
     b.roles.push_back(2 * id);
   }
   return b.finish("mu0", 0, false);
@@ -563,7 +584,9 @@ Generated make_line_of_action(Rng& g, const GenOptions& o) {
     const std::size_t m = 2 + g.below(3);
     const Q mu(0);
     for (std::size_t k = 0; k < m; ++k) {
-      const Q t(g.between(-3, 3)), s(g.between(1, 3) * (g.below(2) ? 1 : -1));
+      const Q t(g.between(-3, 3));
+      const std::int64_t len = g.between(1, 3);  // the length before its sign (see draw_rat)
+      const Q s(len * (g.below(2) ? 1 : -1));
       const auto id = b.add(contact_from_normal({p.x + t * d.x, p.y + t * d.y}, {s * d.x, s * d.y}, mu));
       b.roles.push_back(2 * id);
       b.moved = id;
@@ -668,11 +691,11 @@ Generated make_polygon(Rng& g, const GenOptions& o) {
 Generated make_circle(Rng& g, const GenOptions& o) {
   Builder b{g, o, {}, {}, -1};
   const Vec2 centre = g.coin() ? Vec2{Q(0), Q(0)} : small_point(g);
-  const Q R = rat(g.between(1, 3), g.between(1, 2));
+  const Q R = draw_rat(g, 1, 3, 1, 2);
   const Q mu = nice_mu(g);
   const std::size_t n = draw_n(g, o);
   for (std::size_t k = 0; k < n; ++k) {
-    const Q t = rat(g.between(-6, 6), g.between(1, 3));
+    const Q t = draw_rat(g, -6, 6, 1, 3);
     const Q d = 1 + t * t;
     Vec2 u{(1 - t * t) / d, 2 * t / d};
     if (g.below(8) == 0) u = neg(Vec2{Q(1), Q(0)});  // t = ∞
@@ -708,8 +731,8 @@ Generated make_small_int(Rng& g, const GenOptions& o) {
 Generated make_generic(Rng& g, const GenOptions& o) {
   Builder b{g, o, {}, {}, -1};
   const std::size_t n = draw_n(g, o);
-  const ContactSet s = random_polygon(g, n, static_cast<std::size_t>(g.between(3, 7)),
-                                      rat(g.between(1, 10), 10), 1009);
+  const Q mu = rat(g.between(1, 10), 10);  // mu before the vertex count (see draw_rat)
+  const ContactSet s = random_polygon(g, n, static_cast<std::size_t>(g.between(3, 7)), mu, 1009);
   for (const auto& c : s.contacts) b.add(c);
   return b.finish("generic", 0, false);
 }
