@@ -1,6 +1,7 @@
 // Enumeration output and threads, side by side in one run (docs/benchmarks.md, "Output and
 // threads"):
-//   build/bench/bench_enumerate [--family arc|polygon|grid|below|colocated] [--mu P/Q] [--threads T] [--sweeps] [n ...]
+//   build/bench/bench_enumerate [--family arc|polygon|grid|below|colocated] [--mu P/Q] [--threads T] [--sweeps]
+//                               [--shards N] [n ...]
 // For each n: the triples K, and seconds (and ns per triple) of
 //   before   the engine's per-triple callback through std::function into to_chars lines (what
 //            `enumerate` did before the sinks)
@@ -13,6 +14,12 @@
 // default), tree (the structure on every arc), their K checked equal; CPU seconds of the process
 // (std::clock: on a loaded machine less noisy than wall time) and the (c) work: the orientations
 // the structure asked plus the wrenches the scans looked at.
+// With --shards N, instead: the balance of `enumerate --shard K/N` (docs/cluster.md, "Shard
+// balance"): each shard K's anchors (shard_anchors, the cost model every machine cuts alike) run
+// alone on one thread, the counting sink; its CPU seconds and triples, then max/mean of the CPU
+// seconds (1 is perfect balance), the shards' triples checked to add up to the whole run's, and on
+// a second line each shard's CPU seconds in order.
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -61,6 +68,7 @@ int main(int argc, char** argv) {
   Q mu(5);
   unsigned threads = 2;
   bool sweeps = false;
+  unsigned shards = 0;
   std::vector<std::size_t> ns;
   for (int k = 1; k < argc; ++k) {
     if (!std::strcmp(argv[k], "--family") && k + 1 < argc) family = argv[++k];
@@ -69,13 +77,18 @@ int main(int argc, char** argv) {
       mu.canonicalize();
     } else if (!std::strcmp(argv[k], "--sweeps"))
       sweeps = true;
+    else if (!std::strcmp(argv[k], "--shards") && k + 1 < argc)
+      shards = static_cast<unsigned>(std::strtoul(argv[++k], nullptr, 10));
     else if (!std::strcmp(argv[k], "--threads") && k + 1 < argc)
       threads = static_cast<unsigned>(std::strtoul(argv[++k], nullptr, 10));
     else
       ns.push_back(std::strtoul(argv[k], nullptr, 10));
   }
   if (ns.empty()) ns = {500, 1000};
-  if (sweeps)
+  if (shards)
+    std::printf("%-8s %6s %12s %6s %9s %9s %9s %9s  (CPU seconds per shard)\n", "family", "n", "K", "shards", "min",
+                "mean", "max", "max/mean");
+  else if (sweeps)
     std::printf("%-8s %6s %12s %9s %9s %9s %11s %13s %13s %13s\n", "family", "n", "K", "scan cpu", "adapt cpu",
                 "tree cpu", "scan/adapt", "scan work", "adapt work", "tree work");
   else
@@ -92,6 +105,30 @@ int main(int argc, char** argv) {
     else return std::fprintf(stderr, "bench_enumerate: unknown family '%s'\n", family.c_str()), 2;
     const WrenchTable table(set);
     const auto nc = static_cast<std::uint32_t>(set.size());
+    if (shards) {
+      std::vector<double> cpu;
+      std::uint64_t sum = 0;
+      for (unsigned sh = 0; sh < shards; ++sh) {
+        auto sink = make_triple_sink(GraspFormat::kCount, nc, 0);
+        EnumerationOptions opt;
+        opt.anchors = shard_anchors(nc, sh, shards);
+        const std::clock_t c0 = std::clock();
+        sum += exact_enumerate(table, 1, *sink, [](std::string_view) {}, opt);
+        cpu.push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
+      }
+      auto sink = make_triple_sink(GraspFormat::kCount, nc, 0);
+      const std::uint64_t whole = exact_enumerate(table, 1, *sink, [](std::string_view) {}, EnumerationOptions{});
+      if (sum != whole) return std::fprintf(stderr, "bench_enumerate: the shards' triples do not add up\n"), 1;
+      double lo = cpu[0], hi = cpu[0], mean = 0;
+      for (double c : cpu) lo = std::min(lo, c), hi = std::max(hi, c), mean += c / shards;
+      std::printf("%-8s %6zu %12llu %6u %9.3f %9.3f %9.3f %9.2f\n", family.c_str(), set.size(),
+                  static_cast<unsigned long long>(whole), shards, lo, mean, hi, mean > 0 ? hi / mean : 0.0);
+      std::printf("  each:");
+      for (double c : cpu) std::printf(" %.3f", c);
+      std::printf("\n");
+      std::fflush(stdout);
+      continue;
+    }
     if (sweeps) {
       double t[3];
       std::uint64_t kk[3], work[3];
