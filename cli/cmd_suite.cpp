@@ -125,11 +125,17 @@ std::vector<std::string> degeneracy_tags(const ContactSet& set) {
   return {t.begin(), t.end()};
 }
 
-// "decides:LABEL" for every thesis case condition that makes one of the first FC triples FC
-// (exact/explain.hpp), "decides:none" when the set has no FC triple.
-std::vector<std::string> decides_tags(const ContactSet& set, const std::vector<fuzz::Triple>& triples) {
+// How many of a case's FC triples (in list order) its decides: tags look at; 0: every one. v1's
+// manifest was built (and is frozen) with the first 32; a later version's looks at all of them
+// (docs/suite.md "Tags": a version never changes, so v1's stay as built).
+constexpr std::size_t kV1DecidesTriples = 32;
+constexpr std::size_t kEveryTriple = 0;
+
+// "decides:LABEL" for every thesis case condition that makes one of the first `limit` FC triples
+// (0: of every FC triple) FC (exact/explain.hpp), "decides:none" when the set has no FC triple.
+std::vector<std::string> decides_tags(const ContactSet& set, const std::vector<fuzz::Triple>& triples, std::size_t limit) {
   std::set<std::string> t;
-  for (std::size_t x = 0; x < triples.size() && x < 32; ++x) {
+  for (std::size_t x = 0; x < triples.size() && (limit == kEveryTriple || x < limit); ++x) {
     const Explanation e = explain_triple(set, triples[x][0], triples[x][1], triples[x][2]);
     for (const auto& h : e.holding) {
       std::string l = label(h.kind);  // "(a)" -> "a": a tag a shell need not quote
@@ -283,7 +289,7 @@ BuiltCase build_case(const Recipe& r) {
     prover.prove_complete(arity, [&](const ProofLine& l) { (proof += Prover::canonical_line(l)) += '\n'; });
   }
   std::vector<std::string> tags = r.tags;
-  for (const auto& more : {degeneracy_tags(set), decides_tags(set, triples)}) tags.insert(tags.end(), more.begin(), more.end());
+  for (const auto& more : {degeneracy_tags(set), decides_tags(set, triples, kV1DecidesTriples)}) tags.insert(tags.end(), more.begin(), more.end());
   tags.push_back(size_tag(set.size()));
   if (triples.empty()) tags.push_back("no-fc-triple");
   if (pairs.empty()) tags.push_back("no-fc-pair");
@@ -884,11 +890,34 @@ int suite_build(Args& args) {
   return 0;
 }
 
-// Every case against the exact engine and the brute force (both lists, byte for byte).
+// The decides: tags of a case's manifest line, sorted.
+std::vector<std::string> manifest_decides(const SuiteCase& c) {
+  std::vector<std::string> out;
+  for (const auto& t : c.tags)
+    if (t.rfind("decides:", 0) == 0) out.push_back(t);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The decides: tags on every FC triple of the set (the exact engine's list), sorted.
+std::vector<std::string> complete_decides(const ContactSet& set, fuzz::CaseContext& ctx) {
+  fuzz::Engines engines;
+  return decides_tags(set, engines.run("exact", ctx).triples, kEveryTriple);
+}
+
+// Tags joined by commas ("-" for none).
+std::string join(const std::vector<std::string>& tags) {
+  std::string out;
+  for (const auto& t : tags) out += (out.empty() ? "" : ",") + t;
+  return out.empty() ? "-" : out;
+}
+
+// Every case against the exact engine and the brute force (both lists, byte for byte), and its
+// decides: tags against those on every FC triple.
 int suite_check(Args& args) {
   const Suite s = load_suite(args);
   const auto selected = select_cases(s, args);
-  std::size_t bad = 0;
+  std::size_t bad = 0, more_decides = 0;
   for (const SuiteCase* c : selected) {
     const ContactSet set = read_contact_file(s.path(*c, ".txt"));
     const std::string triples = read_file(s.path(*c, ".triples")), pairs = read_file(s.path(*c, ".pairs"));
@@ -902,9 +931,22 @@ int suite_check(Args& args) {
         std::cout << "differs " << c->name << ": engine " << e << (t_ok ? "" : " triples") << (p_ok ? "" : " pairs") << "\n";
       }
     }
+    // The decides: tags on every FC triple: the manifest's must be among them; more is v1's limit.
+    const std::vector<std::string> manifest = manifest_decides(*c), complete = complete_decides(set, ctx);
+    if (!std::includes(complete.begin(), complete.end(), manifest.begin(), manifest.end())) {
+      ++bad;
+      std::cout << "differs " << c->name << ": decides: tags " << join(manifest) << " not among " << join(complete) << "\n";
+    } else if (complete != manifest) {
+      ++more_decides;
+      std::cout << "decides " << c->name << ": " << join(complete) << " on every FC triple (manifest: " << join(manifest) << ")\n";
+    }
   }
   std::cout << "suite " << s.version << " sha256 " << s.digest << ": " << selected.size() << " cases, "
             << (bad ? std::to_string(bad) + " differ" : std::string("every list equals the exact engine's and the brute force's"))
+            << "\n";
+  std::cout << "decides: tags on every FC triple: " << more_decides << " of " << selected.size() << " cases have more than "
+            << (s.version == "v1" ? "v1's manifest, computed on the first " + std::to_string(kV1DecidesTriples) + " FC triples"
+                                  : std::string("the manifest"))
             << "\n";
   return bad ? 1 : 0;
 }
@@ -924,7 +966,10 @@ int suite_show(Args& args) {
   const std::string name = args.positionals()[1];
   for (const auto& c : s.cases) {
     if (c.name != name) continue;
+    const ContactSet set = read_contact_file(s.path(c, ".txt"));
+    fuzz::CaseContext ctx(set);
     std::cout << manifest_text(c) << "\nsuite " << s.version << " sha256 " << s.digest << "\n";
+    std::cout << "decides on every FC triple: " << join(complete_decides(set, ctx)) << "\n";
     for (const char* ext : kCaseFiles) std::cout << "file " << s.path(c, ext) << "\n";
     std::cout << "contacts (x y lx ly rx ry)\n" << read_file(s.path(c, ".txt")) << "triples\n"
               << read_file(s.path(c, ".triples")) << "pairs\n" << read_file(s.path(c, ".pairs"));

@@ -64,6 +64,33 @@ TEST_CASE("suite v1: every list equals the exact engine's and the brute force's 
   CLI_CHECK_STATUS(r, 0);
   CHECK(contains(r.out, std::to_string(case_names().size()) +
                             " cases, every list equals the exact engine's and the brute force's"));
+  // The decides: tags on every FC triple (issue 23): v1's manifest is frozen with those of the
+  // first 32 FC triples, so they may only lack some, never hold one the complete set does not.
+  // Cases of at most 32 triples (31, 32: the boundary) never differ; 38 of the larger ones do.
+  CHECK(contains(r.out, "decides: tags on every FC triple: 38 of " + std::to_string(case_names().size()) +
+                            " cases have more than v1's manifest, computed on the first 32 FC triples"));
+  CHECK(contains(r.out, "decides rectangle-ac39ef1eed5d12b2: decides:a,decides:b1-ii,decides:c on every FC triple "
+                        "(manifest: decides:a,decides:c)"));
+  std::map<std::string, std::size_t> triples;  // case -> its number of FC triples (the manifest)
+  for (const auto& line : lines_of(slurp(v1() + "/manifest"))) {
+    const auto t = line.find(" triples=");
+    if (t != std::string::npos) triples[line.substr(0, line.find(' '))] = std::stoul(line.substr(t + 9));
+  }
+  std::size_t listed = 0;
+  for (const auto& line : lines_of(r.out)) {
+    if (!starts_with(line, "decides ")) continue;
+    ++listed;
+    const std::string name = line.substr(8, line.find(':') - 8);
+    INFO(line);
+    CHECK(triples.at(name) > 32);
+  }
+  CHECK(listed == 38);
+  for (const char* small : {"a1-47181df544cea78c", "origin-4a57e42155802d08"})  // 31 and 32 FC triples
+    CHECK_MESSAGE(!contains(r.out, std::string("decides ") + small + ":"), small);
+  const Result show = run_in(d, {"suite", "show", "rectangle-ac39ef1eed5d12b2"}, 60);
+  CLI_CHECK_STATUS(show, 0);
+  CHECK(contains(show.out, "\ndecides on every FC triple: decides:a,decides:b1-ii,decides:c\n"));
+  CHECK(!contains(lines_of(show.out).at(0), "decides:b1-ii"));  // the frozen manifest line
 }
 
 TEST_CASE("suite build: a sample rebuilt from the generators is byte-identical to the committed v1") {
