@@ -86,3 +86,13 @@ add_dependencies(test_suite exactgrasp exactgrasp-check)
 # The float peers as an outside command, for the scorecards of docs/suite.md.
 add_executable(suite_peer peers/peer_cli.cpp)
 target_link_libraries(suite_peer PRIVATE exactgrasp_exact exactgrasp_warnings)
+# The adapters of contrib/peers against the real tools, from the checkouts in
+# $EXACTGRASP_PEER_SOURCES (docs/suite.md "Scorecards"); skipped, saying what is missing, without them.
+add_test(NAME suite_real_peers
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/suite/real_peers.py $<TARGET_FILE:exactgrasp>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/peers)
+set_tests_properties(suite_real_peers PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+# The adapters' shared input conversion (contrib/peers/common/peer_input.py), without the tools.
+add_test(NAME suite_peer_input
+         COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/suite/test_peer_input.py)
+set_tests_properties(suite_peer_input PROPERTIES ENVIRONMENT "EXACTGRASP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
