@@ -9,7 +9,8 @@ packages=(cmake ninja-build g++ pkg-config libcgal-dev libgmp-dev libmpfr-dev li
           clang-14 libclang-rt-14-dev  # scripts/libfuzzer.sh: clang's -fsanitize=fuzzer runtime
           slurm-wlm munge  # the live SLURM test (tests/slurm/run.sh, contrib/slurm/cluster.sh)
           python3-distributed  # Dask: the Python shards test (python/tests, docs/cluster.md)
-          libxml2-utils python3-junitparser)  # suite run --junit: the schema check and a real reader
+          libxml2-utils python3-junitparser  # suite run --junit: the schema check and a real reader
+          libglpk-dev python3-scipy)  # contrib/peers: the KrisLibrary and Move3D adapters, the course's linprog test
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
