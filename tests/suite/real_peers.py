@@ -105,8 +105,11 @@ def main(argv):
         status, text = suite_run(exactgrasp, command, "--tags", "family:errata")
         check(status == 1 and "RESULT: pass 3 fail 3 tolerated 0 timeout 0 crash 0 of 6 " in text,
               "mengine: errata pass 3 fail 3", text)
+        check(len(re.findall(r"^  extra 0 1 2: reason on-boundary:", text, re.M)) == 3, "mengine: boundary extras", text)
         # linprog's default bounds x >= 0: a triple that is clearly not FC is called FC.
-        check(re.search(r"^  extra \d+ \d+ \d+: reason not-fc:", text, re.M), "mengine: a clearly non-FC extra", text)
+        status, text = suite_run(exactgrasp, command, "--case", "a1-2fe223cd9d380b99")
+        check(re.search(r"^fail +a1-2fe223cd9d380b99 .*missing 0 extra 8\n  extra 0 1 2: reason not-fc: .*margin -1/19",
+                        text, re.M), "mengine: a clearly non-FC extra (margin -1/19)", text)
 
     if (dn := present(peers, "dex-net")):
         ran += 1
