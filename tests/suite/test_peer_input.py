@@ -49,6 +49,9 @@ def test_same_mu_is_decided_exactly():
     ("0 0 1 0 1 0\n0 x 1 0 1 0\n", ":2: field y: not a number: 'x'"),
     ("0 0 1 0 1 0\n0 0 0 0 1 0\n", ":2: field lx: a zero edge"),
     ("0 0 1 0 -1 0\n", ":1: field lx: a cone of 180 degrees"),
+    ("0 1e999999999 1 0 1 0\n", ":1: field y: exponent out of range"),  # not a hang building 10^e
+    ("1e400 0 1 0 1 0\n", ":1: field x: outside the double range the tools take (it rounds to inf)"),
+    ("0 0 1 0 1 0\n1e-400 0 1 0 1 0\n", ":2: field x: outside the double range the tools take (it rounds to 0.0)"),
 ])
 def test_bad_input_names_file_line_and_field_exit_2(tmp_path, text, where):
     path = write(tmp_path, "bad.txt", text)

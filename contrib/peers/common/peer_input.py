@@ -18,9 +18,16 @@ Bad input: a message naming the file, line and field on stderr, exit 2.
 """
 import ast
 import decimal
+import math
+import re
 import sys
 from decimal import Decimal
 from fractions import Fraction
+
+
+# The largest decimal exponent read (10^±300 is what the suite holds; a larger one would make
+# Fraction build a huge integer: a hang, not an answer).
+MAX_EXPONENT = 10000
 
 
 class InputError(Exception):
@@ -44,6 +51,9 @@ def read_exact(path):
             raise InputError(f"{path}:{number}: {len(fields)} fields, expected 6 (x y lx ly rx ry)")
         row = []
         for name, text in zip(names, fields):
+            exponent = re.search(r"[eE]([+-]?\d+)$", text)
+            if exponent and abs(int(exponent.group(1))) > MAX_EXPONENT:  # Fraction would build 10^e
+                raise InputError(f"{path}:{number}: field {name}: exponent out of range (|e| <= {MAX_EXPONENT}): '{text}'")
             try:
                 row.append(Fraction(text))
             except (ValueError, ZeroDivisionError):
@@ -86,9 +96,13 @@ def to_tool(c):
         nx, ny = (Decimal(0) if zero[0] else lx / ln + rx / rn), (Decimal(0) if zero[1] else ly / ln + ry / rn)
         norm = (nx * nx + ny * ny).sqrt()
         if zero[0] and zero[1]:
-            raise InputError("a cone of 180 degrees has no friction coefficient")
+            raise InputError("field lx: a cone of 180 degrees has no friction coefficient")
         mu = Decimal(0) if cross == 0 else Decimal(1) if dot == 0 else abs(lx * ry - ly * rx) / (ln * rn + lx * rx + ly * ry)
-        return (float(x), float(y), float(nx / norm), float(ny / norm), float(mu))
+        out = (float(x), float(y), float(nx / norm), float(ny / norm), float(mu))
+    for name, exact, double in zip(("x", "y"), (fx, fy), out):
+        if math.isinf(double) or (double == 0) != (exact == 0):
+            raise InputError(f"field {name}: outside the double range the tools take (it rounds to {double!r})")
+    return out
 
 
 def read_tool(path):
@@ -98,7 +112,7 @@ def read_tool(path):
         try:
             out.append(to_tool(c))
         except InputError as e:
-            raise InputError(f"{path}:{number}: field lx: {e}")
+            raise InputError(f"{path}:{number}: {e}")
     return out
 
 
