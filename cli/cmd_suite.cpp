@@ -131,6 +131,9 @@ std::vector<std::string> degeneracy_tags(const ContactSet& set) {
 constexpr std::size_t kV1DecidesTriples = 32;
 constexpr std::size_t kEveryTriple = 0;
 
+// The decides: limit a version's manifest is built with: v1's 32, every triple from v2 on.
+std::size_t decides_limit(std::string_view version) { return version == "v1" ? kV1DecidesTriples : kEveryTriple; }
+
 // "decides:LABEL" for every thesis case condition that makes one of the first `limit` FC triples
 // (0: of every FC triple) FC (exact/explain.hpp), "decides:none" when the set has no FC triple.
 std::vector<std::string> decides_tags(const ContactSet& set, const std::vector<fuzz::Triple>& triples, std::size_t limit) {
@@ -271,8 +274,9 @@ struct BuiltCase {
 };
 
 // One case's files: the canonical contact text (read back, so that the lists are those of the
-// file a tool reads), the exact FC triples and pairs, complete canonical proofs of both, tags.
-BuiltCase build_case(const Recipe& r) {
+// file a tool reads), the exact FC triples and pairs, complete canonical proofs of both, tags
+// (decides: on the first `decides_triples` FC triples, 0: on every one).
+BuiltCase build_case(const Recipe& r, std::size_t decides_triples) {
   BuiltCase b;
   b.files[0] = Prover::canonical_contacts(r.set);
   const ContactSet set = read_contacts(b.files[0], r.label + ".txt");
@@ -289,7 +293,7 @@ BuiltCase build_case(const Recipe& r) {
     prover.prove_complete(arity, [&](const ProofLine& l) { (proof += Prover::canonical_line(l)) += '\n'; });
   }
   std::vector<std::string> tags = r.tags;
-  for (const auto& more : {degeneracy_tags(set), decides_tags(set, triples, kV1DecidesTriples)}) tags.insert(tags.end(), more.begin(), more.end());
+  for (const auto& more : {degeneracy_tags(set), decides_tags(set, triples, decides_triples)}) tags.insert(tags.end(), more.begin(), more.end());
   tags.push_back(size_tag(set.size()));
   if (triples.empty()) tags.push_back("no-fc-triple");
   if (pairs.empty()) tags.push_back("no-fc-pair");
@@ -862,7 +866,7 @@ int suite_build(Args& args) {
   std::mutex mu;
   auto worker = [&] {
     try {
-      for (std::size_t k; (k = next++) < todo.size();) built[k] = build_case(*todo[k]);
+      for (std::size_t k; (k = next++) < todo.size();) built[k] = build_case(*todo[k], decides_limit(kLatest));
     } catch (...) {
       std::lock_guard<std::mutex> lock(mu);
       if (!error) error = std::current_exception();
