@@ -18,6 +18,14 @@ option(EXACTGRASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSan
 # Tests, benchmarks and doctest only for this project's own builds, not for a consumer's
 # add_subdirectory (unless asked for).
 option(EXACTGRASP_BUILD_TESTS "Build the test suite and the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+# The benchmarks are measured in Release builds only (docs/benchmarks.md); the sanitizer build
+# leaves them out, which keeps CI's ASan stage to what it runs.
+if(EXACTGRASP_SANITIZE)
+  set(_exactgrasp_bench_default OFF)
+else()
+  set(_exactgrasp_bench_default ON)
+endif()
+option(EXACTGRASP_BUILD_BENCH "Build the benchmarks (with the tests)" ${_exactgrasp_bench_default})
 option(EXACTGRASP_INSTALL "Generate the install rules and the CMake package" ${PROJECT_IS_TOP_LEVEL})
 # The Python module needs pybind11 and a Python interpreter with its headers; ASan cannot be
 # loaded into an uninstrumented python3, so the sanitizer build leaves the module out.
@@ -72,7 +80,9 @@ endif()
 
 if(EXACTGRASP_BUILD_TESTS)
   find_package(doctest 2.4 REQUIRED)
-  add_subdirectory(bench)
+  if(EXACTGRASP_BUILD_BENCH)
+    add_subdirectory(bench)
+  endif()
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -55,10 +55,16 @@ if(EXACTGRASP_BUILD_PYTHON)
 endif()
 # The mutation campaign against both proof checkers (scripts/mutate_proofs.py, docs/verify.md
 # "Tamper evidence"): first its self-test (the judge must flag every false acceptance of a checker
-# that says yes to everything), then 20 s of tampered proofs, contact sets, grasp lists and claims.
+# that says yes to everything), then 20 s of tampered proofs, contact sets, grasp lists and claims
+# (5 s under the sanitizers, after the same self-test, which is most of that run's time).
 # Fails on any false acceptance, a wrong `about` line, exit 3, a signal or a timeout.
+if(EXACTGRASP_SANITIZE)
+  set(mutate_seconds 5)
+else()
+  set(mutate_seconds 20)
+endif()
 add_test(NAME mutate_proofs_smoke
-         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/mutate_proofs.py --seconds 20 --seed 1
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/mutate_proofs.py --seconds ${mutate_seconds} --seed 1
                  --bin-dir $<TARGET_FILE_DIR:exactgrasp> --out ${CMAKE_CURRENT_BINARY_DIR}/mutate_proofs_smoke)
 set_tests_properties(mutate_proofs_smoke PROPERTIES TIMEOUT 600)
 
@@ -96,3 +102,42 @@ set_tests_properties(suite_real_peers PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900
 add_test(NAME suite_peer_input
          COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/suite/test_peer_input.py)
 set_tests_properties(suite_peer_input PROPERTIES ENVIRONMENT "EXACTGRASP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+
+# The long tests first: a clean CI checkout has no CTestCostData.txt, and ctest -j2 would start
+# them in declaration order, the longest last (a 130 s tail in the Release stage). The costs are
+# the seconds measured on CI's machine kind (docs/reliability.md, "CI length"); a later run's
+# measured costs replace them.
+set(exactgrasp_test_costs
+  # name                       Release  ASan+UBSan
+  consumer_add_subdirectory    130      0
+  slurm_live                   80       0
+  python_module                31       0
+  test_html_report             35       44
+  test_cli_quality             35       73
+  mutate_proofs_smoke          30       116
+  test_quality                 28       97
+  test_reliability             28       104
+  suite_proofs                 22       22
+  test_conditions_exhaustive   17       80
+  test_planner_cli             16       39
+  test_suite                   14       101
+  engine_std_only              13       12
+  test_proof                   9        94
+  test_cli                     7        93
+  test_cli_enumerate           5        81
+  test_cli_errors              5        48)
+list(LENGTH exactgrasp_test_costs _n)
+math(EXPR _last "${_n} - 1")
+foreach(_i RANGE 0 ${_last} 3)
+  math(EXPR _r "${_i} + 1")
+  math(EXPR _s "${_i} + 2")
+  list(GET exactgrasp_test_costs ${_i} _name)
+  if(EXACTGRASP_SANITIZE)
+    list(GET exactgrasp_test_costs ${_s} _cost)
+  else()
+    list(GET exactgrasp_test_costs ${_r} _cost)
+  endif()
+  if(TEST ${_name} AND _cost GREATER 0)
+    set_tests_properties(${_name} PROPERTIES COST ${_cost})
+  endif()
+endforeach()

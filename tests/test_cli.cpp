@@ -884,10 +884,15 @@ TEST_CASE("CLI: margin > 0 iff enumerate lists it iff explain says FC iff its ce
   TempDir dir;
   exactgrasp::fuzz::Rng rng(2626);
   std::size_t grasps = 0, explained = 0;
+  // Under the sanitizers every third family (each costs about 300 ms of process starts there);
+  // the Release run takes them all. The case of each family stays the one it was.
+  const std::size_t step = sanitized() ? 3 : 1;
+  std::size_t index = 0;
   for (const auto& f : exactgrasp::fuzz::families()) {
     if (f.near && f.name != "near-line-of-action" && f.name != "near-mu0") continue;
     CAPTURE(f.name);
     const auto gen = exactgrasp::fuzz::generate(f, rng, {3, 6});
+    if (index++ % step != 0) continue;
     dir.write("s.txt", exactgrasp::fuzz::canonical_text(gen.set));
     const std::size_t n = gen.set.size();
     for (const bool pairs : {false, true}) {
@@ -949,6 +954,6 @@ TEST_CASE("CLI: margin > 0 iff enumerate lists it iff explain says FC iff its ce
       grasps += list.size();
     }
   }
-  CHECK(grasps > 300);
-  CHECK(explained > 30);
+  CHECK(grasps > 300 / step);
+  CHECK(explained > 30 / step);
 }

@@ -133,20 +133,24 @@ TEST_CASE("enumerate --shard K/N: shards concatenate to the whole run, counts ad
     count_args.insert(count_args.begin() + 1, "--count");
     if (extra.size() == 2) count_args = {"enumerate", "--count", "g.txt"};
     const std::uint64_t total = std::stoull(expect(dir, count_args, 0).out);
-    for (int N : {1, 2, 3, 7, 40}) {
+    // Under the sanitizers N = 3 and 40 (more shards than anchors) only, and the counts of N = 3.
+    const std::vector<int> Ns = sanitized() ? std::vector<int>{3, 40} : std::vector<int>{1, 2, 3, 7, 40};
+    for (int N : Ns) {
+      const bool counts = !sanitized() || N == 3;
       std::string cat;
       std::uint64_t sum = 0;
       for (int k = 0; k < N; ++k) {
         auto a = args;
         a.insert(a.begin() + 1, "--shard=" + std::to_string(k) + "/" + std::to_string(N));
         cat += expect(dir, a, 0).out;
+        if (!counts) continue;
         auto c = count_args;
         c.insert(c.begin() + 1, "--shard=" + std::to_string(k) + "/" + std::to_string(N));
         sum += std::stoull(expect(dir, c, 0).out);
       }
       CAPTURE(N);
       CHECK(cat == whole);
-      CHECK(sum == total);
+      if (counts) CHECK(sum == total);
     }
   }
 }

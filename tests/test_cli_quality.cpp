@@ -274,8 +274,12 @@ TEST_CASE("the float peers (GraspIt!, Dex-Net) against the exact eps on every fa
   TempDir dir;
   std::size_t cases = 0, off_cases = 0, listed = 0, off = 0;
   std::map<std::string, std::size_t> off_by_family;
+  // Under the sanitizers every third family, and always the two checked by name below.
+  const std::size_t step = sanitized() ? 3 : 1;
+  std::size_t index = 0;
   for (const auto& fam : exactgrasp::fuzz::families()) {
     if (fam.near) continue;  // the exact degeneracies (their near- copies: docs/benchmarks.md)
+    if (index++ % step != 0 && fam.name != "generic" && fam.name != "line-of-action") continue;
     exactgrasp::fuzz::Rng rng(5);
     exactgrasp::fuzz::GenOptions o;
     o.max_n = 6;

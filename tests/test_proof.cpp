@@ -133,7 +133,11 @@ TEST_CASE("prover: every certificate holds and every verdict is the definition's
 
 TEST_CASE("complete proofs hold, and every single tampering, drop, duplicate or swap fails") {
   std::size_t tamperings = 0, swaps = 0, still_valid = 0;
+  // Both cases of every family; one of each under the sanitizers.
+  const std::size_t step = cli_test::sanitized() ? 2 : 1;
+  std::size_t index = 0;
   for (const auto& g : cases_of_every_family()) {
+    if (index++ % step != 0) continue;
     CAPTURE(g.family);
     const ContactSet& s = g.set;
     for (const std::size_t arity : {std::size_t{2}, std::size_t{3}}) {
@@ -176,10 +180,10 @@ TEST_CASE("complete proofs hold, and every single tampering, drop, duplicate or 
       }
     }
   }
-  CHECK(tamperings > 1000);
+  CHECK(tamperings > 1000 / step);
   CHECK(still_valid * 20 < tamperings);
   MESSAGE("tamperings " << tamperings << ", still a right proof " << still_valid << ", swaps " << swaps);
-  CHECK(swaps > 50);
+  CHECK(swaps > 50 / step);
 }
 
 TEST_CASE("complete proofs: a grasp list must be exactly the proved-FC set") {

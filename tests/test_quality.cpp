@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "cli_support.hpp"
 #include "exactgrasp/exact/oracle.hpp"
 #include "exactgrasp/exact/quality.hpp"
 #include "exactgrasp/exact/wrench_table.hpp"
@@ -229,7 +230,8 @@ TEST_CASE("parameters outside docs/quality.md are refused") {
 }
 
 TEST_CASE("every fuzz family: the hull path = the oracle, and eps > 0 iff FC (is_force_closure, margin)") {
-  std::size_t cases = 4;
+  // 4 cases a family (2 under the sanitizers, where the hulls cost 10 times as much).
+  std::size_t cases = cli_test::sanitized() ? 2 : 4;
   if (const char* e = std::getenv("EXACTGRASP_QUALITY_SEEDS")) cases = std::strtoul(e, nullptr, 10);
   fuzz::GenOptions o;
   o.max_n = 6;
@@ -278,8 +280,8 @@ TEST_CASE("every fuzz family: the hull path = the oracle, and eps > 0 iff FC (is
     }
   }
   MESSAGE("fc " << fc << " not fc " << not_fc << " algebraic " << algebraic);
-  CHECK(fc > 100);
-  CHECK(not_fc > 100);
+  CHECK(fc > 25 * cases);
+  CHECK(not_fc > 25 * cases);
   CHECK(algebraic > 10);
 }
 

@@ -496,8 +496,11 @@ TEST_SUITE("fuzz campaigns") {
 
   TEST_CASE("killed with SIGINT and SIGKILL at random moments and resumed: the same counts and corpus") {
     TempDir d;
+    // 1500 cases (500 under the sanitizers, where they take about as long as 1500 do here, so the
+    // kills below still land inside a run).
+    const std::string runs = sanitized() ? "500" : "1500";
     auto args = [&](const std::string& dir, const char* jobs) {
-      return std::vector<std::string>{"fuzz", "--runs", "1500", "--engines", "fast:exact,double-brute:exact",
+      return std::vector<std::string>{"fuzz", "--runs", runs, "--engines", "fast:exact,double-brute:exact",
                                       "--jobs", jobs, "--record", "3", "--out", dir, "--quiet"};
     };
     auto dir_text = [&](const std::string& dir, bool corpus) {

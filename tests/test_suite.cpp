@@ -32,6 +32,23 @@ std::vector<std::string> case_names() {
   return out;
 }
 
+// The cases `suite run` scores in a test: all of them, or under the sanitizers every 7th (about
+// 140, every family among them), passed as --case; the Release run scores all.
+std::vector<std::string> scored_cases() {
+  const auto all = case_names();
+  if (!sanitized()) return all;
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < all.size(); k += 7) out.push_back(all[k]);
+  return out;
+}
+// The --case option for scored_cases() (nothing when it is every case).
+std::vector<std::string> case_option() {
+  if (!sanitized()) return {};
+  std::string list;
+  for (const auto& n : scored_cases()) list += (list.empty() ? "" : ",") + n;
+  return {"--case", list};
+}
+
 // A copy of the committed v1 under DIR/v1, for tampering.
 void copy_v1(const TempDir& d) { fs::copy(v1(), d.path() / "v1", fs::copy_options::recursive); }
 
@@ -173,10 +190,11 @@ TEST_CASE("suite: a tampered, re-summed or unlisted file is refused, naming it (
 
 TEST_CASE("suite run --engine exact passes 100 %, triples and pairs, on 1 and 2 jobs") {
   TempDir d;
-  const std::string n = std::to_string(case_names().size());
+  const std::string n = std::to_string(scored_cases().size());
   for (const auto& extra : std::vector<std::vector<std::string>>{{}, {"--pairs", "--jobs", "2"}}) {
     std::vector<std::string> args{"suite", "run", "--engine", "exact"};
     args.insert(args.end(), extra.begin(), extra.end());
+    for (const auto& a : case_option()) args.push_back(a);
     const Result r = run_in(d, args, sanitized() ? 900 : 120);
     CLI_CHECK_STATUS(r, 0);
     CHECK(contains(r.out, "RESULT: pass " + n + " fail 0 tolerated 0 timeout 0 crash 0 of " + n + " in "));
@@ -188,10 +206,12 @@ TEST_CASE("suite run --engine double-brute fails exactly the cases verify says i
   for (const bool pairs : {false, true}) {
     std::vector<std::string> args{"suite", "run", "--engine", "double-brute", "--json", "score.json"};
     if (pairs) args.push_back("--pairs");
+    for (const auto& a : case_option()) args.push_back(a);
     const Result r = run_in(d, args, sanitized() ? 900 : 120);
     CLI_CHECK_STATUS(r, 1);
     const auto j = nlohmann::json::parse(slurp(d.path() / "score.json"));
-    REQUIRE(j["cases"].size() == case_names().size());
+    const std::size_t scored = scored_cases().size();
+    REQUIRE(j["cases"].size() == scored);
     std::size_t fails = 0, refused = 0;
     const exactgrasp::EngineEntry& e = exactgrasp::engine_entry(exactgrasp::EngineKind::double_brute);
     for (const auto& c : j["cases"]) {
@@ -222,10 +242,11 @@ TEST_CASE("suite run --engine double-brute fails exactly the cases verify says i
       CHECK(c["extra"] == v.extra);
       fails += wrong;
     }
-    CHECK(fails > 10);  // double-brute is wrong on a good part of the degenerate cases
-    CHECK(refused == 40);  // 20 families at 10^300 and at 10^-300
+    CHECK(fails > (sanitized() ? 1 : 10));  // double-brute is wrong on a good part of the degenerate cases
+    if (!sanitized()) CHECK(refused == 40);  // 20 families at 10^300 and at 10^-300
+    CHECK(refused > 0);
     CHECK(j["totals"]["fail"] == fails);
-    CHECK(contains(r.out, "RESULT: pass " + std::to_string(case_names().size() - fails - refused) + " fail " +
+    CHECK(contains(r.out, "RESULT: pass " + std::to_string(scored - fails - refused) + " fail " +
                               std::to_string(fails) + " tolerated 0 timeout 0 crash " + std::to_string(refused) +
                               " of "));
   }
