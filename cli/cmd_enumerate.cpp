@@ -17,6 +17,7 @@
 #include "exactgrasp/exact/exact_engine.hpp"
 #include "exactgrasp/exact/oracle.hpp"
 #include "exactgrasp/exact/reader.hpp"
+#include "exactgrasp/exact/output_file.hpp"
 #include "exactgrasp/fast/double_range.hpp"
 #include "exactgrasp/fast/engines.hpp"
 #include "exactgrasp/fast/shadow.hpp"
@@ -34,6 +35,28 @@ void print_stats(const std::string& engine, const EngineStats* es, const FilterS
                          "zero by parallel forces %llu, exact GMP %llu\n",
                  static_cast<unsigned long long>(fs->semi_static), static_cast<unsigned long long>(fs->parallel_forces),
                  static_cast<unsigned long long>(fs->exact));
+}
+
+// The same as print_stats, as one JSON object written atomically to `path` (--stats-json FILE):
+// {"engine", "seconds", "engine_stats" (engine/stats.hpp's stats_json, or null for the engines
+// that keep none), "filter" (the exact orientation filter's counters, or null)}.
+void write_stats_json(const std::string& path, const std::string& engine, const EngineStats* es,
+                      const FilterStats* fs, double seconds) {
+  std::string out = "{\"engine\":";
+  exactgrasp::detail::json_string(out, engine.c_str());
+  out += ",\"seconds\":";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6f", seconds);
+  out += buf;
+  out += ",\"engine_stats\":" + (es ? stats_json(*es) : std::string("null"));
+  out += ",\"filter\":";
+  if (fs)
+    out += "{\"semi_static\":" + std::to_string(fs->semi_static) + ",\"parallel_forces\":" +
+           std::to_string(fs->parallel_forces) + ",\"exact\":" + std::to_string(fs->exact) + "}";
+  else
+    out += "null";
+  out += "}\n";
+  write_file_atomic(path, out);
 }
 
 // A progress line on stderr (a terminal, or --progress): anchors done, triples so far, rate and
@@ -216,6 +239,7 @@ CSweepMode c_sweep_option(const Args& args, const std::string& engine) {
 int cmd_enumerate(Args& args) {
   args.flag("--pairs");
   args.flag("--stats");
+  args.option("--stats-json");
   args.flag("--shadow");
   args.flag("--json");
   args.option("--engine");
@@ -399,10 +423,11 @@ int cmd_enumerate(Args& args) {
     body(list);
     append_margins(list.str(), set, o.base, out);
   });
-  if (args.has("--stats"))
-    // The exact filter's counters: the driver's sum over its threads, or the one table's.
-    print_stats(engine, esp, entry->exact ? (entry->threads ? &fs : &input.table().stats) : nullptr,
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  // The exact filter's counters: the driver's sum over its threads, or the one table's.
+  const FilterStats* filter = entry->exact ? (entry->threads ? &fs : &input.table().stats) : nullptr;
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (args.has("--stats")) print_stats(engine, esp, filter, seconds);
+  if (const auto path = args.value("--stats-json")) write_stats_json(*path, engine, esp, filter, seconds);
   return 0;
 }
 

@@ -13,7 +13,8 @@ namespace {
 const std::string& enumerate_help() {
   static const std::string text =
       "usage: exactgrasp enumerate [--engine " + engine_names(nullptr, "|", "|") + "] [--tolerance T] [--pairs]\n"
-      "                           [--stats] [--shadow [--json]] [--as-double] [--count | --format F]\n"
+      "                           [--stats] [--stats-json FILE] [--shadow [--json]] [--as-double]\n"
+      "                           [--count | --format F]\n"
       "                           [--one-based] [--threads N] [--shard K/N] [--progress] [--max-memory S]\n"
       "                           [--margins] [--c-sweep M] [--quality L1|Linf] [--top K]\n"
       "                           [--min-quality Q] [quality options] [-o FILE] CONTACTS\n\n"
@@ -23,6 +24,7 @@ const std::string& enumerate_help() {
       "  --tolerance T          relative tolerance of fast (default 1e-12) and double-brute (default 0)\n"
       "  --stats                per case: candidates proposed, FC triples found, found by it alone;\n"
       "                         time per phase; how often exact arithmetic was needed (stderr)\n"
+      "  --stats-json FILE      the same counters as one JSON object in FILE (written atomically)\n"
       "  --shadow [--json]      with --engine fast: run the exact conditions alongside it, decision by\n"
       "                         decision; print per decision how many were made and how many\n"
       "                         disagreed, the first disagreements, and the fast-vs-exact grasp\n"

@@ -33,8 +33,11 @@
 
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 
 #include "cli_support.hpp"
+#include "exactgrasp/engine/stats.hpp"
 #include "exactgrasp/exact/reader.hpp"
 #include "exactgrasp/fuzz/corpus.hpp"
 #include "exactgrasp/fuzz/generators.hpp"
@@ -379,6 +382,68 @@ TEST_CASE("enumerate --stats: stdout unchanged, stderr only stats lines that add
   const Result b = expect(dir, {"enumerate", "--engine", "brute", "--stats", "box5.txt"}, 0);
   CHECK(b.out == triples);
   CHECK(contains(b.err, "stats: engine brute"));
+}
+
+TEST_CASE("enumerate --stats-json: the numbers of --stats, every source and counter, on every family") {
+  // The JSON is generated from engine/stats.hpp's lists, as the text is: both must say the same
+  // numbers, on sets that exercise every source (the fuzz families) and with 2 threads.
+  TempDir dir;
+  exactgrasp::fuzz::Rng rng(2027);
+  std::size_t sets = 0, sources_seen = 0;
+  const std::size_t step = sanitized() ? 4 : 1;
+  std::size_t index = 0;
+  for (const auto& f : exactgrasp::fuzz::families()) {
+    const auto gen = exactgrasp::fuzz::generate(f, rng, {5, 9});
+    if (index++ % step != 0) continue;
+    CAPTURE(f.name);
+    dir.write("s.txt", exactgrasp::fuzz::canonical_text(gen.set));
+    for (const char* threads : {"1", "2"}) {
+      const Result r = expect(dir, {"enumerate", "--threads", threads, "--stats", "--stats-json", "s.json", "s.txt"}, 0);
+      const auto j = nlohmann::json::parse(dir.read("s.json"));
+      CHECK(j["engine"] == "exact");
+      const auto& es = j["engine_stats"];
+      REQUIRE(es.is_object());
+      // The totals line: FC triples, FC pairs, candidates, tested, rejected.
+      const auto& c = es["counters"];
+      CHECK(contains(r.err, "stats: FC triples " + std::to_string(c["triples"].get<std::uint64_t>()) + ", FC pairs " +
+                                std::to_string(c["pairs"].get<std::uint64_t>()) + ", candidate triples " +
+                                std::to_string(c["candidates"].get<std::uint64_t>()) + " (tested exactly " +
+                                std::to_string(c["tested"].get<std::uint64_t>()) + ", rejected " +
+                                std::to_string(c["rejected"].get<std::uint64_t>()) + ")"));
+      CHECK(std::to_string(c["triples"].get<std::uint64_t>()) == std::to_string(lines_of(r.out).size()));
+      // Every source's row of the table: its name, then proposed, found, only it.
+      REQUIRE(es["sources"].size() == exactgrasp::EngineStats::kSources);
+      for (const auto& src : es["sources"]) {
+        char row[200];
+        std::snprintf(row, sizeof row, "stats: %-46s %12llu %12llu %12llu\n", src["name"].get<std::string>().c_str(),
+                      static_cast<unsigned long long>(src["proposed"].get<std::uint64_t>()),
+                      static_cast<unsigned long long>(src["found"].get<std::uint64_t>()),
+                      static_cast<unsigned long long>(src["only"].get<std::uint64_t>()));
+        CHECK_MESSAGE(contains(r.err, row), row);
+        sources_seen += src["found"].get<std::uint64_t>() > 0;
+      }
+      // The (b) row evaluations by condition: each nonzero one as the text prints it.
+      std::uint64_t evaluations = 0;
+      for (const auto& [name, v] : es["b_evaluations"].items()) {
+        evaluations += v.get<std::uint64_t>();
+        if (v.get<std::uint64_t>()) CHECK(contains(r.err, " " + name + " " + std::to_string(v.get<std::uint64_t>()) + ";"));
+      }
+      CHECK(evaluations == c["b_row_evaluations"].get<std::uint64_t>());
+      CHECK(j["filter"]["exact"].is_number_unsigned());
+      ++sets;
+    }
+  }
+  CHECK(sets > 10);
+  CHECK(sources_seen > 20);  // sources with triples, summed over the sets
+  // The engines without engine counters: null; a bad path: exit 2 naming it, no file.
+  dir.copy("cli/box5.txt", "box5.txt");
+  expect(dir, {"enumerate", "--engine", "brute", "--stats-json", "b.json", "box5.txt"}, 0);
+  const auto b = nlohmann::json::parse(dir.read("b.json"));
+  CHECK(b["engine"] == "brute");
+  CHECK(b["engine_stats"].is_null());
+  const Result bad = expect(dir, {"enumerate", "--stats-json", "no/such/dir/s.json", "box5.txt"}, 2);
+  CHECK(contains(bad.err, "no/such/dir/s.json"));
+  CHECK(expect(dir, {"enumerate", "box5.txt", "--stats-json"}, 2).err.find("--stats-json") != std::string::npos);
 }
 
 TEST_CASE("enumerate --case-b: rows and wholesale give the same bytes; --stats counts per condition") {

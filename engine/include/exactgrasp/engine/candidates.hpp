@@ -133,16 +133,19 @@
   // Triples, and found / only per source, for 64 verified candidates at once (a bit set per source).
   void count_sources(std::uint64_t cross, std::uint64_t plane, std::uint64_t span, std::uint64_t cone,
                      const std::uint64_t* bs) {
-    const std::uint64_t by[9] = {cross,          plane,           span,           cone,         bs[kB1iSlot],
-                                 bs[kB1iiSlot],  bs[kB2iiSlot],   bs[kB2iiiSlot], bs[kEdgeSlot]};
-    static_assert(EngineStats::kCrossing == 0 && EngineStats::kOnPlane == 1 && EngineStats::kSpan == 2 &&
-                  EngineStats::kCone == 3 && EngineStats::kB1i == 4 && EngineStats::kB2iii == 7 &&
-                  EngineStats::kEdge == 8);
+    // Every source but the FC pairs (the last, counted by the caller), in EngineStats' order.
+    constexpr unsigned kRowSources = EngineStats::kPair;
+    static_assert(EngineStats::kPair + 1 == EngineStats::kSources);
+    static_assert(kRowSources == 9, "count_sources: a new source of engine/stats.hpp needs its bits in by[]");
+    std::uint64_t by[kRowSources] = {};
+    by[EngineStats::kCrossing] = cross, by[EngineStats::kOnPlane] = plane, by[EngineStats::kSpan] = span;
+    by[EngineStats::kCone] = cone, by[EngineStats::kB1i] = bs[kB1iSlot], by[EngineStats::kB1ii] = bs[kB1iiSlot];
+    by[EngineStats::kB2ii] = bs[kB2iiSlot], by[EngineStats::kB2iii] = bs[kB2iiiSlot], by[EngineStats::kEdge] = bs[kEdgeSlot];
     std::uint64_t all = 0, multi = 0;  // multi: proposed by two sources or more
-    for (unsigned s = 0; s < 9; ++s) multi |= all & by[s], all |= by[s];
+    for (unsigned s = 0; s < kRowSources; ++s) multi |= all & by[s], all |= by[s];
     if (all == 0) return;
     stats.triples += popcount64(all);
-    for (unsigned s = 0; s < 9; ++s)
+    for (unsigned s = 0; s < kRowSources; ++s)
       if (by[s]) {
         stats.found[s] += popcount64(by[s] & all);
         stats.only[s] += popcount64(by[s] & ~multi);

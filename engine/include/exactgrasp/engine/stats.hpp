@@ -185,4 +185,80 @@ inline std::string stats_text(const EngineStats& s) {
   return out;
 }
 
+namespace detail {
+// A JSON string literal of `text` (quotes, backslashes and control characters escaped).
+inline void json_string(std::string& out, const char* text) {
+  out += '"';
+  for (const char* c = text; *c; ++c) {
+    const auto u = static_cast<unsigned char>(*c);
+    if (*c == '"' || *c == '\\') out += '\\', out += *c;
+    else if (u < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", u);
+      out += buf;
+    } else
+      out += *c;
+  }
+  out += '"';
+}
+// A source's enum name as a JSON key: kOnPlane -> on_plane, kB2iii -> b2iii.
+inline std::string source_key(const char* id) {
+  std::string key;
+  for (const char* c = id + 1; *c; ++c) {  // past the leading 'k'
+    if (*c >= 'A' && *c <= 'Z') {
+      if (!key.empty()) key += '_';
+      key += static_cast<char>(*c - 'A' + 'a');
+    } else
+      key += *c;
+  }
+  return key;
+}
+inline void json_value(std::string& out, std::uint64_t v) { out += std::to_string(v); }
+inline void json_value(std::string& out, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6f", v);
+  out += buf;
+}
+}  // namespace detail
+
+// The same counters as stats_text, as one JSON object (`enumerate --stats-json`, docs/formats.md):
+// "sources" (one object per source, in the table's order: its key, its name and the per-source
+// counters), "counters" (every scalar counter by name; times in seconds) and "b_evaluations"
+// (the row evaluations per condition, by the condition's name).
+inline std::string stats_json(const EngineStats& s) {
+  std::string out = "{\"sources\":[";
+  static constexpr const char* ids[EngineStats::kSources] = {
+#define EXACTGRASP_X(id, name) #id,
+      EXACTGRASP_ENGINE_SOURCES(EXACTGRASP_X)
+#undef EXACTGRASP_X
+  };
+  for (unsigned k = 0; k < EngineStats::kSources; ++k) {
+    out += k ? ",{\"key\":" : "{\"key\":";
+    detail::json_string(out, detail::source_key(ids[k]).c_str());
+    out += ",\"name\":";
+    detail::json_string(out, EngineStats::kSourceNames[k]);
+#define EXACTGRASP_X(name, title) out += ",\"" #name "\":", detail::json_value(out, s.name[k]);
+    EXACTGRASP_ENGINE_STATS_BY_SOURCE(EXACTGRASP_X)
+#undef EXACTGRASP_X
+    out += '}';
+  }
+  out += "],\"counters\":{";
+  bool first = true;
+#define EXACTGRASP_X(type, name, line, summed, before, after) \
+  out += first ? "\"" #name "\":" : ",\"" #name "\":";          \
+  first = false;                                               \
+  detail::json_value(out, s.name);
+  EXACTGRASP_ENGINE_STATS(EXACTGRASP_X)
+#undef EXACTGRASP_X
+  out += "},\"b_evaluations\":{";
+  for (unsigned c = 0; c < static_cast<unsigned>(Condition::kCount); ++c) {
+    if (c) out += ',';
+    detail::json_string(out, kConditionNames[c]);
+    out += ':';
+    detail::json_value(out, s.b_evaluations[c]);
+  }
+  out += "}}";
+  return out;
+}
+
 }  // namespace exactgrasp
