@@ -167,7 +167,8 @@ int cmd_fuzz(Args& args) {
   o.gen.max_n = parse_count(args, "--max-n", 8, 1);
   o.gen.min_n = parse_count(args, "--min-n", std::min<std::uint64_t>(3, o.gen.max_n), 1);
   if (o.gen.min_n > o.gen.max_n) throw UsageError("--min-n must not exceed --max-n");
-  if (o.gen.max_n > 200) throw UsageError("--max-n must be at most 200");
+  // Large cases are for the @anchors engines (brute is cubic in n); the generators reach any n.
+  if (o.gen.max_n > 10000) throw UsageError("--max-n must be at most 10000");
   o.out_dir = args.value("--out").value_or("");
   o.resume = !args.has("--fresh");
   o.shrink = !args.has("--no-shrink");

@@ -329,3 +329,59 @@ TEST_CASE("corpus files are written atomically and canonically") {
   CHECK(files == 4);
 }
 
+
+TEST_CASE("@anchors engines: the sampled anchors' triples of the whole run; at n ~ 1000 they agree, the tree built") {
+  using namespace exactgrasp;
+  // sampled_anchors: 0, n/4, n/2, 3(n/4), n − 3, each at most once, each with two later contacts.
+  CHECK(fuzz::sampled_anchors(2).empty());
+  CHECK(fuzz::sampled_anchors(3) == std::vector<std::uint32_t>{0});
+  CHECK(fuzz::sampled_anchors(4) == std::vector<std::uint32_t>{0, 1});
+  CHECK(fuzz::sampled_anchors(1000) == std::vector<std::uint32_t>{0, 250, 500, 750, 997});
+  const fuzz::Engines engines = fuzz::all_engines();
+  // Small sets of every family: each @anchors engine = the brute force's triples whose smallest
+  // index is a sampled anchor (so a difference between two of them is one of the engines').
+  std::size_t compared = 0, triples = 0;
+  fuzz::GenOptions small;
+  small.min_n = 8, small.max_n = 20;
+  for (const auto& fam : fuzz::families()) {
+    CAPTURE(fam.name);
+    fuzz::Rng rng(4242);
+    const fuzz::Generated g = fuzz::generate(fam, rng, small);
+    fuzz::CaseContext c(g.set);
+    const auto anchors = fuzz::sampled_anchors(static_cast<std::uint32_t>(g.set.size()));
+    std::vector<fuzz::Triple> want;
+    for (const auto& t : engines.run("brute", c).triples)
+      if (std::find(anchors.begin(), anchors.end(), t[0]) != anchors.end()) want.push_back(t);
+    for (const char* e : {"exact@anchors", "tree@anchors", "brute@anchors"}) {
+      CAPTURE(e);
+      CHECK(engines.run(e, c).status == fuzz::Answer::Status::ok);
+      CHECK(engines.run(e, c).triples == want);
+    }
+    ++compared, triples += want.size();
+  }
+  CHECK(compared > 30);
+  CHECK(triples > 100);
+  // Large grid-sampled sets (many exact incidences: shared edge lines, axis normals): the three
+  // agree, and the tree sweep does build the (c) structure there.
+  fuzz::GenOptions large;
+  large.min_n = large.max_n = sanitized() ? 300 : 1000;
+  for (const char* name : {"rectangle", "lshape"}) {
+    CAPTURE(name);
+    fuzz::Rng rng(99);
+    const fuzz::Generated g = fuzz::generate(*fuzz::find_family(name), rng, large);
+    REQUIRE(g.set.size() == large.max_n);
+    fuzz::CaseContext c(g.set);
+    const auto& ref = engines.run("brute@anchors", c).triples;
+    CHECK(!ref.empty());
+    CHECK(engines.run("exact@anchors", c).triples == ref);
+    CHECK(engines.run("tree@anchors", c).triples == ref);
+    EngineStats st;
+    EnumerationOptions opt;
+    opt.anchors = AnchorRange{0, 1};
+    opt.c_sweep = CSweepMode::tree;
+    auto sink = make_triple_sink(GraspFormat::kCount, static_cast<std::uint32_t>(g.set.size()), 0);
+    exact_enumerate(c.table(), 1, *sink, [](std::string_view) {}, opt, &st);
+    CHECK(st.c_tree_anchors == 1);
+    CHECK(st.c_tree_queries > 0);
+  }
+}

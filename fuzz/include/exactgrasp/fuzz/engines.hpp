@@ -6,13 +6,16 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <string>
 
 #include "exactgrasp/fast/engines.hpp"
+#include "exactgrasp/exact/exact_engine.hpp"
 #include "exactgrasp/exact/oracle.hpp"
 #include "exactgrasp/fuzz/differential.hpp"
 #include "exactgrasp/verify/checker.hpp"
 #include "exactgrasp/verify/grasp_list.hpp"
+#include "exactgrasp/verify/grasp_writer.hpp"
 #include "exactgrasp/verify/verify.hpp"
 #include "exactgrasp/verify/report_reader.hpp"
 
@@ -130,12 +133,56 @@ inline EngineFn command_engine(std::string command, double timeout_seconds, Repo
   };
 }
 
+// The anchors (smallest contact index of a triple) a large case is compared on by the @anchors
+// engines: 0, n/4, n/2, 3n/4 and n − 3, without repeats (none below 3 contacts).
+inline std::vector<std::uint32_t> sampled_anchors(std::uint32_t n) {
+  std::vector<std::uint32_t> a;
+  if (n < 3) return a;
+  for (std::uint32_t x : {0u, n / 4, n / 2, 3 * (n / 4), n - 3})
+    if (x + 2 < n && std::find(a.begin(), a.end(), x) == a.end()) a.push_back(x);
+  std::sort(a.begin(), a.end());
+  return a;
+}
+
+// The FC triples whose smallest index is a sampled anchor: by the output-sensitive engine run on
+// those anchors alone (EnumerationOptions::anchors, the shards' mechanism) with the (c) sweep
+// `sweep` ("exact@anchors": adaptive; "tree@anchors": the halfplane structure on every arc), or by
+// the brute force over the triples {a, j, k} ("brute@anchors": n² tests an anchor, so cases of
+// thousands of contacts can be checked).
+inline Answer anchored_engine(CaseContext& c, std::optional<CSweepMode> sweep) {
+  Answer a;
+  const auto n = static_cast<std::uint32_t>(c.set().size());
+  const WrenchTable& t = c.table();
+  for (const std::uint32_t anchor : sampled_anchors(n)) {
+    if (!sweep) {
+      for (std::uint32_t j = anchor + 1; j < n; ++j)
+        for (std::uint32_t k = j + 1; k < n; ++k) {
+          const std::uint32_t g[3] = {anchor, j, k};
+          if (is_force_closure(t, g)) a.triples.push_back({anchor, j, k});
+        }
+      continue;
+    }
+    EnumerationOptions opt;
+    opt.anchors = AnchorRange{anchor, anchor + 1};
+    opt.c_sweep = *sweep;
+    auto sink = make_triple_sink(GraspFormat::kText, n, 0);
+    std::string text;
+    exact_enumerate(t, 1, *sink, [&](std::string_view b) { text.append(b); }, opt);
+    for (const auto& g : read_grasp_list(text, "<engine>", 3, n).grasps)
+      a.triples.push_back({g.indices[0], g.indices[1], g.indices[2]});
+  }
+  return a;
+}
+
 // Engines with the registry's tolerant ones (fast, double-brute) added, with `tolerance`.
 inline Engines all_engines(double tolerance = 0) {
   Engines e;
   for (const EngineEntry& t : engines())
     if (!t.exact) e.add(t.name, registry_engine(t, tolerance), false);
   e.add("agree", [](CaseContext& c) { return agreement(c.set()); }, true);
+  e.add("exact@anchors", [](CaseContext& c) { return anchored_engine(c, CSweepMode::adaptive); }, true);
+  e.add("tree@anchors", [](CaseContext& c) { return anchored_engine(c, CSweepMode::tree); }, true);
+  e.add("brute@anchors", [](CaseContext& c) { return anchored_engine(c, std::nullopt); }, true);
   return e;
 }
 
