@@ -77,15 +77,25 @@ TEST_CASE("suite v1: the pinned digest is sha256sum of SHA256SUMS, and sha256sum
 
 TEST_CASE("suite v1: every list equals the exact engine's and the brute force's (suite check)") {
   TempDir d;
-  const Result r = run_in(d, {"suite", "check"}, sanitized() ? 900 : 120);
+  // Every case; under the sanitizers the 48 of family:rectangle (explaining every FC triple of
+  // every case costs minutes there), with the counts that depend on all of them left to Release.
+  std::vector<std::string> args{"suite", "check"};
+  std::size_t selected = case_names().size();
+  if (sanitized()) {
+    args.insert(args.end(), {"--tags", "family:rectangle"});
+    selected = 0;
+    for (const auto& line : lines_of(slurp(v1() + "/manifest"))) selected += contains(line, "family:rectangle");
+    CHECK(selected == 48);
+  }
+  const Result r = run_in(d, args, sanitized() ? 900 : 120);
   CLI_CHECK_STATUS(r, 0);
-  CHECK(contains(r.out, std::to_string(case_names().size()) +
-                            " cases, every list equals the exact engine's and the brute force's"));
+  CHECK(contains(r.out, std::to_string(selected) + " cases, every list equals the exact engine's and the brute force's"));
   // The decides: tags on every FC triple (issue 23): v1's manifest is frozen with those of the
   // first 32 FC triples, so they may only lack some, never hold one the complete set does not.
   // Cases of at most 32 triples (31, 32: the boundary) never differ; 38 of the larger ones do.
-  CHECK(contains(r.out, "decides: tags on every FC triple: 38 of " + std::to_string(case_names().size()) +
-                            " cases have more than v1's manifest, computed on the first 32 FC triples"));
+  if (!sanitized())
+    CHECK(contains(r.out, "decides: tags on every FC triple: 38 of " + std::to_string(case_names().size()) +
+                              " cases have more than v1's manifest, computed on the first 32 FC triples"));
   CHECK(contains(r.out, "decides rectangle-ac39ef1eed5d12b2: decides:a,decides:b1-ii,decides:c on every FC triple "
                         "(manifest: decides:a,decides:c)"));
   std::map<std::string, std::size_t> triples;  // case -> its number of FC triples (the manifest)
@@ -101,9 +111,15 @@ TEST_CASE("suite v1: every list equals the exact engine's and the brute force's 
     INFO(line);
     CHECK(triples.at(name) > 32);
   }
-  CHECK(listed == 38);
-  for (const char* small : {"a1-47181df544cea78c", "origin-4a57e42155802d08"})  // 31 and 32 FC triples
-    CHECK_MESSAGE(!contains(r.out, std::string("decides ") + small + ":"), small);
+  if (sanitized()) {
+    CHECK(listed > 0);
+    CHECK(contains(r.out, "decides: tags on every FC triple: " + std::to_string(listed) + " of " +
+                              std::to_string(selected) + " cases have more than v1's manifest"));
+  } else {
+    CHECK(listed == 38);
+    for (const char* small : {"a1-47181df544cea78c", "origin-4a57e42155802d08"})  // 31 and 32 FC triples
+      CHECK_MESSAGE(!contains(r.out, std::string("decides ") + small + ":"), small);
+  }
   const Result show = run_in(d, {"suite", "show", "rectangle-ac39ef1eed5d12b2"}, 60);
   CLI_CHECK_STATUS(show, 0);
   CHECK(contains(show.out, "\ndecides on every FC triple: decides:a,decides:b1-ii,decides:c\n"));
