@@ -15,6 +15,9 @@ if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYP
 endif()
 
 option(EXACTGRASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The engine's expensive postconditions (engine/expensive_checks.hpp): this project's code only,
+# through exactgrasp_warnings below; on in the sanitizer preset.
+option(EXACTGRASP_EXPENSIVE_CHECKS "Check the engine's expensive postconditions (abort when one fails)" OFF)
 # Tests, benchmarks and doctest only for this project's own builds, not for a consumer's
 # add_subdirectory (unless asked for).
 option(EXACTGRASP_BUILD_TESTS "Build the test suite and the benchmarks" ${PROJECT_IS_TOP_LEVEL})
@@ -60,6 +63,10 @@ if(EXACTGRASP_SANITIZE)
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
     $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(exactgrasp_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(EXACTGRASP_EXPENSIVE_CHECKS)
+  target_compile_definitions(exactgrasp_warnings INTERFACE EXACTGRASP_EXPENSIVE_CHECKS)
 endif()
 
 include(cmake/exactgrasp_library.cmake)

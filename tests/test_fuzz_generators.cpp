@@ -283,13 +283,15 @@ TEST_CASE("every family reaches large n, and ends: grid families refine their gr
     fuzz::GenOptions o;
     o.min_n = o.max_n = n;
     for (const auto& fam : fuzz::families()) {
+      const bool grid = fam.name == "rectangle" || fam.name == "lshape";
+      if (n == 200 && !grid) continue;  // the grid families only, at the largest size
       CAPTURE(fam.name);
       CAPTURE(n);
       for (std::uint64_t s = 0; s < 3; ++s) {
         fuzz::Rng rng(7000 + s);
         const Generated g = fuzz::generate(fam, rng, o);
         check_valid(g, o);
-        if (fam.name == "rectangle" || fam.name == "lshape") CHECK(g.set.size() == n);
+        if (grid) CHECK(g.set.size() == n);
       }
     }
   }

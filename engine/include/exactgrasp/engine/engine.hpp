@@ -39,6 +39,10 @@
 #include <utility>
 #include <cstdint>
 #include <vector>
+#ifdef EXACTGRASP_EXPENSIVE_CHECKS
+#include <cstdio>
+#include <cstdlib>
+#endif
 
 #include "exactgrasp/engine/brute_force.hpp"
 #include "exactgrasp/engine/decisions.hpp"
@@ -47,6 +51,14 @@
 #include "exactgrasp/engine/seed_rows.hpp"
 #include "exactgrasp/engine/sign_kernel.hpp"
 #include "exactgrasp/engine/stats.hpp"
+
+// A postcondition of EXACTGRASP_EXPENSIVE_CHECKS (expensive_checks.hpp): evaluated, and abort()
+// with the message when false, only in a build with that option; nothing at all otherwise.
+#ifdef EXACTGRASP_EXPENSIVE_CHECKS
+#define EXACTGRASP_EXPENSIVE_CHECK(ok, what) expensive_check((ok), (what))
+#else
+#define EXACTGRASP_EXPENSIVE_CHECK(ok, what) ((void)0)
+#endif
 
 namespace exactgrasp {
 
@@ -154,6 +166,7 @@ class Engine {
   int side(const Anchor& A, std::size_t r) const { return k_.orient(A.ir, A.il, r); }
   // r on Π_i lies in the open sector S = SPAN+{−w_il, −w_ir}: both coefficients negative.
   bool in_open_sector(const Anchor& A, std::size_t r) const {
+    EXACTGRASP_EXPENSIVE_CHECK(!has_exact_signs<K>() || side(A, r) == 0, "in_open_sector: a wrench off the anchor plane");
     return k_.coef_sign(r, A.ir, A.il) < 0 && k_.coef_sign(r, A.il, A.ir) < 0;
   }
   // Proper crossing (a): u above, v below Π_i, and the fan SPAN+{u, v} meets the open sector:
@@ -179,6 +192,7 @@ class Engine {
 #include "exactgrasp/engine/case_b_runs.hpp"
 #include "exactgrasp/engine/case_a_crossings.hpp"
 #include "exactgrasp/engine/case_c_cones.hpp"
+#include "exactgrasp/engine/expensive_checks.hpp"
 #undef EXACTGRASP_ENGINE_PART
 
   // One anchor: its view, (b) by rows, (a), (c), then the rows emitted (docs/engine.md steps 2–6).
@@ -204,7 +218,7 @@ class Engine {
     cones(A);
     const auto t3 = Clock::now();
     note_decision(k_, Decision::kVerify);
-    emit_rows(i, out);
+    emit_anchor(i, out);  // emit_rows, checked under EXACTGRASP_EXPENSIVE_CHECKS
     const auto t4 = Clock::now();
     stats.seconds_order += std::chrono::duration<double>(t1 - t0).count();
     stats.seconds_crossings += std::chrono::duration<double>(t2 - t1).count();
