@@ -4,7 +4,7 @@ target_link_libraries(exactgrasp_doctest_main PUBLIC doctest::doctest exactgrasp
 
 function(exactgrasp_test name)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:exactgrasp_doctest_main>)
-  target_link_libraries(${name} PRIVATE doctest::doctest exactgrasp_api exactgrasp_verify exactgrasp_exact
+  target_link_libraries(${name} PRIVATE doctest::doctest exactgrasp_api exactgrasp_verify exactgrasp_spatial exactgrasp_exact
                         exactgrasp_fast exactgrasp_fuzz exactgrasp_warnings)
   target_compile_definitions(${name} PRIVATE EXACTGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              EXACTGRASP_BINARY="$<TARGET_FILE:exactgrasp>")

@@ -11,6 +11,7 @@
 //    each token's line and column. nlohmann's own syntax errors carry a byte offset, which is
 //    mapped back to the start of the token containing it.
 #include "exactgrasp/exact/reader.hpp"
+#include "exactgrasp/exact/json_tree.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -325,9 +326,8 @@ ContactSet read_contact_file(const std::string& path, const ReadOptions& options
   return read_contacts(read_file(path), path, options);
 }
 
-namespace {
 // The number as read, or its nearest double under --as-double.
-Q take(Q q, const ReadOptions& options, const Where& where) {
+Q take_number(Q q, const ReadOptions& options, const Where& where) {
   if (!options.as_double) return q;
   bool overflow = false;
   Q d = nearest_double(q, &overflow);
@@ -345,9 +345,8 @@ void check_contact_count(std::size_t count, const ReadOptions& options, const Wh
     msg += ": " + options.max_contacts_reason;
   throw InputError(where, msg);
 }
-}  // namespace
 
-ContactSet read_contacts(std::string_view text, const std::string& name, const ReadOptions& options) {
+bool is_json_name(const std::string& name) {
   const std::string_view ext = ".json";
   bool json = name.size() >= ext.size();
   for (std::size_t k = 0; json && k < ext.size(); ++k) {
@@ -355,24 +354,35 @@ ContactSet read_contacts(std::string_view text, const std::string& name, const R
     if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
     json = c == ext[k];
   }
-  ContactSet set = json ? read_contacts_json(text, name, options) : read_contacts_text(text, name, options);
+  return json;
+}
+
+ContactSet read_contacts(std::string_view text, const std::string& name, const ReadOptions& options) {
+  ContactSet set = is_json_name(name) ? read_contacts_json(text, name, options) : read_contacts_text(text, name, options);
   check_unique_ids(set);
   return set;
 }
 
-void check_unique_ids(const ContactSet& set) {
+void check_unique_ids(std::size_t count, const std::function<const std::string&(std::size_t)>& id,
+                      const std::function<const Where&(std::size_t)>& where) {
   std::unordered_map<std::string_view, std::size_t> ids;
-  for (std::size_t k = 0; k < set.size(); ++k) {
-    const Contact& c = set.contacts[k];
-    if (c.id.empty()) continue;
-    const auto [it, fresh] = ids.emplace(c.id, k);
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::string& name = id(k);
+    if (name.empty()) continue;
+    const auto [it, fresh] = ids.emplace(name, k);
     if (!fresh) {
-      Where w = c.where;
+      Where w = where(k);
       w.field = w.field.empty() ? "id" : w.field + ".id";
-      throw InputError(w, "the id '" + quote_excerpt(c.id) + "' is already the id of contact " +
+      throw InputError(w, "the id '" + quote_excerpt(name) + "' is already the id of contact " +
                               std::to_string(it->second) + ": ids name contacts and must be unique");
     }
   }
+}
+
+void check_unique_ids(const ContactSet& set) {
+  check_unique_ids(
+      set.size(), [&](std::size_t k) -> const std::string& { return set.contacts[k].id; },
+      [&](std::size_t k) -> const Where& { return set.contacts[k].where; });
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -544,7 +554,7 @@ ContactSet read_contacts_text(std::string_view text, const std::string& name, co
                            plural(k, "field", "fields"));
     }
     Q v[6];
-    for (std::size_t i = 0; i < k; ++i) v[i] = take(parse_rational(tl.fields[i].text, at(i)), options, at(i));
+    for (std::size_t i = 0; i < k; ++i) v[i] = take_number(parse_rational(tl.fields[i].text, at(i)), options, at(i));
     const Vec2 p{v[0], v[1]};
     Contact c;
     if (k == 5) {
@@ -654,22 +664,6 @@ std::size_t json_string_end(std::string_view s, std::size_t i) {
 }
 
 std::string neutralize_numbers(std::string_view s) { return neutralize_json_numbers(s, nullptr); }
-
-struct JKey {
-  std::string name;
-  std::size_t line = 0, column = 0;
-};
-
-struct JNode {
-  enum class Kind : unsigned char { Object, Array, String, Number, True, False, Null };
-  Kind kind = Kind::Null;
-  bool truncated = false;  // a container deeper than the schema: its contents were not kept
-  std::size_t line = 0, column = 0;
-  std::string text;         // String: the decoded value
-  std::string_view raw;     // Number: the written text (a view into the input)
-  std::vector<JKey> keys;   // Object: keys[i] names items[i]
-  std::vector<JNode> items;
-};
 
 // Containers opened while this many are open are kept without their contents (the schema's
 // deepest container, an edge [x, y], is the fifth).
@@ -1049,33 +1043,14 @@ class Validator {
   }
 
   Q number(const JNode& node, const std::string& path) {
-    if (node.kind == JNode::Kind::Number) return take(parse_rational(node.raw, at(node, path)), options_, at(node, path));
-    if (node.kind == JNode::Kind::String) return take(parse_rational(node.text, at(node, path)), options_, at(node, path));
+    if (node.kind == JNode::Kind::Number) return take_number(parse_rational(node.raw, at(node, path)), options_, at(node, path));
+    if (node.kind == JNode::Kind::String) return take_number(parse_rational(node.text, at(node, path)), options_, at(node, path));
     throw InputError(at(node, path),
                      "expected a number: integer, decimal or fraction n/d (a JSON number or a "
                      "string), got " + describe(node));
   }
 
-  static std::string describe(const JNode& node) {
-    switch (node.kind) {
-      case JNode::Kind::Object:
-        return "an object";
-      case JNode::Kind::Array:
-        if (node.truncated) return "an array";
-        return "an array of " + plural(node.items.size(), "element", "elements");
-      case JNode::Kind::String:
-        return "the string \"" + quote_excerpt(node.text) + "\"";
-      case JNode::Kind::Number:
-        return "the number " + quote_excerpt(node.raw);
-      case JNode::Kind::True:
-        return "true";
-      case JNode::Kind::False:
-        return "false";
-      case JNode::Kind::Null:
-        return "null";
-    }
-    return "a value";
-  }
+  static std::string describe(const JNode& node) { return describe_json(node); }
 
   Where at(const JNode& node, std::string field) const {
     return Where{name_, node.line, node.column, std::move(field)};
@@ -1090,14 +1065,43 @@ class Validator {
 
 }  // namespace
 
-ContactSet read_contacts_json(std::string_view text, const std::string& name, const ReadOptions& options) {
+JNode parse_json_tree(std::string_view text, const std::string& name) {
   reject_nul_bytes(text, name);
   const std::string neutral = neutralize_numbers(text);
   Builder builder(text, name);
   nlohmann::json::sax_parse(neutral.data(), neutral.data() + neutral.size(), &builder,
                             nlohmann::json::input_format_t::json, /*strict=*/true,
                             /*ignore_comments=*/false);
-  return Validator(name, options).run(builder.take_root());
+  return builder.take_root();
+}
+
+std::string json_key_path(const std::string& parent, const std::string& key) { return key_path(parent, key); }
+std::string json_index_path(const std::string& parent, std::size_t i) { return index_path(parent, i); }
+
+std::string describe_json(const JNode& node) {
+  switch (node.kind) {
+    case JNode::Kind::Object:
+      return "an object";
+    case JNode::Kind::Array:
+      if (node.truncated) return "an array";
+      return "an array of " + plural(node.items.size(), "element", "elements");
+    case JNode::Kind::String:
+      return "the string \"" + quote_excerpt(node.text) + "\"";
+    case JNode::Kind::Number:
+      return "the number " + quote_excerpt(node.raw);
+    case JNode::Kind::True:
+      return "true";
+    case JNode::Kind::False:
+      return "false";
+    case JNode::Kind::Null:
+      return "null";
+  }
+  return "a value";
+}
+
+
+ContactSet read_contacts_json(std::string_view text, const std::string& name, const ReadOptions& options) {
+  return Validator(name, options).run(parse_json_tree(text, name));
 }
 
 }  // namespace exactgrasp

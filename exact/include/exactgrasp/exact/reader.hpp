@@ -93,6 +93,18 @@ ContactSet read_contacts_text(std::string_view text, const std::string& name,
 // contact already has is an InputError at that contact's `where`, field "id" (read_contacts, and
 // the API's contact_set for sets built in code or from Python).
 void check_unique_ids(const ContactSet& set);
+// The same over any list of `count` contacts, given each one's id and `where` (the spatial reader).
+void check_unique_ids(std::size_t count, const std::function<const std::string&(std::size_t)>& id,
+                      const std::function<const Where&(std::size_t)>& where);
+
+// Whether a name ends in .json, in any letter case (read_contacts' choice of format).
+bool is_json_name(const std::string& name);
+// A number as read: `q` itself, or its nearest double under options.as_double (an InputError at
+// `where` beyond the double range). Every contact reader takes its numbers through this.
+Q take_number(Q q, const ReadOptions& options, const Where& where);
+// Called before contact number `count` (0-based) is added: the first contact beyond
+// options.max_contacts is an InputError at `where`.
+void check_contact_count(std::size_t count, const ReadOptions& options, const Where& where);
 
 // Whole file into memory, byte for byte; InputError (line 0) if it is missing, a directory or
 // cannot be read. Read in chunks: a NUL byte is an InputError as soon as its chunk arrives, and
