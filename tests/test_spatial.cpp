@@ -186,3 +186,43 @@ TEST_CASE("at D = 3 on planar wrenches the generic test gives exactly the planar
   CHECK(sets >= (sanitized() ? 80u : 300u));
   CHECK(fc > 0);
 }
+
+#include "exactgrasp/fuzz/spatial_families.hpp"
+
+TEST_CASE("spatial families: the filtered test = the exact LP = the independent brute check") {
+  // EXACTGRASP_SPATIAL_RUNS=N: N cases per family (default 40; 8 under the sanitizers).
+  const char* env = std::getenv("EXACTGRASP_SPATIAL_RUNS");
+  const long per_family = env ? std::atol(env) : (sanitized() ? 8 : 40);
+  std::size_t grasps = 0, fc = 0, brute = 0, filtered = 0;
+  for (const auto& family : fuzz::spatial_families()) {
+    std::size_t family_fc = 0, family_grasps = 0;
+    for (long k = 0; k < per_family; ++k) {
+      fuzz::Rng rng(fuzz::case_seed(25, static_cast<std::uint64_t>(k) * 131 + family.name.size()));
+      const std::size_t n = 2 + rng.below(3);
+      const auto set = fuzz::generate_spatial(family, rng, n);
+      const auto prepared = prepare(set);
+      for (std::size_t fingers = 2; fingers <= n; ++fingers)
+        for_each_grasp(prepared, fingers, [&](std::span<const std::uint32_t> g, const Decision<6>& d) {
+          const auto z = grasp_primitive_wrenches(prepared, g);
+          const auto e = decide<6>(z, Method::exact_lp);
+          CHECK_MESSAGE(d.fc == e.fc, family.name, " case ", k);
+          CHECK_FALSE(check_decision<6>(d, z).has_value());
+          const auto w = grasp_wrenches(set, g);
+          if (w.size() <= 12) {
+            CHECK_MESSAGE(brute_positively_spans<6>(w) == d.fc, family.name, " case ", k);
+            ++brute;
+          }
+          ++grasps;
+          ++family_grasps;
+          fc += d.fc;
+          family_fc += d.fc;
+          filtered += d.by_filter;
+        });
+    }
+    MESSAGE(family.name, ": grasps ", family_grasps, " FC ", family_fc);
+  }
+  MESSAGE("spatial grasps ", grasps, " (brute-checked ", brute, "), FC ", fc, ", decided by the filter ", filtered);
+  CHECK(fc > 0);
+  CHECK(grasps - fc > 0);
+  if (!env && !sanitized()) CHECK(grasps >= 2000);
+}
