@@ -92,4 +92,10 @@ MemoryLimit memory_limit(const Args& args) {
   return m;
 }
 
+std::vector<std::string> Args::given() const {
+  std::vector<std::string> g = set_flags_;
+  for (const auto& [n, v] : values_) g.push_back(n);
+  return g;
+}
+
 }  // namespace exactgrasp::cli

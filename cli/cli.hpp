@@ -37,6 +37,8 @@ class Args {
   // Exactly `count` positionals (names for the message), else UsageError.
   void expect_positionals(std::size_t min, std::size_t max, const std::string& what) const;
   const std::string& command() const { return command_; }
+  // Every flag and option given on the command line (names as declared), in order.
+  std::vector<std::string> given() const;
 
  private:
   std::string command_;
@@ -81,6 +83,17 @@ struct Command {
 const std::vector<Command>& commands();
 
 // The subcommands (one file each).
+// Spatial contact sets (cmd_spatial.cpp; docs/formats.md "Spatial contacts and grasps"): enumerate,
+// verify, certify and check declare the spatial options, and after parsing hand a spatial CONTACTS
+// to the spatial_ command (spatial_input: true if `path` is spatial; --fingers and --edges-count on
+// a planar set are usage errors).
+void declare_spatial_options(Args& args);
+bool spatial_input(const Args& args, const std::string& path);
+int spatial_enumerate(Args& args);
+int spatial_verify(Args& args);
+int spatial_certify(Args& args);
+int spatial_check(Args& args);
+
 int cmd_enumerate(Args&);
 int cmd_certify(Args&);
 int cmd_check(Args&);

@@ -134,7 +134,12 @@ int cmd_certify(Args& args) {
   args.option("--shard");
   args.option("-o");
   declare_grasp_format(args);
+  declare_spatial_options(args);
   args.parse();
+  if (!args.positionals().empty() && spatial_input(args, args.positionals()[0])) {
+    args.expect_positionals(1, 2, "CONTACTS [GRASPS]");
+    return spatial_certify(args);
+  }
   const std::size_t arity = args.has("--pairs") ? 2 : 3;
   if (args.has("--merge")) {
     args.expect_positionals(2, ~std::size_t{0}, "CONTACTS PART...");

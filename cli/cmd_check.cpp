@@ -47,8 +47,10 @@ int cmd_check(Args& args) {
   args.flag("--triples");
   args.flag("--complete");
   args.option("--max-memory");
+  declare_spatial_options(args);
   args.parse();
   args.expect_positionals(2, 3, "CONTACTS CERTIFICATES [GRASPS]");
+  if (spatial_input(args, args.positionals()[0])) return spatial_check(args);
   const bool complete = args.has("--complete");
   if (args.positionals().size() == 3 && !complete)
     throw UsageError("a grasp list (GRASPS) is compared with a complete proof only: add --complete");

@@ -236,8 +236,10 @@ int cmd_enumerate(Args& args) {
   declare_quality_options(args, "--quality");
   args.option("--top");
   args.option("--min-quality");
+  declare_spatial_options(args);
   args.parse();
   args.expect_positionals(1, 1, "CONTACTS");
+  if (spatial_input(args, args.positionals()[0])) return spatial_enumerate(args);
   const std::string engine = args.value("--engine").value_or(engines()[0].name);
   const EngineEntry* entry = find_engine(engine);
   if (!entry) throw UsageError("unknown engine '" + engine + "' (expected " + engine_names(nullptr, " or ") + ")");

@@ -79,8 +79,10 @@ int cmd_verify(Args& args) {
   args.option("--quality-column");
   args.option("--tolerate-quality");
   declare_quality_options(args);
+  declare_spatial_options(args);
   args.parse();
   args.expect_positionals(2, 2, "CONTACTS GRASPS");
+  if (spatial_input(args, args.positionals()[0])) return spatial_verify(args);
   const std::size_t max_explained = count_option(args, "--max-explained", 1000);
   const std::string& contacts_path = args.positionals()[0];
   const std::string& grasps_path = args.positionals()[1];

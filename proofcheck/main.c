@@ -2,7 +2,11 @@
  * exactgrasp"). A strict reader of the canonical text form (docs/formats.md, "Proofs") feeding
  * check_core.c. C and GMP only.
  *
- *   exactgrasp-check [--echo] [--complete] [--triples | --pairs] [--max-input BYTES] CONTACTS PROOF [GRASPS]
+ *   exactgrasp-check [--echo] [--complete] [--triples | --pairs | --fingers K] [--max-input BYTES] CONTACTS PROOF [GRASPS]
+ *
+ * The dimension follows from CONTACTS: a canonical spatial contact line (11 or more fields) makes
+ * the check spatial (wrenches in R^6, proof header `p6 ARITY N`; run_spatial below), a planar one
+ * (6 fields) planar; a proof of the other dimension is refused.
  *
  * What is claimed comes from the user, never from the proof: the arity (--triples, the default, or
  * --pairs) and the contact set (CONTACTS, named in the verdict by its size and SHA-256). A proof
@@ -17,6 +21,7 @@
 #include <string.h>
 
 #include "check_core.h"
+#include "spatial_core.h"
 #include "sha256.h"
 
 #define MAX_LINE (1u << 20)
@@ -129,8 +134,10 @@ static void ascending(Input *in, const unsigned long *g, size_t m) {
 }
 
 static int usage(void) {
-  fputs("usage: exactgrasp-check [--echo] [--complete] [--triples | --pairs] [--max-input BYTES] CONTACTS PROOF [GRASPS]\n"
+  fputs("usage: exactgrasp-check [--echo] [--complete] [--triples | --pairs | --fingers K] [--max-input BYTES] CONTACTS PROOF [GRASPS]\n"
         "  --triples (default) / --pairs: what the proof must be about; a proof of the other arity is refused\n"
+        "  --fingers K: grasps of K contacts (2 = --pairs, 3 = --triples; spatial contact sets: 2 to 8)\n"
+        "  The dimension is the contact file's: spatial canonical contacts (11+ fields) are checked in R^6\n"
         "  --max-input BYTES: refuse an input file longer than this (suffix K, M, G; default 1G)\n"
         "  A repeated cover (the same normal or contacts) is refused on sight, and so is every cover\n"
         "  after one that fails: only covers that each prove a new grasp are marked.\n",
@@ -151,6 +158,269 @@ static unsigned long long size_arg(const char *s) {
   return v;
 }
 
+/* ---- spatial proofs (spatial_core.h; docs/formats.md "Spatial proofs") ---- */
+
+/* Whether the contact file's first line is a canonical spatial contact (11 or more fields). */
+static int spatial_contacts(const char *name) {
+  Input in;
+  open_input(&in, name);
+  int fields = 0, spatial = 0;
+  if (next_line(&in)) {
+    while (field(&in)) ++fields;
+    spatial = fields >= 11;
+  }
+  fclose(in.f), free(in.buf);
+  return spatial;
+}
+
+static const char *grasp_noun(unsigned k) {
+  static char buf[40];
+  if (k == 2) return "pairs";
+  if (k == 3) return "triples";
+  if (k == 4) return "quadruples";
+  snprintf(buf, sizeof buf, "grasps of %u", k);
+  return buf;
+}
+
+/* The next k-subset of {0 .. n-1} after g in lexicographic order; 0 after the last. */
+static int next_grasp(unsigned long *g, unsigned k, unsigned long n) {
+  unsigned i = k;
+  while (i > 0 && g[i - 1] == n - k + (i - 1)) --i;
+  if (i == 0) return 0;
+  ++g[i - 1];
+  for (unsigned j = i; j < k; ++j) g[j] = g[j - 1] + 1;
+  return 1;
+}
+
+/* -1, 0, +1: a before, equal to, after b (lexicographic). */
+static int grasp_cmp(const unsigned long *a, const unsigned long *b, unsigned k) {
+  for (unsigned i = 0; i < k; ++i)
+    if (a[i] != b[i]) return a[i] < b[i] ? -1 : 1;
+  return 0;
+}
+
+static unsigned cmp_arity; /* for qsort */
+static int grasp_qsort(const void *a, const void *b) { return grasp_cmp(a, b, cmp_arity); }
+
+static void print_grasp(const char *prefix, const unsigned long *g, unsigned k, const char *suffix) {
+  printf("%s", prefix);
+  for (unsigned i = 0; i < k; ++i) printf("%s%lu", i ? " " : "", g[i]);
+  printf("%s", suffix);
+}
+
+/* exactgrasp-check on a spatial contact set: the same verdict lines as the planar check. A
+ * complete proof lists every grasp exactly once, in lexicographic order (no covers). */
+static int run_spatial(const char *const path[3], unsigned claimed, int echo, int complete) {
+  static Input pr, ct, gl;
+  open_input(&pr, path[1]);
+  if (!next_line(&pr)) die(&pr, "expected 'p6 ARITY N'");
+  const char *h = need(&pr, "expected 'p6 ARITY N'");
+  const int planar_header = !strcmp(h, "p");
+  if (!planar_header && strcmp(h, "p6")) die(&pr, "expected 'p6 ARITY N'");
+  const unsigned arity = (unsigned)index_of(&pr, need(&pr, "expected the arity"), 9, "expected arity 1 to 8");
+  const unsigned long n = index_of(&pr, need(&pr, "expected the number of contacts"), 1ul << 20, "expected N < 2^20");
+  no_more(&pr);
+  if (arity < 1) die(&pr, "expected arity 1 to 8");
+  const int refused = planar_header || arity != claimed;
+  static egs *c;
+  c = egs_new(n, arity);
+  if (!c) die(&pr, "out of memory");
+  if (echo) printf("p6 %u %lu\n", arity, n);
+
+  static eg_sha256 digest_state;
+  eg_sha256_init(&digest_state);
+  open_input(&ct, path[0]);
+  ct.digest = &digest_state;
+  static mpq_t q[7];
+  static mpq_t *e;
+  static unsigned long e_cap;
+  for (int k = 0; k < 7; ++k) mpq_init(q[k]);
+  for (unsigned long i = 0; next_line(&ct); ++i) {
+    if (i >= n) die(&ct, "more contacts than the proof's header says");
+    for (int k = 0; k < 7; ++k) rational(&ct, need(&ct, "expected x y z nx ny nz gamma m edges..."), q[k]);
+    const unsigned long m = index_of(&ct, need(&ct, "expected the edge count m"), 1ul << 16, "expected an edge count below 65536");
+    if (3 * m > e_cap) {
+      e = realloc(e, 3 * m * sizeof *e);
+      if (!e) die(&ct, "out of memory");
+      for (unsigned long k = e_cap; k < 3 * m; ++k) mpq_init(e[k]);
+      e_cap = 3 * m;
+    }
+    for (unsigned long k = 0; k < 3 * m; ++k) rational(&ct, need(&ct, "expected 3 numbers per edge"), e[k]);
+    no_more(&ct);
+    const char *why = egs_contact(c, i, q[0], m, e[0]);
+    if (why) die(&ct, why);
+    if (echo) {
+      gmp_printf("contact %lu: p %Qd %Qd %Qd n %Qd %Qd %Qd gamma %Qd", i, q[0], q[1], q[2], q[3], q[4], q[5], q[6]);
+      for (unsigned long k = 0; k < egs_generators(c, i); ++k) {
+        const mpz_t *w = egs_wrench(c, i, k);
+        gmp_printf(" w_%lu_%lu %Zd %Zd %Zd %Zd %Zd %Zd", i, k, w[0], w[1], w[2], w[3], w[4], w[5]);
+      }
+      putchar('\n');
+    }
+    if (i + 1 < n) continue;
+    if (next_line(&ct)) die(&ct, "more contacts than the proof's header says");
+    break;
+  }
+  if (ct.line <= n) die(&ct, "fewer contacts than the proof's header says");
+  char digest[65], about[200];
+  eg_sha256_hex(&digest_state, digest);
+  snprintf(about, sizeof about, " %s of %lu spatial contacts, sha256 %s", grasp_noun(claimed), n, digest);
+  if (refused) {
+    if (planar_header)
+      printf("refused: the proof is about planar grasps (header 'p %u %lu'), but the contact set is spatial\n", arity, n);
+    else
+      printf("refused: the proof is about %s (header 'p6 %u %lu'), but %s are claimed\n", grasp_noun(arity), arity, n,
+             grasp_noun(claimed));
+    printf("about%s\n", about);
+    return 1;
+  }
+
+  unsigned long g[8], basis[6], expect[8], missing[8];
+  int have_missing = 0, exhausted = n < arity;
+  for (unsigned k = 0; k < arity; ++k) expect[k] = k;
+  static mpz_t *z;
+  static unsigned long z_cap;
+  static unsigned long *fc_list;
+  unsigned long long fc_n = 0, fc_cap = 0, lines = 0, fails = 0, fc_count = 0, not_fc_count = 0;
+  while (next_line(&pr)) {
+    if (!pr.buf[0]) die(&pr, "empty line");
+    const char *kind = need(&pr, "empty line"), *why;
+    ++lines;
+    unsigned long total = 0;
+    int is_fc = 0;
+    if (!strcmp(kind, "f")) { /* f g.. basis(6) lambda.. */
+      for (unsigned k = 0; k < arity; ++k) g[k] = index_of(&pr, need(&pr, "expected a contact"), n, "contact index out of range");
+      ascending(&pr, g, arity);
+      total = egs_grasp_wrenches(c, g);
+      for (int k = 0; k < 6; ++k) basis[k] = index_of(&pr, need(&pr, "expected a basis position"), total, "basis position out of range");
+      if (total > z_cap) {
+        z = realloc(z, total * sizeof *z);
+        if (!z) die(&pr, "out of memory");
+        for (unsigned long k = z_cap; k < total; ++k) mpz_init(z[k]);
+        z_cap = total;
+      }
+      for (unsigned long k = 0; k < total; ++k) integer(&pr, need(&pr, "expected a lambda per wrench"), z[k]);
+      no_more(&pr);
+      why = egs_fc(c, g, basis, z[0]);
+      is_fc = 1;
+      if (echo) {
+        print_grasp("f ", g, arity, "");
+        printf(" %lu %lu %lu %lu %lu %lu", basis[0], basis[1], basis[2], basis[3], basis[4], basis[5]);
+        for (unsigned long k = 0; k < total; ++k) gmp_printf(" %Zd", z[k]);
+        putchar('\n');
+      }
+    } else if (!strcmp(kind, "n")) { /* n v(6) g.. */
+      if (z_cap < 6) {
+        z = realloc(z, 6 * sizeof *z);
+        if (!z) die(&pr, "out of memory");
+        for (unsigned long k = z_cap; k < 6; ++k) mpz_init(z[k]);
+        z_cap = 6;
+      }
+      for (int k = 0; k < 6; ++k) integer(&pr, need(&pr, "expected the normal's six components"), z[k]);
+      for (unsigned k = 0; k < arity; ++k) g[k] = index_of(&pr, need(&pr, "expected a contact"), n, "contact index out of range");
+      ascending(&pr, g, arity);
+      no_more(&pr);
+      why = egs_not_fc(c, z[0], g);
+      if (echo) {
+        gmp_printf("n %Zd %Zd %Zd %Zd %Zd %Zd", z[0], z[1], z[2], z[3], z[4], z[5]);
+        print_grasp(" ", g, arity, "\n");
+      }
+    } else {
+      die(&pr, "expected a line of kind f or n");
+    }
+    if (!why && complete) { /* every grasp once, in lexicographic order */
+      const int order = exhausted ? -1 : grasp_cmp(g, expect, arity);
+      if (order < 0) why = "the grasp is proved again or out of order (a complete spatial proof lists every grasp once, in lexicographic order)";
+      else {
+        if (order > 0 && !have_missing) memcpy(missing, expect, sizeof missing), have_missing = 1;
+        memcpy(expect, g, sizeof expect);
+        exhausted = !next_grasp(expect, arity, n);
+      }
+    }
+    if (why) {
+      if (++fails <= MAX_SHOWN) printf("fails line %lu: %s\n", pr.line, why);
+      continue;
+    }
+    if (is_fc) {
+      ++fc_count;
+      if (fc_n == fc_cap) {
+        fc_cap = fc_cap ? 2 * fc_cap : 64;
+        fc_list = realloc(fc_list, fc_cap * arity * sizeof *fc_list);
+        if (!fc_list) die(&pr, "out of memory");
+      }
+      memcpy(fc_list + fc_n * arity, g, arity * sizeof *g);
+      ++fc_n;
+    } else {
+      ++not_fc_count;
+    }
+  }
+  if (fails > MAX_SHOWN) printf("... and %llu more failures\n", fails - MAX_SHOWN);
+  printf("certificates %llu hold %llu fail %llu\n", lines, lines - fails, fails);
+  if (!complete) {
+    if (lines == 0) printf("no certificates: nothing is proved\n");
+    printf("about%s\n", about);
+    return fails || lines == 0 ? 1 : 0;
+  }
+  if (!exhausted && !have_missing) memcpy(missing, expect, sizeof missing), have_missing = 1;
+  const char *list_problem = NULL;
+  static char list_msg[200];
+  if (path[2] && !have_missing) {
+    unsigned long *listed = NULL;
+    unsigned long long ln = 0, lcap = 0;
+    open_input(&gl, path[2]);
+    gl.last_newline_optional = 1;
+    while (next_line(&gl)) {
+      char *hash = strchr(gl.buf, '#'), *tok;
+      unsigned k = 0;
+      if (hash) *hash = 0;
+      for (tok = strtok(gl.buf, " \t\r,"); tok; tok = strtok(NULL, " \t\r,")) {
+        if (k == arity) die(&gl, "too many indices for a grasp");
+        g[k++] = index_of(&gl, tok, n, "expected a contact index in range");
+      }
+      if (k == 0) continue;
+      if (k != arity) die(&gl, "too few indices for a grasp");
+      for (unsigned a = 1; a < arity; ++a) /* sort the line's indices */
+        for (unsigned b = a; b > 0 && g[b - 1] > g[b]; --b) {
+          const unsigned long t = g[b];
+          g[b] = g[b - 1], g[b - 1] = t;
+        }
+      for (unsigned a = 1; a < arity; ++a)
+        if (g[a] == g[a - 1]) die(&gl, "a contact is repeated in the grasp");
+      if (ln == lcap) {
+        lcap = lcap ? 2 * lcap : 64;
+        listed = realloc(listed, lcap * arity * sizeof *listed);
+        if (!listed) die(&gl, "out of memory");
+      }
+      memcpy(listed + ln * arity, g, arity * sizeof *g);
+      ++ln;
+    }
+    cmp_arity = arity;
+    if (ln) qsort(listed, ln, arity * sizeof *listed, grasp_qsort);
+    unsigned long long a = 0, b = 0;
+    while (!list_problem && (a < ln || b < fc_n)) {
+      const int o = a == ln ? 1 : b == fc_n ? -1 : grasp_cmp(listed + a * arity, fc_list + b * arity, arity);
+      const unsigned long *x = o <= 0 ? listed + a * arity : fc_list + b * arity;
+      int len = 0;
+      for (unsigned k = 0; k < arity; ++k) len += snprintf(list_msg + len, sizeof list_msg - (size_t)len, "%s%lu", k ? " " : "", x[k]);
+      if (o == 0 && a + 1 < ln && !grasp_cmp(listed + a * arity, listed + (a + 1) * arity, arity))
+        snprintf(list_msg + len, sizeof list_msg - (size_t)len, " is listed twice"), list_problem = list_msg;
+      else if (o < 0) snprintf(list_msg + len, sizeof list_msg - (size_t)len, " is listed but proved not FC"), list_problem = list_msg;
+      else if (o > 0) snprintf(list_msg + len, sizeof list_msg - (size_t)len, " is proved FC but not listed"), list_problem = list_msg;
+      if (o <= 0) ++a;
+      if (o >= 0) ++b;
+    }
+    free(listed);
+  }
+  printf("grasps %llu proved fc %llu not-fc %llu\n", fc_count + not_fc_count + (have_missing ? 1 : 0) * 0, fc_count, not_fc_count);
+  if (have_missing) {
+    print_grasp("incomplete: grasp ", missing, arity, " is not proved (no line proves it FC or not FC)");
+    printf(" (about%s)\n", about);
+  } else if (list_problem) printf("incomplete: grasp %s (about%s)\n", list_problem, about);
+  else if (fails) printf("not a proof: %llu of its lines fail (about%s)\n", fails, about);
+  else printf("complete%s (about%s)\n", path[2] ? ": the grasp list is exactly the FC set" : "", about);
+  return fails || have_missing || list_problem ? 1 : 0;
+}
+
 int main(int argc, char **argv) {
   int echo = 0, complete = 0, pos = 0;
   unsigned claimed = 3; /* the arity the user claims: --triples (default) or --pairs */
@@ -160,6 +430,10 @@ int main(int argc, char **argv) {
     else if (!strcmp(argv[a], "--complete")) complete = 1;
     else if (!strcmp(argv[a], "--triples")) claimed = 3;
     else if (!strcmp(argv[a], "--pairs")) claimed = 2;
+    else if (!strcmp(argv[a], "--fingers")) {
+      if (++a == argc || strlen(argv[a]) != 1 || argv[a][0] < '2' || argv[a][0] > '8') return usage();
+      claimed = (unsigned)(argv[a][0] - '0');
+    }
     else if (!strcmp(argv[a], "--max-input")) {
       if (++a == argc || !(max_input = size_arg(argv[a]))) return usage();
     } else if (argv[a][0] == '-' && argv[a][1]) return usage();
@@ -167,6 +441,11 @@ int main(int argc, char **argv) {
     else return usage();
   }
   if (pos < 2 || (pos == 3 && !complete)) return usage();
+  if (spatial_contacts(path[0])) return run_spatial(path, claimed, echo, complete);
+  if (claimed > 3) {
+    fputs("exactgrasp-check: --fingers above 3 needs a spatial contact set\n", stderr);
+    return 2;
+  }
 
   static Input pr, ct, gl; /* static: what main allocates lives until exit */
   open_input(&pr, path[1]);

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <filesystem>
+#include <fstream>
+#include <optional>
 
 #include "exactgrasp/exact/json_tree.hpp"
 #include "exactgrasp/spatial/force_closure.hpp"
@@ -327,30 +330,135 @@ class Validator {
 
 }  // namespace
 
-int contact_set_dimension(std::string_view text, const std::string& name) {
+namespace {
+
+// A forward scan of JSON text far enough to see the first contact's "p" (nothing is converted or
+// kept): 3 or 2, or nullopt when the text ends first (a prefix of a file). Malformed JSON is 2: the
+// planar reader reports it.
+class JsonScan {
+ public:
+  explicit JsonScan(std::string_view s) : s_(s) {
+    if (s_.size() >= 3 && s_.substr(0, 3) == "\xEF\xBB\xBF") i_ = 3;
+  }
+
+  std::optional<int> run() {
+    if (!open('{')) return result();
+    while (true) {
+      std::string key;
+      if (!string(&key) || !punct(':')) return result();
+      if (key == "contacts") return contacts();
+      if (!value() || !next_member('}')) return result();
+    }
+  }
+
+ private:
+  std::optional<int> contacts() {
+    if (!open('[') || !open('{')) return result();
+    while (true) {
+      std::string key;
+      if (!string(&key) || !punct(':')) return result();
+      if (key == "p") {
+        if (!open('[')) return result();
+        int count = 0;
+        ws();
+        if (i_ < s_.size() && s_[i_] == ']') return 2;
+        while (true) {
+          if (!value()) return result();
+          ++count;
+          ws();
+          if (i_ >= s_.size()) return std::nullopt;
+          if (s_[i_] == ']') return count == 3 ? 3 : 2;
+          if (s_[i_++] != ',') return 2;
+        }
+      }
+      if (!value() || !next_member('}')) return result();
+    }
+  }
+  // After a failed step: nullopt if the text ran out, else 2 (malformed, or the shape says planar).
+  std::optional<int> result() const { return !ended_ && i_ >= s_.size() ? std::nullopt : std::optional<int>(2); }
+  void ws() {
+    while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\t' || s_[i_] == '\n' || s_[i_] == '\r')) ++i_;
+  }
+  bool punct(char c) {
+    ws();
+    if (i_ >= s_.size() || s_[i_] != c) return false;
+    ++i_;
+    return true;
+  }
+  bool open(char c) { return punct(c); }
+  // "," then another member (true), or the closing `c` / anything else (false).
+  bool next_member(char c) {
+    ws();
+    if (i_ < s_.size() && s_[i_] == ',') {
+      ++i_;
+      return true;
+    }
+    if (i_ < s_.size() && s_[i_] == c) ended_ = true;  // the object ended: no such key
+    return false;
+  }
+  bool string(std::string* out) {
+    ws();
+    if (i_ >= s_.size() || s_[i_] != '"') return false;
+    for (++i_; i_ < s_.size(); ++i_) {
+      if (s_[i_] == '\\') {
+        if (++i_ < s_.size() && out) *out += s_[i_];
+        continue;
+      }
+      if (s_[i_] == '"') {
+        ++i_;
+        return true;
+      }
+      if (out) *out += s_[i_];
+    }
+    return false;
+  }
+  bool value() {
+    ws();
+    if (i_ >= s_.size()) return false;
+    const char c = s_[i_];
+    if (c == '"') return string(nullptr);
+    if (c == '{' || c == '[') {
+      int depth = 0;
+      while (i_ < s_.size()) {
+        const char d = s_[i_];
+        if (d == '"') {
+          if (!string(nullptr)) return false;
+          continue;
+        }
+        if (d == '{' || d == '[') ++depth;
+        if (d == '}' || d == ']') --depth;
+        ++i_;
+        if (depth == 0) return true;
+      }
+      return false;
+    }
+    const std::size_t start = i_;
+    while (i_ < s_.size() && s_[i_] != ',' && s_[i_] != ']' && s_[i_] != '}' && s_[i_] != ' ' && s_[i_] != '\n' &&
+           s_[i_] != '\t' && s_[i_] != '\r')
+      ++i_;
+    return i_ > start && i_ < s_.size();
+  }
+
+  std::string_view s_;
+  std::size_t i_ = 0;
+  bool ended_ = false;
+};
+
+// The dimension if `text` (the whole file, or a prefix of it when !whole) shows it.
+std::optional<int> dimension_of(std::string_view text, const std::string& name, bool whole) {
   if (is_json_name(name)) {
-    JNode root;
-    try {
-      root = parse_json_tree(text, name);
-    } catch (const InputError&) {
-      return 2;  // the planar reader reports it
-    }
-    if (root.kind != JNode::Kind::Object) return 2;
-    for (std::size_t i = 0; i < root.keys.size(); ++i) {
-      if (root.keys[i].name != "contacts") continue;
-      const JNode& a = root.items[i];
-      if (a.kind != JNode::Kind::Array || a.items.empty() || a.items[0].kind != JNode::Kind::Object) return 2;
-      const JNode& c = a.items[0];
-      for (std::size_t k = 0; k < c.keys.size(); ++k)
-        if (c.keys[k].name == "p")
-          return c.items[k].kind == JNode::Kind::Array && c.items[k].items.size() == 3 ? 3 : 2;
-      return 2;
-    }
+    const auto d = JsonScan(text).run();
+    if (d || !whole) return d;
     return 2;
   }
-  int dim = 2;
+  if (!whole) {  // only complete lines of a prefix
+    const auto nl = text.rfind('\n');
+    text = nl == std::string_view::npos ? std::string_view() : text.substr(0, nl + 1);
+  }
+  std::optional<int> dim;
   try {
     for_each_text_line(text, name, [&](const TextLine& line) {
+      dim = 2;
       if (!line.fields.empty() && is_column_name(unquote(line.fields[0].text))) {
         for (const auto& f : line.fields)
           if (unquote(f.text) == "z") dim = 3;
@@ -361,12 +469,31 @@ int contact_set_dimension(std::string_view text, const std::string& name) {
     });
   } catch (const StopScan&) {
   } catch (const InputError&) {
-    return 2;
+    return 2;  // the planar reader reports it
   }
+  if (!dim && whole) return 2;
   return dim;
 }
 
-int contact_file_dimension(const std::string& path) { return contact_set_dimension(read_file(path), path); }
+}  // namespace
+
+int contact_set_dimension(std::string_view text, const std::string& name) { return *dimension_of(text, name, true); }
+
+int contact_file_dimension(const std::string& path) {
+  // A prefix first (a large planar set is not read twice); the whole file only if it does not tell.
+  // Only regular files: a pipe or a device is read once, by the planar reader (docs/formats.md).
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return 2;
+  std::ifstream in(path, std::ios::binary);
+  if (in) {
+    std::string prefix(std::size_t{1} << 20, '\0');
+    in.read(prefix.data(), static_cast<std::streamsize>(prefix.size()));
+    prefix.resize(static_cast<std::size_t>(in.gcount()));
+    const bool whole = in.eof();
+    if (const auto d = dimension_of(prefix, path, whole)) return *d;
+  }
+  return contact_set_dimension(read_file(path), path);
+}
 
 SpatialSet read_spatial_contacts(std::string_view text, const std::string& name, const SpatialReadOptions& options) {
   SpatialSet set = is_json_name(name) ? Validator(name, options).run(parse_json_tree(text, name))
