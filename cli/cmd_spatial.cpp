@@ -290,7 +290,7 @@ int spatial_check(Args& args) {
       else {
         std::vector<mpz_t> raw(lambda.size());
         for (std::size_t i = 0; i < lambda.size(); ++i) mpz_init_set(raw[i], lambda[i].get_mpz_t());
-        why = egs_fc(core, g.data(), basis, raw[0]);
+        why = egs_fc(core, g.data(), basis, raw[0], 0);
         for (auto& r : raw) mpz_clear(r);
       }
     } else {

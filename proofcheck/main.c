@@ -301,7 +301,7 @@ static int run_spatial(const char *const path[3], unsigned claimed, int echo, in
       }
       for (unsigned long k = 0; k < total; ++k) integer(&pr, need(&pr, "expected a lambda per wrench"), z[k]);
       no_more(&pr);
-      why = egs_fc(c, g, basis, z[0]);
+      why = egs_fc(c, g, basis, z[0], complete);
       is_fc = 1;
       if (echo) {
         print_grasp("f ", g, arity, "");
@@ -411,7 +411,9 @@ static int run_spatial(const char *const path[3], unsigned claimed, int echo, in
     }
     free(listed);
   }
-  printf("grasps %llu proved fc %llu not-fc %llu\n", fc_count + not_fc_count + (have_missing ? 1 : 0) * 0, fc_count, not_fc_count);
+  unsigned long long all = 1; /* C(n, arity) */
+  for (unsigned k = 0; k < arity; ++k) all = n < arity ? 0 : all * (n - k) / (k + 1);
+  printf("grasps %llu proved fc %llu not-fc %llu\n", all, fc_count, not_fc_count);
   if (have_missing) {
     print_grasp("incomplete: grasp ", missing, arity, " is not proved (no line proves it FC or not FC)");
     printf(" (about%s)\n", about);

@@ -149,7 +149,33 @@ static const mpz_t *at(const egs *c, const unsigned long *g, unsigned long k) {
   return NULL;
 }
 
-const char *egs_fc(egs *c, const unsigned long *g, const unsigned long basis[6], mpz_srcptr lambda) {
+/* The rank of k <= 6 wrenches of Z^6 (fraction-free elimination in c->m). */
+static int rank_of(egs *c, const mpz_t *const *v, int k) {
+  for (int r = 0; r < k; ++r)
+    for (int col = 0; col < 6; ++col) mpz_set(c->m[r][col], v[r][col]);
+  mpz_set_ui(c->prev, 1);
+  int rank = 0;
+  for (int col = 0; col < 6 && rank < k; ++col) {
+    int p = rank;
+    while (p < k && !mpz_sgn(c->m[p][col])) ++p;
+    if (p == k) continue;
+    if (p != rank)
+      for (int j = 0; j < 6; ++j) mpz_swap(c->m[p][j], c->m[rank][j]);
+    for (int r = rank + 1; r < k; ++r) {
+      for (int j = col + 1; j < 6; ++j) {
+        mpz_mul(c->t, c->m[rank][col], c->m[r][j]);
+        mpz_submul(c->t, c->m[r][col], c->m[rank][j]);
+        mpz_divexact(c->m[r][j], c->t, c->prev);
+      }
+      mpz_set_ui(c->m[r][col], 0);
+    }
+    mpz_set(c->prev, c->m[rank][col]);
+    ++rank;
+  }
+  return rank;
+}
+
+const char *egs_fc(egs *c, const unsigned long *g, const unsigned long basis[6], mpz_srcptr lambda, int first) {
   const char *why = grasp_problem(c, g);
   if (why) return why;
   const unsigned long total = egs_grasp_wrenches(c, g);
@@ -168,25 +194,21 @@ const char *egs_fc(egs *c, const unsigned long *g, const unsigned long basis[6],
     }
     if (mpz_sgn(c->s)) return "the sum of lambda w is not 0";
   }
-  /* det of the basis by fraction-free elimination (Bareiss) */
-  for (int r = 0; r < 6; ++r)
-    for (int col = 0; col < 6; ++col) mpz_set(c->m[r][col], at(c, g, basis[col])[r]);
-  mpz_set_ui(c->prev, 1);
-  for (int k = 0; k < 6; ++k) {
-    int p = k;
-    while (p < 6 && !mpz_sgn(c->m[p][k])) ++p;
-    if (p == 6) return "the basis wrenches are linearly dependent";
-    if (p != k)
-      for (int col = 0; col < 6; ++col) mpz_swap(c->m[p][col], c->m[k][col]);
-    for (int r = k + 1; r < 6; ++r) {
-      for (int col = k + 1; col < 6; ++col) {
-        mpz_mul(c->t, c->m[k][k], c->m[r][col]);
-        mpz_submul(c->t, c->m[r][k], c->m[k][col]);
-        mpz_divexact(c->m[r][col], c->t, c->prev);
-      }
-      mpz_set_ui(c->m[r][k], 0);
+  const mpz_t *v[6];
+  for (int k = 0; k < 6; ++k) v[k] = at(c, g, basis[k]);
+  if (rank_of(c, v, 6) < 6) return "the basis wrenches are linearly dependent";
+  if (!first) return NULL;
+  /* The lexicographically first independent positions: every position skipped before basis[i]
+   * depends on basis[0 .. i-1]. */
+  int i = 0;
+  for (unsigned long j = 0; j < basis[5]; ++j) {
+    if (j == basis[i]) {
+      ++i;
+      continue;
     }
-    mpz_set(c->prev, c->m[k][k]);
+    for (int k = 0; k < i; ++k) v[k] = at(c, g, basis[k]);
+    v[i] = at(c, g, j);
+    if (rank_of(c, v, i + 1) > i) return "the basis is not the lexicographically first independent one";
   }
   return NULL;
 }

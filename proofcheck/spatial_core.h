@@ -37,8 +37,9 @@ const mpz_t *egs_wrench(const egs *c, unsigned long i, unsigned long k);
 /* The number of wrenches of the grasp g (arity distinct contacts, any order). */
 unsigned long egs_grasp_wrenches(const egs *c, const unsigned long *g);
 
-/* An FC line: `arity` contacts g, six basis positions, one lambda per wrench of the grasp. */
-const char *egs_fc(egs *c, const unsigned long *g, const unsigned long basis[6], mpz_srcptr lambda);
+/* An FC line: `arity` contacts g, six basis positions, one lambda per wrench of the grasp.
+ * first != 0 (complete proofs): the basis must be the lexicographically first independent six. */
+const char *egs_fc(egs *c, const unsigned long *g, const unsigned long basis[6], mpz_srcptr lambda, int first);
 
 /* A not-FC line: six integers v and `arity` contacts g. */
 const char *egs_not_fc(egs *c, mpz_srcptr v, const unsigned long *g);

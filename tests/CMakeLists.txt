@@ -21,6 +21,8 @@ endforeach()
 set_tests_properties(test_html_report PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240)  # 16 browser runs
 # The standalone proof checker: its test runs it, and it must link GMP and the C library only.
 target_compile_definitions(test_proof PRIVATE EXACTGRASP_CHECK_BINARY="$<TARGET_FILE:exactgrasp-check>")
+target_compile_definitions(test_spatial_cli PRIVATE EXACTGRASP_CHECK_BINARY="$<TARGET_FILE:exactgrasp-check>")
+add_dependencies(test_spatial_cli exactgrasp exactgrasp-check)
 target_link_libraries(test_proof PRIVATE exactgrasp_proofcheck)
 add_dependencies(test_proof exactgrasp exactgrasp-check)
 add_test(NAME proofcheck_links_gmp_only

@@ -306,6 +306,7 @@ Decision<D> decide(std::span<const ZVector<D>> w, Method method, std::span<const
     out.by_filter = try_proposal<D>(w, hint, &out);
   }
   if (!out.by_filter) out = decide_exact<D>(w);
+  if (out.fc && out.by_filter) out.basis = as_basis<D>(first_basis<D>(w));  // the canonical basis
   if (auto why = check_decision<D>(out, w))
     throw std::logic_error("spatial force closure: the certificate does not hold: " + *why);
   return out;

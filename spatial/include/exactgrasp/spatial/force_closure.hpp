@@ -23,7 +23,7 @@ namespace exactgrasp::spatial {
 template <int D>
 struct Decision {
   bool fc = false;
-  std::array<std::uint32_t, D> basis{};  // fc: D positions with det[ŵ_b0 … ŵ_b(D-1)] ≠ 0, ascending
+  std::array<std::uint32_t, D> basis{};  // fc: the lexicographically first D independent positions
   std::vector<mpz_class> lambda;         // fc: one coprime integer λ_k > 0 per wrench, Σ λ_k ŵ_k = 0
   ZVector<D> normal{};                   // not fc: primitive v ≠ 0 with v·ŵ_k ≥ 0 for every k
   bool by_filter = false;                // decided by verifying the double proposal (no exact LP)
