@@ -185,9 +185,26 @@ bool try_proposal(std::span<const ZVector<D>> w, std::span<const Scaled<D>> s, D
     out->basis = as_basis<D>(basis);
     return true;
   }
-  // Not FC in doubles: the wrenches the separating plane touches, tightest first; D−1 of them
-  // independent in doubles give the exact normal.
-  const auto y = lp.farkas();
+  // Not FC in doubles: a vertex of {v : v·w_k >= 0, v·Σ_k w_k = 1} (an extreme ray of the dual cone,
+  // so a facet normal of the wrenches' cone: tight on D−1 independent wrenches), by a second double
+  // phase 1 with v = v⁺ − v⁻ and slacks; its tight wrenches, tightest first, give the exact normal.
+  const std::size_t rows_n = n + 1, cols = 2 * D + n;
+  std::vector<double> V(rows_n * cols, 0.0), rhs(rows_n, 0.0);
+  rhs[n] = 1;
+  for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t i = 0; i < D; ++i) {
+      V[k * cols + i] = s[k].w[i];
+      V[k * cols + D + i] = -s[k].w[i];
+      V[n * cols + i] += s[k].w[i];
+      V[n * cols + D + i] -= s[k].w[i];
+    }
+    V[k * cols + 2 * D + k] = -1;
+  }
+  detail::Phase1<double, DoubleSign> dual(V, rhs, rows_n, cols, DoubleSign{});
+  if (!dual.run(50 * (rows_n + cols)) || !dual.feasible()) return false;
+  const auto vertex = dual.solution();
+  std::array<double, D> y{};
+  for (std::size_t i = 0; i < D; ++i) y[i] = vertex[i] - vertex[D + i];
   std::vector<std::pair<double, std::size_t>> order(n);
   for (std::size_t k = 0; k < n; ++k) {
     double p = 0;
