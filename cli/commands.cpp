@@ -63,6 +63,10 @@ const std::string& enumerate_help() {
       "The " + engine_names(is_exact_engine, " and ") + " engines print the same list; " +
       engine_names(is_tolerant_engine, " and ") + " may differ from it\n"
       "on degenerate input (see 'exactgrasp verify').\n\n"
+      "Spatial contact sets (7-field lines x y z nx ny nz mu, a header naming z, or JSON with\n"
+      "3-component p; docs/formats.md \"Spatial contacts and grasps\") are decided in R^6:\n"
+      "  --fingers K            grasps of K contacts (2 to 8; --pairs is 2, default 3)\n"
+      "  --edges-count M        the pyramid's edge count of contacts that give none (default 4)\n\n"
       "Exit status: 0 success, 2 bad input or usage.\n";
   return text;
 }
@@ -218,6 +222,10 @@ const std::vector<Command>& commands() {
        "  --as-double         take the truth of CONTACTS with every number rounded to the nearest\n"
        "                      double (MPFR): if the differences vanish, the other tool's arithmetic\n"
        "                      was right and its input was not what you thought\n\n"
+       "Spatial contact sets (7-field lines x y z nx ny nz mu, a header naming z, or JSON with\n"
+       "3-component p; docs/formats.md \"Spatial contacts and grasps\") are decided in R^6:\n"
+       "  --fingers K            grasps of K contacts (2 to 8; --pairs is 2, default 3)\n"
+       "  --edges-count M        the pyramid's edge count of contacts that give none (default 4)\n\n"
        "Exit status: 0 iff M = E = 0; 1 if there are differences; 2 bad input or usage (tolerated\n"
        "and unlisted grasps are not differences).\n",
        cmd_verify},
@@ -300,6 +308,10 @@ const std::vector<Command>& commands() {
        "every FC line, then the covers that prove a grasp no other line proves.\n"
        "GRASPS is read as verify reads it: --header, --columns LIST, --one-based, --ids (the\n"
        "certificates' grasp arrays stay 0-based: the proof format that 'check' reads).\n\n"
+       "Spatial contact sets (7-field lines x y z nx ny nz mu, a header naming z, or JSON with\n"
+       "3-component p; docs/formats.md \"Spatial contacts and grasps\") are decided in R^6:\n"
+       "  --fingers K            grasps of K contacts (2 to 8; --pairs is 2, default 3)\n"
+       "  --edges-count M        the pyramid's edge count of contacts that give none (default 4)\n\n"
        "Exit status: 0 success, 2 bad input or usage.\n",
        cmd_certify},
       {"check", "re-check certificates with nothing but exact arithmetic",
@@ -317,6 +329,10 @@ const std::vector<Command>& commands() {
        "'incomplete: grasp i j k ...' (the first problem). Its table takes a byte per grasp, C(n, 3)\n"
        "(C(n, 2)) bytes: a CONTACTS whose table exceeds --max-memory S (e.g. 512M, 24G; default:\n"
        "physical memory) is refused at its first contact too many, exit 2.\n\n"
+       "Spatial contact sets (7-field lines x y z nx ny nz mu, a header naming z, or JSON with\n"
+       "3-component p; docs/formats.md \"Spatial contacts and grasps\") are decided in R^6:\n"
+       "  --fingers K            grasps of K contacts (2 to 8; --pairs is 2, default 3)\n"
+       "  --edges-count M        the pyramid's edge count of contacts that give none (default 4)\n\n"
        "Exit status: 0 iff every certificate holds (--complete: and the proof is complete);\n"
        "1 otherwise, or no certificate at all; 2 bad input or usage.\n",
        cmd_check},
