@@ -1,5 +1,5 @@
 # `cmake --install build --prefix P`: bin/exactgrasp, share/exactgrasp/suite, the public headers, the libraries, and the
-# CMake package lib/cmake/exactgrasp (find_package(exactgrasp) → exactgrasp::engine, ::exact, ::fast,
+# CMake package lib/cmake/exactgrasp (find_package(exactgrasp) → exactgrasp::engine, ::exact, ::fast, ::spatial,
 # ::verify, ::fuzz and the umbrella exactgrasp::exactgrasp). docs/library.md.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -12,7 +12,7 @@ install(TARGETS ${exactgrasp_libraries} EXPORT exactgrasp-targets
 install(TARGETS exactgrasp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The frozen conformance suite (docs/suite.md): bin/exactgrasp finds it at ../share/exactgrasp/suite.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/suite/ DESTINATION ${CMAKE_INSTALL_DATADIR}/exactgrasp/suite)
-foreach(folder engine exact fast verify fuzz api)
+foreach(folder engine exact fast verify spatial fuzz api)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${folder}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
           FILES_MATCHING PATTERN "*.hpp")
 endforeach()

@@ -10,6 +10,7 @@ binary value: ``0.1`` is 3602879701896397/36028797018963968, not 1/10 — pass `
 Bad input raises ``InputError`` (a ``ValueError``) with the message the command line prints.
 """
 import builtins as _builtins
+import json as _json
 import math as _math
 import numbers as _numbers
 import os as _os
@@ -19,12 +20,13 @@ from fractions import Fraction
 import numpy as _np
 
 from . import _core
-from ._core import Certificate, Contacts, Difference, Generated, InputError, VerifyReport, families
+from ._core import Certificate, Contacts, Difference, Generated, InputError, SpatialContacts, VerifyReport, families
 
 __version__ = _core.__version__
 __all__ = [
     "Certificate", "CheckReport", "Contacts", "Difference", "Fraction", "Generated", "InputError", "Margin",
-    "VerifyReport", "certify", "check", "contacts", "enumerate", "families", "fc_pairs", "fc_triples",
+    "SpatialContacts", "VerifyReport", "certify", "check", "contacts", "enumerate", "families", "fc_grasps", "fc_pairs",
+    "fc_triples",
     "generate", "is_force_closure", "margin", "parse", "quality", "Quality", "read", "verify",
 ]
 
@@ -94,12 +96,22 @@ _NORMAL_FIELDS = ("p[0]", "p[1]", "n[0]", "n[1]", "mu")
 _EDGE_FIELDS = ("p[0]", "p[1]", "edges[0][0]", "edges[0][1]", "edges[1][0]", "edges[1][1]")
 
 
-def contacts(positions, normals=None, mu=None, *, edges=None, ids=None, source="<python>"):
+def contacts(positions, normals=None, mu=None, *, edges=None, gamma=None, edges_count=None, ids=None,
+             source="<python>"):
     """A contact set from arrays: positions (n, 2) with normals (n, 2) and mu (n,) (or one mu for
     all), or positions with explicit cone edges (n, 2, 2) ([c][0] left, [c][1] right).
 
+    Spatial (docs/spatial.md): positions (n, 3) with normals (n, 3) and mu (the rational pyramid of
+    `edges_count` edges, default 4), or explicit edges (n, m, 3) (a list of per-contact lists of
+    3-vectors may have different m; normals optional then); gamma (n,) or one value: soft fingers.
+    Returns a SpatialContacts.
+
     Exact input: ints, Fractions, strings ("0.1" is 1/10); floats at their exact binary value.
     """
+    if _np.ndim(positions) == 2 and _np.shape(positions)[1] == 3:
+        return _spatial_contacts(positions, normals, mu, edges, gamma, edges_count, ids, source)
+    if gamma is not None or edges_count is not None:
+        raise InputError("<python>: gamma and edges_count are for spatial contacts (positions (n, 3))")
     pos = _rows("positions", positions, None, (2,))
     n = len(pos)
     rows = []
@@ -125,9 +137,71 @@ def contacts(positions, normals=None, mu=None, *, edges=None, ids=None, source="
     return _core._contacts_from_text(rows, id_list, source)  # repeated ids: the reader's error
 
 
+def _spatial_contacts(positions, normals, mu, edges, gamma, edges_count, ids, source):
+    """A SpatialContacts from arrays, through the spatial JSON reader (its checks and messages)."""
+    pos = _rows("positions", positions, None, (3,))
+    n = len(pos)
+
+    def per_contact(name, v):
+        if v is None:
+            return [None] * n
+        if _np.ndim(v) == 0:
+            return [v] * n
+        return [r[0] for r in _rows(name, v, n, ())]
+
+    def vec(v, where):
+        return [_text(x, f"{where}[{k}]") for k, x in _builtins.enumerate(v)]
+
+    if edges is None and (normals is None or mu is None):
+        raise InputError("<python>: spatial contacts need normals and mu (or edges)")
+    if edges is not None and mu is not None:
+        raise InputError("<python>: give normals and mu, or edges, not both")
+    nn = _rows("normals", normals, n, (3,)) if normals is not None else [None] * n
+    mus, gammas = per_contact("mu", mu), per_contact("gamma", gamma)
+    if edges is not None and len(edges) != n:
+        raise InputError(f"<python>: edges: one list of edges per contact: {n} contacts, {len(edges)} lists")
+    id_list = None if ids is None else [str(i) for i in ids]
+    if id_list is not None and len(id_list) != n:
+        raise InputError(f"<python>: ids: one id per contact: {n} contacts, {len(id_list)} ids")
+    out = []
+    for c in range(n):
+        d = {"p": vec(pos[c], f"contacts[{c}].p")}
+        if nn[c] is not None:
+            d["n"] = vec(nn[c], f"contacts[{c}].n")
+        if edges is not None:
+            d["edges"] = [vec(_np.asarray(e, dtype=object).reshape(-1).tolist(), f"contacts[{c}].edges[{j}]")
+                          for j, e in _builtins.enumerate(edges[c])]
+        else:
+            d["mu"] = _text(mus[c], f"contacts[{c}].mu")
+        if gammas[c] is not None:
+            d["gamma"] = _text(gammas[c], f"contacts[{c}].gamma")
+        if id_list is not None:
+            d["id"] = id_list[c]
+        out.append(d)
+    count = 4 if edges_count is None else edges_count
+    if isinstance(count, bool) or not isinstance(count, _numbers.Integral):
+        raise TypeError(f"edges_count must be an int, got {type(count).__name__}")
+    return _core._spatial_parse(_json.dumps({"contacts": out}), source + ".json", int(count))
+
+
+def fc_grasps(contacts, fingers, *, threads=1):
+    """Every FC grasp of `fingers` contacts (2 to 8) of a spatial set, lexicographic, as a
+    (K, fingers) int32 array (docs/spatial.md: exact, the filtered test in R^6)."""
+    c = _as_contacts(contacts)
+    if not isinstance(c, SpatialContacts):
+        raise TypeError("fc_grasps takes spatial contacts (positions (n, 3)); planar sets: fc_triples, fc_pairs")
+    if isinstance(fingers, bool) or not isinstance(fingers, _numbers.Integral):
+        raise TypeError(f"fingers must be an int, got {type(fingers).__name__}")
+    return _core._spatial_fc(c, int(fingers), _threads(threads))
+
+
 def read(path, *, as_double=False):
-    """Any contact file the command line reads (.json, or plain text); the same errors."""
-    return _core._read(_os.fspath(path), as_double)
+    """Any contact file the command line reads (.json, or plain text); the same errors. A spatial
+    file (docs/formats.md "Spatial contacts and grasps") gives a SpatialContacts."""
+    p = _os.fspath(path)
+    if _core._spatial_dimension(p) == 3:
+        return _core._spatial_read(p, as_double)
+    return _core._read(p, as_double)
 
 
 def parse(text, name="<text>"):
@@ -136,13 +210,13 @@ def parse(text, name="<text>"):
 
 
 def _as_contacts(c):
-    if isinstance(c, Contacts):
+    if isinstance(c, (Contacts, SpatialContacts)):
         return c
     if isinstance(c, Generated):
         return c.contacts
     if isinstance(c, (str, _os.PathLike)):
         return read(c)
-    raise TypeError("expected exactgrasp.Contacts (from contacts(), read() or generate()) or a path")
+    raise TypeError("expected exactgrasp.Contacts or SpatialContacts (from contacts(), read() or generate()) or a path")
 
 
 def _tol(tolerance):
@@ -182,6 +256,10 @@ def enumerate(contacts, engine="fast", *, pairs=False, tolerance=None, threads=1
     `shard=(k, N)`: only the grasps whose smallest index is in shard k of N (`enumerate --shard
     k/N`'s cut): the N shards' arrays, concatenated in order, are the whole array."""
     c = _as_contacts(contacts)
+    if isinstance(c, SpatialContacts):  # the filtered exact test in R^6 (docs/spatial.md)
+        if engine not in ("exact", "brute", "fast") or tolerance is not None or shard is not None:
+            raise InputError("<python>: spatial contacts: only the exact test (no engine choice, tolerance or shard)")
+        return _core._spatial_fc(c, 2 if pairs else 3, _threads(threads))
     if pairs:
         return _core._fc_pairs(c, engine, _tol(tolerance), _shard(shard))
     return _core._fc_triples(c, engine, _tol(tolerance), _threads(threads), _shard(shard))
@@ -196,6 +274,8 @@ def fc_triples(contacts, engine="exact", *, tolerance=None, threads=1, shard=Non
     the metric, the other parameters as for quality()), and the K of largest eps, best first, ties
     in lexicographic order (within the shard, with `shard`)."""
     a = enumerate(contacts, engine, tolerance=tolerance, threads=threads, shard=shard)
+    if (min_quality is not None or top is not None) and isinstance(_as_contacts(contacts), SpatialContacts):
+        raise InputError("<python>: quality is planar only (spatial contacts: no min_quality or top)")
     if min_quality is not None or top is not None:
         if top is not None and (isinstance(top, bool) or not isinstance(top, _numbers.Integral) or top <= 0):
             raise ValueError(f"top must be a positive integer, got {top!r}")
@@ -241,7 +321,10 @@ def _grasp(g, name="grasp"):
 
 def is_force_closure(contacts, grasp):
     """Whether the contacts `grasp` (any number of indices) together are force closure. Exact."""
-    return _core._is_force_closure(_as_contacts(contacts), _grasp(grasp))
+    c = _as_contacts(contacts)
+    if isinstance(c, SpatialContacts):
+        return _core._spatial_is_fc(c, _grasp(grasp))
+    return _core._is_force_closure(c, _grasp(grasp))
 
 
 class Margin:

@@ -26,6 +26,9 @@
 #include "exactgrasp/verify/certificate_io.hpp"
 #include "exactgrasp/verify/grasp_list.hpp"
 #include "exactgrasp/verify/grasp_writer.hpp"
+#include "exactgrasp/spatial/certificate.hpp"
+#include "exactgrasp/spatial/enumerate.hpp"
+#include "exactgrasp/spatial/reader.hpp"
 
 namespace py = pybind11;
 using namespace exactgrasp;
@@ -387,6 +390,65 @@ PYBIND11_MODULE(_core, m) {
   m.def("_fc_triples", &triples_array, py::arg("contacts"), py::arg("engine"), py::arg("tolerance"), py::arg("threads"),
         py::arg("shard"));
   m.def("_fc_pairs", &pairs_array, py::arg("contacts"), py::arg("engine"), py::arg("tolerance"), py::arg("shard"));
+
+  // Spatial contact sets (docs/spatial.md, docs/python.md "Spatial grasps").
+  using ZVector6 = spatial::ZVector<6>;
+  py::class_<spatial::SpatialSet>(m, "SpatialContacts", "A spatial contact set (exact; docs/spatial.md).")
+      .def("__len__", &spatial::SpatialSet::size)
+      .def("text", [](const spatial::SpatialSet& s) { return spatial::canonical_contacts(s); },
+           "The canonical contact text exactgrasp-check reads (certify --contacts-out).")
+      .def("edge_counts", [](const spatial::SpatialSet& s) {
+        std::vector<std::size_t> counts;
+        for (const auto& c : s.contacts) counts.push_back(c.edges.size());
+        return counts;
+      }, "The number of cone edges of each contact.")
+      .def("__repr__", [](const spatial::SpatialSet& s) {
+        return "<exactgrasp.SpatialContacts n=" + std::to_string(s.size()) + ">";
+      });
+  m.def("_spatial_dimension", [](const std::string& path) { return spatial::contact_file_dimension(path); });
+  m.def("_spatial_read", [](const std::string& path, bool as_double) {
+    spatial::SpatialReadOptions o;
+    o.base.as_double = as_double;
+    return spatial::read_spatial_contact_file(path, o);
+  });
+  m.def("_spatial_parse", [](const std::string& text, const std::string& name, int edges_count) {
+    spatial::SpatialReadOptions o;
+    o.edges_count = edges_count;
+    return spatial::read_spatial_contacts(text, name, o);
+  });
+  m.def("_spatial_fc", [](const spatial::SpatialSet& s, std::size_t fingers, unsigned threads) {
+    if (fingers < 2 || fingers > 8)
+      throw InputError(Where{"<python>", 0, 0, "fingers"}, "fingers: expected an integer from 2 to 8, got " + std::to_string(fingers));
+    if (threads < 1 || threads > 1024)
+      throw InputError(Where{"<python>", 0, 0, "threads"}, "threads: expected an integer from 1 to 1024, got " + std::to_string(threads));
+    std::vector<std::int32_t> out;
+    {
+      py::gil_scoped_release release;
+      const auto prepared = spatial::prepare(s);
+      spatial::for_each_grasp(prepared, fingers, [&](std::span<const std::uint32_t> g, const spatial::Decision<6>& d) {
+        if (d.fc) out.insert(out.end(), g.begin(), g.end());
+      }, threads);
+    }
+    py::array_t<std::int32_t> a({static_cast<py::ssize_t>(out.size() / fingers), static_cast<py::ssize_t>(fingers)});
+    std::copy(out.begin(), out.end(), a.mutable_data());
+    return a;
+  });
+  m.def("_spatial_is_fc", [](const spatial::SpatialSet& s, const std::vector<long long>& g) {
+    std::vector<std::uint32_t> grasp;
+    for (auto i : g) {
+      if (i < 0 || static_cast<std::size_t>(i) >= s.size())
+        throw InputError(Where{"<python>", 0, 0, "grasp"}, "contact index " + std::to_string(i) + " is out of range: the set has " +
+                                                               std::to_string(s.size()) + " contacts");
+      grasp.push_back(static_cast<std::uint32_t>(i));
+    }
+    std::sort(grasp.begin(), grasp.end());
+    if (std::adjacent_find(grasp.begin(), grasp.end()) != grasp.end())
+      throw InputError(Where{"<python>", 0, 0, "grasp"}, "a contact is repeated in the grasp");
+    py::gil_scoped_release release;
+    std::vector<ZVector6> z;
+    for (const auto& w : spatial::grasp_wrenches(s, grasp)) z.push_back(spatial::primitive<6>(w));
+    return spatial::decide<6>(z).fc;
+  });
 
   m.def("_is_force_closure", [](const ContactSet& s, const std::vector<long long>& g) {
     const Grasp grasp = grasp_of(s, g, kPython);

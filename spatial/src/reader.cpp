@@ -496,6 +496,7 @@ int contact_file_dimension(const std::string& path) {
 }
 
 SpatialSet read_spatial_contacts(std::string_view text, const std::string& name, const SpatialReadOptions& options) {
+  edge_count(Q(options.edges_count), Where{name, 0, 0, "edges_count"});  // the default's range, for callers in code
   SpatialSet set = is_json_name(name) ? Validator(name, options).run(parse_json_tree(text, name))
                                       : read_text(text, name, options);
   check_ids(set);
