@@ -3,6 +3,7 @@
 //   bench_spatial [N] [FAMILY]   (default 24 random-ish contacts on a sphere; FAMILY as in
 //   fuzz/spatial_families.hpp, e.g. box-grid)
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   for (auto method : {spatial::Method::filtered, spatial::Method::exact_lp}) {
     std::uint64_t tests = 0, fc = 0, filtered = 0;
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     spatial::for_each_grasp(
         prepared, 3,
         [&](std::span<const std::uint32_t>, const spatial::Decision<6>& d) {
@@ -39,10 +41,11 @@ int main(int argc, char** argv) {
         },
         1, method);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("%s n=%zu family=%s triples=%llu fc=%llu by-filter=%llu seconds=%.3f tests/s=%.0f\n",
+    const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+    std::printf("%s n=%zu family=%s triples=%llu fc=%llu by-filter=%llu wall=%.3fs cpu=%.3fs tests/cpu-s=%.0f\n",
                 method == spatial::Method::filtered ? "filtered" : "exact-lp", n, family.c_str(),
                 static_cast<unsigned long long>(tests), static_cast<unsigned long long>(fc),
-                static_cast<unsigned long long>(filtered), s, static_cast<double>(tests) / s);
+                static_cast<unsigned long long>(filtered), s, cpu, static_cast<double>(tests) / cpu);
   }
   return 0;
 }

@@ -181,7 +181,8 @@ TEST_CASE("bad contact sets, plain text") {
   const std::string zeron = ok + "1 1 0 0 1/2\n";
   const std::string five = ok + "1 2 3 4 abc\n";
   const std::string four = ok + "1 2 3 4\n";
-  const std::string seven = "0 0 0 1 1/2 7 8\n";
+  // 8 fields: since issue 25 a first line of 7 fields is a spatial contact (docs/formats.md).
+  const std::string seven = "0 0 0 1 1/2 7 8 9\n";
   const std::string opposite = ok + "0 0 1 0 -1 0\n";
   const std::string opposite2 = ok + "0 0 -2 3 4 -6\n";
   const std::string zeroedge = ok + "0 0 1 0 0 0\n";
@@ -213,7 +214,7 @@ TEST_CASE("bad contact sets, plain text") {
       {"zero normal", "zeron.txt", zeron, Kind::Contacts, "zeron.txt:2:5: field 3 (nx): ", "zero vector"},
       {"a 5-field line with a bad field", "abc.txt", five, Kind::Contacts, "abc.txt:2:9: field 5 (mu): ", "'abc'"},
       {"a 4-field line", "four.txt", four, Kind::Contacts, "four.txt:2:8: field 5: ", "missing field"},
-      {"a 7-field line", "seven.txt", seven, Kind::Contacts, "seven.txt:1:15: field 7: ", "unexpected field"},
+      {"an 8-field line", "seven.txt", seven, Kind::Contacts, "seven.txt:1:15: field 7: ", "unexpected field"},
       {"edges spanning exactly pi", "opp.txt", opposite, Kind::Contacts,
        "opp.txt:2:5: fields 3-6 (lx ly rx ry): ", "opposite"},
       {"edges spanning pi, scaled", "opp2.txt", opposite2, Kind::Contacts,
@@ -314,7 +315,9 @@ TEST_CASE("bad contact sets, JSON") {
       {"mu with edges", "muedges.json", mu_edges, Kind::Contacts,
        "muedges.json:" + place(mu_edges, "\"mu\"") + ": contacts[0].mu: ", "edges"},
       {"no position", "nop.json", no_p, Kind::Contacts, "nop.json:" + place(no_p, "{\"n\"") + ": contacts[0].p: ", "\"p\""},
-      {"a 3-d position", "p3.json", p3, Kind::Contacts, "p3.json:" + place(p3, "[0,0,0]") + ": contacts[0].p: ", "2"},
+      // Since issue 25 a 3-d position makes the set spatial (docs/formats.md "Which files are
+      // spatial"): the 2-d normal is then the error, saying why.
+      {"a 3-d position", "p3.json", p3, Kind::Contacts, "p3.json:" + place(p3, "[0,1]") + ": contacts[0].n: ", "the set is spatial"},
       {"a position as one string", "pstr.json", p_str, Kind::Contacts,
        "pstr.json:" + place(p_str, "\"0 0\"") + ": contacts[0].p: ", "string"},
       {"mu true", "mub.json", mu_bool, Kind::Contacts, "mub.json:" + place(mu_bool, "true") + ": contacts[0].mu: ", "expected"},

@@ -156,6 +156,10 @@ def _spatial_contacts(positions, normals, mu, edges, gamma, edges_count, ids, so
         raise InputError("<python>: spatial contacts need normals and mu (or edges)")
     if edges is not None and mu is not None:
         raise InputError("<python>: give normals and mu, or edges, not both")
+    if normals is not None and _np.ndim(normals) == 2 and _np.shape(normals)[1] != 3:
+        raise InputError(f"<python>: normals: expected an array of shape (n, 3) (positions of shape {_np.shape(positions)}: "
+                         f"spatial contacts), got shape {_np.shape(normals)}; planar contacts have positions and normals "
+                         "of shape (n, 2)")
     nn = _rows("normals", normals, n, (3,)) if normals is not None else [None] * n
     mus, gammas = per_contact("mu", mu), per_contact("gamma", gamma)
     if edges is not None and len(edges) != n:

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <stdexcept>
 
@@ -25,8 +26,54 @@ struct ZMatrix {
 // pivots the columns that raise the rank, left to right. Afterwards row i (< rank) has its pivot in
 // column piv[i], every pivot equals the same nonzero d (returned through *d), and the other entries
 // of pivot columns are 0. Returns the pivot columns.
+__extension__ typedef __int128 I128;  // GCC/Clang: products of two int64 values, exactly
+constexpr std::int64_t kSmall = std::int64_t{1} << 62;  // |entries| below this: |p·a − f·b| < 2^125
+
+// gauss_jordan in int64 with 128-bit products, when every entry and every result is below 2^62 in
+// magnitude (small contact coordinates: grids, boxes, axis normals); false, M untouched, otherwise.
+bool gauss_jordan_small(ZMatrix& M, std::size_t pivot_cols, mpz_class* d, std::vector<std::size_t>* piv) {
+  thread_local std::vector<std::int64_t> a;
+  a.resize(M.a.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (!mpz_fits_slong_p(M.a[k].get_mpz_t())) return false;
+    a[k] = mpz_get_si(M.a[k].get_mpz_t());
+    if (a[k] >= kSmall || a[k] <= -kSmall) return false;
+  }
+  const auto at = [&](std::size_t i, std::size_t j) -> std::int64_t& { return a[i * M.cols + j]; };
+  piv->clear();
+  std::int64_t prev = 1;
+  std::size_t k = 0;
+  for (std::size_t c = 0; c < pivot_cols && k < M.rows; ++c) {
+    std::size_t r = k;
+    while (r < M.rows && at(r, c) == 0) ++r;
+    if (r == M.rows) continue;
+    if (r != k)
+      for (std::size_t j = 0; j < M.cols; ++j) std::swap(at(r, j), at(k, j));
+    const std::int64_t p = at(k, c);
+    for (std::size_t i = 0; i < M.rows; ++i) {
+      if (i == k) continue;
+      const std::int64_t f = at(i, c);
+      for (std::size_t j = 0; j < M.cols; ++j) {
+        if (j == c) continue;
+        const I128 q = (static_cast<I128>(p) * at(i, j) - static_cast<I128>(f) * at(k, j)) / prev;  // exact
+        if (q >= kSmall || q <= -kSmall) return false;
+        at(i, j) = static_cast<std::int64_t>(q);
+      }
+      at(i, c) = 0;
+    }
+    prev = p;
+    piv->push_back(c);
+    ++k;
+  }
+  for (std::size_t e = 0; e < a.size(); ++e) M.a[e] = static_cast<long>(a[e]);
+  *d = static_cast<long>(prev);
+  return true;
+}
+
 std::vector<std::size_t> gauss_jordan(ZMatrix& M, std::size_t pivot_cols, mpz_class* d) {
   std::vector<std::size_t> piv;
+  if (gauss_jordan_small(M, pivot_cols, d, &piv)) return piv;
+  piv.clear();
   mpz_class prev = 1, t;
   std::size_t k = 0;
   for (std::size_t c = 0; c < pivot_cols && k < M.rows; ++c) {
