@@ -288,10 +288,10 @@ int spatial_check(Args& args) {
       const auto lambda = numbers("lambda", 0);
       if (lambda.size() != egs_grasp_wrenches(core, g.data())) why = "one lambda per wrench of the grasp is needed";
       else {
-        std::vector<mpz_t> raw(lambda.size());
-        for (std::size_t i = 0; i < lambda.size(); ++i) mpz_init_set(raw[i], lambda[i].get_mpz_t());
-        why = egs_fc(core, g.data(), basis, raw[0], 0);
-        for (auto& r : raw) mpz_clear(r);
+        std::vector<__mpz_struct> raw(lambda.size());  // consecutive, as the C core reads them
+        for (std::size_t i = 0; i < lambda.size(); ++i) mpz_init_set(&raw[i], lambda[i].get_mpz_t());
+        why = egs_fc(core, g.data(), basis, raw.data(), 0);
+        for (auto& r : raw) mpz_clear(&r);
       }
     } else {
       const auto v = numbers("normal", 6);

@@ -365,7 +365,7 @@ static int run_spatial(const char *const path[3], unsigned claimed, int echo, in
   const char *list_problem = NULL;
   static char list_msg[200];
   if (path[2] && !have_missing) {
-    unsigned long *listed = NULL;
+    static unsigned long *listed; /* static: what main allocates lives until exit */
     unsigned long long ln = 0, lcap = 0;
     open_input(&gl, path[2]);
     gl.last_newline_optional = 1;
@@ -409,7 +409,6 @@ static int run_spatial(const char *const path[3], unsigned claimed, int echo, in
       if (o <= 0) ++a;
       if (o >= 0) ++b;
     }
-    free(listed);
   }
   unsigned long long all = 1; /* C(n, arity) */
   for (unsigned k = 0; k < arity; ++k) all = n < arity ? 0 : all * (n - k) / (k + 1);
