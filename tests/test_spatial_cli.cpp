@@ -272,3 +272,41 @@ TEST_CASE("exactgrasp-check in R^6: complete proofs accepted; every tampering re
     }
   }
 }
+
+TEST_CASE("mutated spatial contact files: exit 0 or 2 with file:line:column, never a crash or exit 3") {
+  TempDir dir;
+  const std::vector<std::string> bases = {cli_test::slurp(cli_test::data("spatial/soft2.json")),
+                                          cli_test::slurp(cli_test::data("spatial/cube6.txt"))};
+  const std::string alphabet = "0123456789-+./eE,[]{}\": \nxyzn#";
+  std::uint64_t state = 25;
+  const auto next = [&](std::uint64_t m) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (state >> 33) % m;
+  };
+  const int runs = cli_test::sanitized() ? 40 : 200;
+  int ok = 0, bad = 0;
+  for (int t = 0; t < runs; ++t) {
+    const bool json = t % 2 == 0;
+    std::string text = bases[json ? 0 : 1];
+    for (std::uint64_t k = 0, edits = 1 + next(3); k < edits; ++k) {
+      const auto at = next(text.size());
+      switch (next(3)) {
+        case 0: text[at] = alphabet[next(alphabet.size())]; break;
+        case 1: text.erase(at, 1 + next(3)); break;
+        default: text.insert(at, 1, alphabet[next(alphabet.size())]); break;
+      }
+    }
+    const std::string name = json ? "m.json" : "m.txt";
+    dir.write(name, text);
+    const auto r = run(dir, {"enumerate", "--pairs", name});  // --pairs: a mutation may make the set planar
+    CLI_REQUIRE_CLEAN(r);
+    CHECK_MESSAGE((r.status == 0 || r.status == 2), r);
+    if (r.status == 2) {
+      CHECK_MESSAGE(cli_test::starts_with(r.err, "exactgrasp enumerate: " + name + ":"), r);
+      ++bad;
+    } else {
+      ++ok;
+    }
+  }
+  MESSAGE("mutated files: read ", ok, ", refused ", bad);
+}
