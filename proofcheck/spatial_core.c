@@ -15,30 +15,30 @@ struct egs {
 
 egs *egs_new(unsigned long n, unsigned arity) {
   egs *c = calloc(1, sizeof *c);
-  if (!c || arity < 1 || arity > 8) return free(c), NULL;
+  if (!c || arity < 1 || arity > 8) return free(c), NULL; /* before any mpz is initialised */
   c->n = n, c->arity = arity;
-  c->count = calloc(n + 1, sizeof *c->count);
-  c->w = calloc(n + 1, sizeof *c->w);
-  if (!c->count || !c->w) return egs_free(c), NULL;
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) mpz_init(c->m[i][j]);
   mpz_inits(c->s, c->t, c->prev, NULL);
+  c->count = calloc(n + 1, sizeof *c->count);
+  c->w = calloc(n + 1, sizeof *c->w);
+  if (!c->count || !c->w) return egs_free(c), NULL;
   return c;
 }
 
 void egs_free(egs *c) {
   if (!c) return;
-  if (c->w) {
+  if (c->w && c->count) {
     for (unsigned long i = 0; i < c->n; ++i) {
       for (unsigned long k = 0; c->w[i] && k < c->count[i]; ++k)
         for (int j = 0; j < 6; ++j) mpz_clear(c->w[i][k][j]);
       free(c->w[i]);
     }
-    free(c->w);
-    for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < 6; ++j) mpz_clear(c->m[i][j]);
-    mpz_clears(c->s, c->t, c->prev, NULL);
   }
+  free(c->w);
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) mpz_clear(c->m[i][j]);
+  mpz_clears(c->s, c->t, c->prev, NULL);
   free(c->count);
   free(c);
 }
