@@ -115,6 +115,19 @@ TEST_CASE("known spatial grasps: hard pairs cannot resist torque about their lin
   std::vector<Wrench6> wf = contact_wrenches(fa);
   for (const auto& x : contact_wrenches(fb)) wf.push_back(x);
   CHECK_FALSE(fc_all_ways(wf));
+  // On the boundaries and just off them: gamma = 0 (hard) and mu = 0 are not FC, 2^-60 of either
+  // (with the other positive) is.
+  const Q tiny(1, mpz_class(1) << 60);
+  const auto pair_fc = [&](const Q& mu, const Q& gamma) {
+    std::vector<Wrench6> v = contact_wrenches(hard({-1, 0, 0}, {1, 0, 0}, mu, 4, gamma));
+    for (const auto& x : contact_wrenches(hard({1, 0, 0}, {-1, 0, 0}, mu, 4, gamma))) v.push_back(x);
+    return fc_all_ways(v);
+  };
+  CHECK_FALSE(pair_fc(qq(1, 2), 0));
+  CHECK(pair_fc(qq(1, 2), tiny));
+  CHECK_FALSE(pair_fc(0, qq(1, 10)));
+  CHECK(pair_fc(tiny, qq(1, 10)));
+  CHECK(pair_fc(tiny, tiny));
   // Three hard contacts on one line are not FC; moving the middle one off the line by 1/2^60 with
   // a normal that pins the torque makes a triple of a different set, still decided the same by all.
   const auto c1 = hard({-1, 0, 0}, {1, 0, 0}, 1), c2 = hard({1, 0, 0}, {-1, 0, 0}, 1), c3 = hard({0, 0, 0}, {0, 0, 1}, 1);

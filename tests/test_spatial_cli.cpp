@@ -101,6 +101,12 @@ TEST_CASE("the dimension rule: 7 fields or a header naming z is spatial; mixing 
   CHECK(contains(err("0 0 0 0 0 1 1e99999999999\n", "h.txt"), "h.txt:1:13: field 7 (mu):"));
   CHECK(contains(err("x y z nx ny nz mu edges_count\n0 0 0 0 0 1 1 2\n", "e.txt"),
                  "e.txt:2:15: field 8 (edges_count): the pyramid's edge count must be an integer from 3 to 64, got 2"));
+  // the edge count's range, on and just off both ends
+  CHECK(err("x y z nx ny nz mu edges_count\n0 0 0 0 0 1 1 3\n0 0 0 0 0 1 1 64\n", "e.txt").empty());
+  CHECK(contains(err("x y z nx ny nz mu edges_count\n0 0 0 0 0 1 1 65\n", "e.txt"), "from 3 to 64, got 65"));
+  CHECK(contains(err("x y z nx ny nz mu edges_count\n0 0 0 0 0 1 1 7/2\n", "e.txt"), "from 3 to 64, got 7/2"));
+  CHECK(err("0 0 0 0 0 1 0\n", "m0.txt").empty());  // mu = 0: frictionless
+  CHECK(contains(err("0 0 0 0 0 1 -1/1000000000000000000000\n", "m1.txt"), "must be >= 0"));
   CHECK(contains(err("{\"contacts\": [{\"p\": [0, 0, 0], \"n\": [0, 0, 1], \"mu\": 1}, {\"p\": [0, 0], \"n\": [0, 1], \"mu\": 1}]}", "j.json"),
                  "j.json:1:64: contacts[1].p: expected a position [x, y, z]: an array of 3 numbers"));
   CHECK(contains(err("{\"contacts\": [{\"p\": [0, 0, 0], \"edges\": [[1, 0, 0], [-1, 0, 0]]}]}", "l.json"),
