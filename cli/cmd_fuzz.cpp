@@ -12,6 +12,11 @@
 #include "exactgrasp/exact/reader.hpp"
 #include "exactgrasp/fuzz/campaign.hpp"
 #include "exactgrasp/fuzz/engines.hpp"
+#include "exactgrasp/fuzz/spatial_against.hpp"
+#include "exactgrasp/fuzz/spatial_families.hpp"
+#include "exactgrasp/spatial/contact.hpp"
+#include "io.hpp"
+#include <filesystem>
 #include "exactgrasp/verify/verify.hpp"
 
 namespace exactgrasp::cli {
@@ -58,14 +63,61 @@ double parse_seconds(const std::string& name, const std::string& text) {
   return d;
 }
 
+// fuzz --spatial --against CMD: an outside 3-D tool on the spatial families (docs/fuzzing.md
+// "Spatial tools"): each difference from the exact spatial truth shrunk and written to --out.
+int fuzz_spatial(const Args& args) {
+  for (const auto& g : args.given())
+    if (g != "--spatial" && g != "--against" && g != "--fingers" && g != "--seconds" && g != "--seed" && g != "--out" &&
+        g != "--max-n" && g != "--min-n" && g != "--timeout" && g != "--family" && g != "--quiet")
+      throw UsageError(g + " is not available with --spatial (docs/fuzzing.md \"Spatial tools\")");
+  fuzz::SpatialAgainstOptions o;
+  const auto cmd = args.value("--against");
+  if (!cmd) throw UsageError("--spatial needs --against 'CMD {contacts}'");
+  if (cmd->find("{contacts}") == std::string::npos)
+    throw UsageError("--against: the command needs {contacts} (the path of the spatial JSON contact file)");
+  o.command = *cmd;
+  if (auto f = args.value("--fingers")) o.fingers = parse_count(*f, "--fingers", 2, 8);
+  if (auto t = args.value("--seconds")) o.seconds = parse_seconds("--seconds", *t);
+  if (auto t = args.value("--timeout")) o.timeout = parse_seconds("--timeout", *t);
+  o.seed = parse_count(args, "--seed", 1);
+  o.max_n = parse_count(args, "--max-n", 6, 2);
+  o.min_n = parse_count(args, "--min-n", std::min<std::uint64_t>(3, o.max_n), 2);
+  if (o.min_n > o.max_n) throw UsageError("--min-n must not exceed --max-n");
+  if (o.min_n < o.fingers) o.min_n = std::min(o.fingers, o.max_n);
+  if (auto f = args.value("--family")) {
+    std::size_t pos = 0;
+    while (pos <= f->size()) {
+      std::size_t end = f->find(',', pos);
+      if (end == std::string::npos) end = f->size();
+      const std::string name = f->substr(pos, end - pos);
+      bool known = false;
+      for (const auto& fam : fuzz::spatial_families()) known = known || fam.name == name;
+      if (!known) throw UsageError("unknown spatial family '" + name + "' (docs/spatial.md \"Fuzz families\")");
+      o.families.push_back(name);
+      pos = end + 1;
+    }
+  }
+  if (auto d = args.value("--out")) {
+    std::error_code ec;
+    std::filesystem::create_directories(*d, ec);
+    if (ec) throw OutputError("cannot create directory '" + *d + "': " + ec.message());
+    o.out_dir = *d;
+  }
+  const auto rep = fuzz::fuzz_spatial_against(o, std::cerr);
+  std::cout << "spatial cases " << rep.cases << " runs " << rep.runs << " findings " << rep.findings.size() << "\n";
+  return rep.findings.empty() ? 0 : 1;
+}
+
 int cmd_fuzz(Args& args) {
-  for (const char* f : {"--fresh", "--no-shrink", "--quiet", "--tolerate-zero", "--header", "--one-based"}) args.flag(f);
+  for (const char* f : {"--fresh", "--no-shrink", "--quiet", "--tolerate-zero", "--header", "--one-based", "--spatial"}) args.flag(f);
   for (const char* o : {"--family", "--engines", "--against", "--timeout", "--tolerance", "--seed", "--runs", "--seconds",
                         "--jobs", "--shard", "--out", "--max-n", "--min-n", "--record", "--keep", "--shrink-budget",
-                        "--tolerate-margin", "--columns"})
+                        "--tolerate-margin", "--columns", "--fingers"})
     args.option(o);
   args.parse();
   args.expect_positionals(0, 0, "no positional arguments");
+  if (args.has("--spatial")) return fuzz_spatial(args);
+  if (args.value("--fingers")) throw UsageError("--fingers goes with --spatial");
 
   fuzz::CampaignOptions o;
   if (auto f = args.value("--family")) {

@@ -316,3 +316,39 @@ TEST_CASE("mutated spatial contact files: exit 0 or 2 with file:line:column, nev
   }
   MESSAGE("mutated files: read ", ok, ", refused ", bad);
 }
+
+TEST_CASE("fuzz --spatial --against: a float 3-D checker's planted bug is found and shrunk; the exact tool is clean") {
+  if (std::system("/usr/bin/python3 -c 'import numpy, scipy' 2>/dev/null") != 0) {
+    MESSAGE("skipped: Debian's python3-numpy and python3-scipy are needed for the float checker");
+    return;
+  }
+  TempDir dir;
+  const std::string checker = "/usr/bin/python3 " + cli_test::data("spatial/float_fc.py");
+  // One family: the campaign ends at its first finding (deterministic for the seed), well before
+  // the budget, which only bounds a slow machine.
+  const double budget = 60;
+  auto r = cli_test::run_in(dir.path(), {"fuzz", "--spatial", "--fingers", "2", "--family", "axis-mu1", "--seconds",
+                                         std::to_string(budget), "--out", "found", "--against",
+                                         checker + " --bug --fingers 2 {contacts}"},
+                            budget + 60, std::string());
+  CLI_CHECK_STATUS(r, 1);
+  CHECK(contains(r.err, "contacts shrunk to 2; extra 0 1"));
+  std::string note, json;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path() / "found")) {
+    if (e.path().extension() == ".note" && note.empty()) note = cli_test::slurp(e.path());
+    if (e.path().extension() == ".json" && json.empty()) json = e.path().filename().string();
+  }
+  CHECK(contains(note, "contacts: 2 (shrunk from"));
+  CHECK(contains(note, "extra 0 1\n"));
+  // The shrunk case: the exact truth has no FC pair, the buggy checker lists one.
+  REQUIRE_FALSE(json.empty());
+  const auto truth = run(dir, {"enumerate", "--pairs", "found/" + json});
+  CLI_CHECK_STATUS(truth, 0);
+  CHECK(truth.out.empty());
+  // The exact tool itself never differs.
+  r = cli_test::run_in(dir.path(), {"fuzz", "--spatial", "--fingers", "2", "--seconds", "2", "--against",
+                                    cli_test::binary() + " enumerate --fingers 2 {contacts}"},
+                       60, std::string());
+  CLI_CHECK_STATUS(r, 0);
+  CHECK(contains(r.out, "findings 0"));
+}

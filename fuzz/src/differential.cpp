@@ -251,6 +251,13 @@ CommandResult run_command(const std::string& command, const ContactSet& set, con
     write_file_atomic(path, canonical_text(set));
     replace_all(cmd, "{contacts.txt}", shell_quote(path));
   }
+  return run_shell(cmd, timeout_seconds);
+}
+
+std::string quote_for_shell(const std::string& s) { return shell_quote(s); }
+
+CommandResult run_shell(const std::string& cmd, double timeout_seconds) {
+  CommandResult res;
   int out_pipe[2], err_pipe[2];
   if (::pipe(out_pipe) != 0) return res;
   if (::pipe(err_pipe) != 0) {

@@ -147,6 +147,12 @@ struct CommandResult {
 CommandResult run_command(const std::string& command, const ContactSet& set, const std::string& scratch_dir,
                           double timeout_seconds);
 
+// The process part of run_command: `cmd` with /bin/sh -c, its own process group, stdin /dev/null,
+// killed after `timeout_seconds` (the spatial fuzzer substitutes its own files).
+CommandResult run_shell(const std::string& cmd, double timeout_seconds);
+// `s` single-quoted for /bin/sh.
+std::string quote_for_shell(const std::string& s);
+
 // A fresh private temporary directory (mkdtemp under $TMPDIR or /tmp); removed by remove_tree.
 std::string make_scratch_dir();
 void remove_tree(const std::string& dir);
