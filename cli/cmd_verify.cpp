@@ -94,8 +94,6 @@ int cmd_verify(Args& args) {
     throw UsageError("--tolerate-quality and the quality options go with --quality-column NAME");
   if (quality_column && format.columns.empty())
     throw UsageError("--quality-column needs --columns (the fields that hold the contact indices)");
-  if (quality_column && args.has("--json"))
-    throw UsageError("--quality-column writes its section in the text report only (not with --json)");
   Q quality_tolerance = 0;
   QualityParams quality_params;
   if (quality_column) {
@@ -142,6 +140,14 @@ int cmd_verify(Args& args) {
     while (reader.next()) v.note_line(reader.indices(), reader.line());
   }
 
+  // The quality section, computed before anything is written (the text, JSON and HTML reports
+  // show the same check).
+  std::optional<QualityCheck> qc;
+  std::string quality_json;
+  if (quality_column) {
+    qc = check_quality(set, std::move(reported_quality), quality_params, quality_tolerance);
+    quality_json = quality_check_json(*qc, quality_params, quality_tolerance, base, *quality_column);
+  }
   if (auto path = args.value("--certificates")) {
     AtomicFile f(*path);
     write_certificates(f.stream(), v);
@@ -159,6 +165,7 @@ int cmd_verify(Args& args) {
   opt.index_base = base;
   opt.conditions = args.has("--conditions");
   if (margins) opt.margins = &listed;
+  if (qc) opt.quality = &quality_json;
   if (auto path = args.value("--html")) {
     AtomicFile f(*path);
     HtmlOptions html;
@@ -191,12 +198,8 @@ int cmd_verify(Args& args) {
     write_json_report(std::cout, v, opt, hook);
   else
     write_text_report(std::cout, v, opt, hook);
-  bool quality_off = false;
-  if (quality_column) {
-    const QualityCheck qc = check_quality(set, std::move(reported_quality), quality_params, quality_tolerance);
-    std::cout << quality_check_text(qc, quality_params, quality_tolerance, base);
-    quality_off = qc.off > 0;
-  }
+  if (qc && !args.has("--json")) std::cout << quality_check_text(*qc, quality_params, quality_tolerance, base);
+  const bool quality_off = qc && qc->off > 0;
   std::cout.flush();
   check_stream(std::cout);
   return v.counts().missing || v.counts().extra || quality_off ? 1 : 0;  // tolerated and unlisted do not count

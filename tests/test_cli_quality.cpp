@@ -254,7 +254,6 @@ TEST_CASE("verify --quality-column: values off by more than EPS, the Kendall dis
       {{"verify", "--tolerate-quality", "1", "box5.txt", "theirs.csv"}, "go with --quality-column"},
       {{"verify", "--metric", "Linf", "box5.txt", "theirs.csv"}, "go with --quality-column"},
       {{"verify", "--columns", "i,j,k", "--quality-column", "quality", "--tolerate-quality", "-1", "box5.txt", "theirs.csv"}, "--tolerate-quality needs EPS >= 0"},
-      {{"verify", "--columns", "i,j,k", "--quality-column", "quality", "--json", "box5.txt", "theirs.csv"}, "not with --json"},
   };
   for (const auto& c : cases) {
     CAPTURE(r_args(c.args));

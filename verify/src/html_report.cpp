@@ -52,6 +52,13 @@ td.why { min-width: 14em; overflow-wrap: anywhere; }
 .pic .note { display: block; max-width: 18em; }
 .note { color: #666; }
 tr.diff[hidden] { display: none; }
+#eg-qtable th[data-qsort] { cursor: pointer; user-select: none; }
+#eg-qtable th[data-dir="asc"]::after { content: " \25B2"; }
+#eg-qtable th[data-dir="desc"]::after { content: " \25BC"; }
+#eg-qtable td.num { font-family: monospace; white-space: nowrap; }
+tr.qrow.off td { background: #fde8e8; }
+tr.qrow.off td.qoff { color: #b00000; font-weight: bold; }
+tr.qrow td.qoff { color: #1a7a2a; }
 )CSS";
 
 // Renders the embedded report. Generic: every top-level number is a count, every summary group an
@@ -232,20 +239,57 @@ const char* const kScript = R"JS(
       return p < q ? -1 : p > q ? 1 : 0;
     };
   }
+  function cmpRational(attr) {
+    return function (a, b) {
+      var x = rational(a.getAttribute(attr)), y = rational(b.getAttribute(attr));
+      if (!x || !y) return (x ? -1 : 0) + (y ? 1 : 0);
+      var l = x[0] * y[1], r = y[0] * x[1];
+      return l < r ? -1 : l > r ? 1 : 0;
+    };
+  }
   function cmpText(attr) { return function (a, b) { return a.getAttribute(attr).localeCompare(b.getAttribute(attr)); }; }
+  // ---- the quality check (verify --quality-column): reported against exact, one row a listed grasp ----
+  var quality = data.quality && typeof data.quality === 'object' ? data.quality : null;
+  var qrows = [];
+  var qsorts = {index: cmpNumber('data-index'), grasp: cmpGrasp, line: cmpNumber('data-line'),
+                reported: cmpRational('data-reported'), exact: cmpNumber('data-rank'), off: cmpText('data-off')};
+  if (quality) {
+    $('eg-quality').hidden = false;
+    $('eg-quality-head').textContent = 'metric ' + quality.metric + ', column ' + quality.column + ': ' + quality.listed +
+        ' listed, ' + quality.off + ' off by more than ' + quality.tolerance + ' (--tolerate-quality); ' +
+        quality.inversions + ' inversions of ' + quality.pairs + ' pairs (Kendall distance ' + quality.kendall_distance +
+        '; exact ties ' + quality.exact_ties + ', reported ties ' + quality.reported_ties + '); parameters ' + quality.parameters;
+    var qbody = $('eg-qbody');
+    (Array.isArray(quality.grasps) ? quality.grasps : []).slice(0, MAX_ROWS).forEach(function (q, i) {
+      var grasp = Array.isArray(q.grasp) ? q.grasp.join(' ') : show(q.grasp);
+      var tr = el('tr', {'class': 'qrow' + (q.off ? ' off' : ''), 'data-index': i, 'data-grasp': grasp,
+                         'data-line': q.line, 'data-reported': q.reported, 'data-exact': q.exact, 'data-rank': q.rank,
+                         'data-off': q.off ? 'yes' : 'no'});
+      tr.append(el('td', {}, i + 1), el('td', {'class': 'grasp'}, grasp), el('td', {}, q.line),
+                el('td', {'class': 'num'}, q.reported),
+                el('td', {'class': 'num', title: q.eps2 !== null && q.eps2 !== undefined ? 'eps^2 = ' + q.eps2 : 'certified enclosure'},
+                   q.exact),
+                el('td', {'class': 'num'}, q.eps_decimal),
+                el('td', {'class': 'qoff'}, q.off ? 'off' : 'within'));
+      qbody.append(tr);
+      qrows.push(tr);
+    });
+  }
   var sorts = {index: cmpNumber('data-index'), kind: cmpText('data-kind'), grasp: cmpGrasp, reason: cmpText('data-reason'),
                margin: cmpMargin, line: cmpNumber('data-line')};
   function readState() {
     var s = location.hash.length > 1 ? location.hash.slice(1) : location.search.slice(1);
     var p = new URLSearchParams(s);
     return {kind: p.get('kind') || '', reason: p.get('reason') || '', q: p.get('q') || '',
-            sort: sorts[p.get('sort')] ? p.get('sort') : 'index', dir: p.get('dir') === 'desc' ? 'desc' : 'asc'};
+            sort: sorts[p.get('sort')] ? p.get('sort') : 'index', dir: p.get('dir') === 'desc' ? 'desc' : 'asc',
+            qsort: qsorts[p.get('qsort')] ? p.get('qsort') : 'index', qdir: p.get('qdir') === 'desc' ? 'desc' : 'asc'};
   }
   var state = readState();
   function writeState() {
     var p = new URLSearchParams();
     ['kind', 'reason', 'q'].forEach(function (k) { if (state[k]) p.set(k, state[k]); });
     if (state.sort !== 'index' || state.dir !== 'asc') { p.set('sort', state.sort); p.set('dir', state.dir); }
+    if (state.qsort !== 'index' || state.qdir !== 'asc') { p.set('qsort', state.qsort); p.set('qdir', state.qdir); }
     var h = p.toString();
     if (h !== location.hash.slice(1)) history.replaceState(null, '', h ? '#' + h : location.pathname + location.search);
   }
@@ -275,12 +319,31 @@ const char* const kScript = R"JS(
     status.setAttribute('data-shown', shown);
     status.setAttribute('data-total', rows.length);
     $('eg-diffs').setAttribute('data-sort', state.sort + ' ' + state.dir);
+    if (quality) {
+      var qcmp = qsorts[state.qsort], qsign = state.qdir === 'desc' ? -1 : 1;
+      qrows.slice().sort(function (a, b) {
+        return qsign * qcmp(a, b) || (Number(a.getAttribute('data-index')) - Number(b.getAttribute('data-index')));
+      }).forEach(function (r) { $('eg-qbody').append(r); });
+      document.querySelectorAll('#eg-qtable th[data-qsort]').forEach(function (th) {
+        if (th.getAttribute('data-qsort') === state.qsort) th.setAttribute('data-dir', state.qdir);
+        else th.removeAttribute('data-dir');
+      });
+      $('eg-qtable').setAttribute('data-sort', state.qsort + ' ' + state.qdir);
+    }
   }
   document.querySelectorAll('#eg-diffs th[data-sort]').forEach(function (th) {
     th.addEventListener('click', function () {
       var key = th.getAttribute('data-sort');
       state.dir = state.sort === key && state.dir === 'asc' ? 'desc' : 'asc';
       state.sort = key;
+      apply(); writeState();
+    });
+  });
+  document.querySelectorAll('#eg-qtable th[data-qsort]').forEach(function (th) {
+    th.addEventListener('click', function () {
+      var key = th.getAttribute('data-qsort');
+      state.qdir = state.qsort === key && state.qdir === 'asc' ? 'desc' : 'asc';
+      state.qsort = key;
       apply(); writeState();
     });
   });
@@ -352,6 +415,15 @@ ReasonSummary write_html_report(std::ostream& os, const Verification& v, const R
           "<th data-sort=\"grasp\">grasp</th><th data-sort=\"reason\">reason</th><th data-sort=\"margin\">margin</th>"
           "<th data-sort=\"line\">line</th><th>picture</th><th>why: the reason in words, the certificate</th></tr></thead>"
           "<tbody id=\"eg-diff-body\"></tbody></table></section>\n";
+  page += "<section id=\"eg-quality\" hidden><h2>Quality: reported against exact</h2>\n"
+          "<p id=\"eg-quality-head\"></p>\n<p class=\"note\">One row per listed grasp (verify --quality-column). "
+          "<i>exact</i> is eps when it is rational, else its certified enclosure; a row is <b>off</b> when "
+          "|reported - eps| exceeds the tolerance, decided exactly. The exact column sorts by the exact order of eps, "
+          "the reported column by the exact rational; the fragment keeps the order as <code>qsort</code>, "
+          "<code>qdir</code>.</p>\n<table id=\"eg-qtable\"><thead><tr><th data-qsort=\"index\">#</th>"
+          "<th data-qsort=\"grasp\">grasp</th><th data-qsort=\"line\">line</th><th data-qsort=\"reported\">reported</th>"
+          "<th data-qsort=\"exact\">exact</th><th>~eps</th><th data-qsort=\"off\">off</th></tr></thead>"
+          "<tbody id=\"eg-qbody\"></tbody></table></section>\n";
   page += "<div id=\"eg-pictures\">\n";
   os << page;
   os << pictures;

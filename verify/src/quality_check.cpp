@@ -4,6 +4,10 @@
 #include <algorithm>
 #include <numeric>
 
+#include <nlohmann/json.hpp>
+
+#include "exactgrasp/exact/reader.hpp"
+
 namespace exactgrasp {
 
 namespace {
@@ -69,6 +73,9 @@ QualityCheck check_quality(const ContactSet& set, std::vector<ReportedQuality> l
     const int s = c.rows[a].exact.exact.compare(c.rows[b].exact.exact);
     return s != 0 ? s < 0 : c.rows[a].listed.reported < c.rows[b].listed.reported;
   });
+  for (std::size_t k = 1; k < p; ++k)
+    c.rows[order[k]].rank = c.rows[order[k - 1]].rank +
+                            (c.rows[order[k - 1]].exact.exact.compare(c.rows[order[k]].exact.exact) != 0);
   std::vector<Q> reported(p), tmp(p);
   for (std::size_t k = 0; k < p; ++k) reported[k] = c.rows[order[k]].listed.reported;
   c.exact_ties = tied_pairs(order, [&](std::size_t a, std::size_t b) { return c.rows[a].exact.exact.compare(c.rows[b].exact.exact) == 0; });
@@ -101,13 +108,60 @@ std::string quality_check_text(const QualityCheck& c, const QualityParams& param
     if (!r.off) continue;
     std::string g;
     for (auto x : r.listed.grasp) g += (g.empty() ? "" : " ") + std::to_string(std::uint64_t{x} + index_base);
-    out += "quality-off " + g + "  reported " + r.listed.reported.get_str() + "  exact ";
-    if (r.exact.eps) out += r.exact.eps->get_str();
-    else out += "in [" + fixed_decimal(r.exact.lower, params.digits) + ", " + fixed_decimal(r.exact.upper, params.digits) + "]";
-    out += "  line " + std::to_string(r.listed.line) + "\n";
+    out += "quality-off " + g + "  reported " + r.listed.reported.get_str() + "  exact " +
+           quality_exact_text(r.exact, params) + "  line " + std::to_string(r.listed.line) + "\n";
   }
   out += "quality-tolerance |reported - eps| <= " + tolerance.get_str() + " (--tolerate-quality), parameters " +
          quality_parameters_text(params) + "\n";
+  return out;
+}
+
+std::string quality_exact_text(const Quality& q, const QualityParams& params) {
+  if (q.eps) return q.eps->get_str();
+  return "in [" + fixed_decimal(q.lower, params.digits) + ", " + fixed_decimal(q.upper, params.digits) + "]";
+}
+
+std::string quality_check_json(const QualityCheck& c, const QualityParams& params, const Q& tolerance,
+                               unsigned index_base, const std::string& column) {
+  nlohmann::ordered_json head;
+  head["column"] = valid_utf8(column);
+  head["metric"] = metric_name(params.metric);
+  head["center"] = {params.center.x.get_str(), params.center.y.get_str()};
+  head["torque_scale"] = params.max_radius ? std::string("max-radius") : params.torque_scale.get_str();
+  head["normalise"] = normalisation_name(params.normalisation);
+  head["digits"] = params.digits;
+  head["tolerance"] = tolerance.get_str();
+  head["parameters"] = quality_parameters_text(params);
+  head["listed"] = c.rows.size();
+  head["off"] = c.off;
+  head["pairs"] = c.pairs;
+  head["inversions"] = c.inversions;
+  head["kendall_distance"] = (c.pairs ? Q(Q(c.inversions) / Q(c.pairs)) : Q(0)).get_str();
+  head["exact_ties"] = c.exact_ties;
+  head["reported_ties"] = c.reported_ties;
+  std::string out = head.dump();
+  out.pop_back();  // the closing brace: the grasps follow, one a line
+  out += ",\n  \"grasps\": [";
+  for (std::size_t k = 0; k < c.rows.size(); ++k) {
+    const QualityCheckRow& r = c.rows[k];
+    nlohmann::ordered_json row;
+    nlohmann::json g = nlohmann::json::array();
+    for (auto x : r.listed.grasp) g.push_back(std::uint64_t{x} + index_base);
+    row["grasp"] = g;
+    row["line"] = r.listed.line;
+    row["reported"] = r.listed.reported.get_str();
+    row["exact"] = quality_exact_text(r.exact, params);
+    row["fc"] = r.exact.fc;
+    row["eps2"] = r.exact.rational ? nlohmann::json(r.exact.eps2.get_str()) : nlohmann::json(nullptr);
+    row["eps"] = r.exact.eps ? nlohmann::json(r.exact.eps->get_str()) : nlohmann::json(nullptr);
+    row["lower"] = fixed_decimal(r.exact.lower, params.digits);
+    row["upper"] = fixed_decimal(r.exact.upper, params.digits);
+    row["eps_decimal"] = to_decimal(Q((r.exact.lower + r.exact.upper) / 2));
+    row["rank"] = r.rank;
+    row["off"] = r.off;
+    out += (k ? ",\n   " : "\n   ") + row.dump();
+  }
+  out += c.rows.empty() ? "]}" : "\n  ]}";
   return out;
 }
 

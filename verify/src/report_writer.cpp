@@ -252,6 +252,7 @@ ReasonSummary write_json_report(std::ostream& os, const Verification& v, const R
     buf += m.empty() ? "],\n" : "\n ],\n";
     buf += " \"ranking\": " + json_str(ranking_text(m, *opt.margins)) + ",\n";
   }
+  if (opt.quality) buf += " \"quality\": " + *opt.quality + ",\n";
   const auto tally = [&](const std::map<std::string, ReasonSummary::Entry>& m) {
     std::string s = "[";
     bool f = true;

@@ -21,6 +21,7 @@ struct QualityCheckRow {
   ReportedQuality listed;
   Quality exact;
   bool off = false;  // |reported − eps| > tolerance, decided exactly
+  std::size_t rank = 0;  // how many distinct exact eps of the list are below this one (ties share it)
 };
 
 struct QualityCheck {
@@ -43,5 +44,13 @@ QualityCheck check_quality(const ContactSet& set, std::vector<ReportedQuality> l
 // The text section of verify's report (docs/formats.md "verify --quality-column").
 std::string quality_check_text(const QualityCheck& c, const QualityParams& params, const Q& tolerance,
                                unsigned index_base);
+
+// The text report's "exact" field of a row: eps when it is rational, else "in [LOWER, UPPER]".
+std::string quality_exact_text(const Quality& q, const QualityParams& params);
+
+// The same section as the "quality" object of the JSON report (docs/formats.md "verify
+// --quality-column"): the metric and its parameters, the counts, and one entry per listed grasp.
+std::string quality_check_json(const QualityCheck& c, const QualityParams& params, const Q& tolerance,
+                               unsigned index_base, const std::string& column);
 
 }  // namespace exactgrasp

@@ -25,6 +25,7 @@ struct ReportOptions {
   unsigned index_base = 0;           // how contacts are numbered in every output (--one-based: 1)
   bool conditions = false;           // text: the thesis case-condition lines (--conditions)
   const std::vector<ListedGrasp>* margins = nullptr;  // --margins: these, in list order
+  const std::string* quality = nullptr;  // --quality-column: the JSON report's "quality" object (quality_check_json)
 };
 
 // Tally of explained differences by reason key, for the summary.
