@@ -362,3 +362,97 @@ TEST_CASE("verify --html: a self-contained page, checked in headless chromium") 
     CHECK(pictures1 == diffs.size());
   }
 }
+
+namespace {
+
+struct QualityRow {
+  std::string grasp, line, reported, rank, off, klass;
+  std::vector<std::string> cells;
+};
+
+// The quality table's rows (verify --quality-column) in document order, with their cells' text.
+std::vector<QualityRow> quality_rows_of(const std::string& dom) {
+  std::vector<QualityRow> out;
+  const std::regex tr("<tr class=\"(qrow[^\"]*)\"([^>]*)>(.*?)</tr>");
+  const std::regex td("<td[^>]*>(.*?)</td>");
+  const auto get = [](const std::string& attrs, const std::string& name) {
+    std::smatch m;
+    return std::regex_search(attrs, m, std::regex(" " + name + "=\"([^\"]*)\"")) ? std::string(m[1]) : std::string();
+  };
+  for (auto it = std::sregex_iterator(dom.begin(), dom.end(), tr); it != std::sregex_iterator(); ++it) {
+    const std::string a = (*it)[2], body = (*it)[3];
+    QualityRow r{get(a, "data-grasp"), get(a, "data-line"), get(a, "data-reported"), get(a, "data-rank"),
+                 get(a, "data-off"), (*it)[1], {}};
+    for (auto c = std::sregex_iterator(body.begin(), body.end(), td); c != std::sregex_iterator(); ++c)
+      r.cells.push_back((*c)[1]);
+    out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("verify --html --quality-column: the quality table renders the JSON's rows and sorts exactly") {
+  TempDir dir;
+  dir.copy("cli/box5.txt", "box5.txt");
+  // about (2, 1): eps{0,1,2} = 1/2, the others sqrt(1/6); {0,1,2} reported lowest (inversions), a
+  // reported value written two ways (41/100 = 0.41), a grasp that is not FC (eps = 0)
+  dir.write("theirs.csv", "i,j,k,quality\n0,3,4,0.4082\n0,1,2,0.3\n1,3,4,0.41\n2,3,4,41/100\n0,1,3,0.2\n");
+  const std::vector<std::string> args = {"verify", "--columns", "i,j,k", "--quality-column", "quality", "--center", "2", "1",
+                                         "--digits", "6", "--tolerate-quality", "0.001", "box5.txt", "theirs.csv"};
+  std::vector<std::string> jargs = args, hargs = args;
+  jargs.insert(jargs.begin() + 1, "--json");
+  hargs.insert(hargs.begin() + 1, {"--html", "report.html"});
+  const Result js = run_in(dir, jargs, 60);
+  CLI_CHECK_STATUS(js, 1);
+  const nlohmann::json q = nlohmann::json::parse(js.out)["quality"];
+  REQUIRE(q["grasps"].size() == 5);
+  CLI_CHECK_STATUS(run_in(dir, hargs, 60), 1);
+
+  // In list order: every row and cell as the JSON says; the off ones marked.
+  const std::vector<QualityRow> rows = quality_rows_of(dump_dom(dir, "", "q.html"));
+  REQUIRE(rows.size() == 5);
+  std::size_t marked = 0;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const auto& j = q["grasps"][k];
+    CAPTURE(k);
+    std::string g;
+    for (const auto& i : j["grasp"]) g += (g.empty() ? "" : " ") + std::to_string(i.get<int>());
+    CHECK(rows[k].grasp == g);
+    CHECK(rows[k].line == std::to_string(j["line"].get<int>()));
+    CHECK(rows[k].reported == j["reported"].get<std::string>());
+    CHECK(rows[k].rank == std::to_string(j["rank"].get<int>()));
+    CHECK(rows[k].off == (j["off"].get<bool>() ? "yes" : "no"));
+    CHECK((rows[k].klass == "qrow off") == j["off"].get<bool>());
+    REQUIRE(rows[k].cells.size() == 7);
+    CHECK(rows[k].cells[1] == g);
+    CHECK(rows[k].cells[3] == j["reported"].get<std::string>());
+    CHECK(rows[k].cells[4] == j["exact"].get<std::string>());
+    CHECK(rows[k].cells[5] == j["eps_decimal"].get<std::string>());
+    CHECK(rows[k].cells[6] == (j["off"].get<bool>() ? "off" : "within"));
+    marked += rows[k].klass == "qrow off";
+  }
+  CHECK(marked == q["off"].get<std::size_t>());
+  CHECK(marked >= 2);
+
+  // Sorted by the exact eps, best first: ranks never increase, ties in list order.
+  const std::vector<QualityRow> by_exact = quality_rows_of(dump_dom(dir, "#qsort=exact&qdir=desc", "qe.html"));
+  REQUIRE(by_exact.size() == 5);
+  CHECK(by_exact[0].grasp == "0 1 2");
+  CHECK(by_exact[4].grasp == "0 1 3");  // not FC: eps = 0
+  for (std::size_t k = 1; k < by_exact.size(); ++k) CHECK(std::stoi(by_exact[k - 1].rank) >= std::stoi(by_exact[k].rank));
+  CHECK(by_exact[1].grasp == "0 3 4");  // three exact ties, in list order
+  CHECK(by_exact[2].grasp == "1 3 4");
+  CHECK(by_exact[3].grasp == "2 3 4");
+  // Sorted by the reported value as an exact rational: 41/100 and 0.41 are one value (list order).
+  const std::vector<QualityRow> by_reported = quality_rows_of(dump_dom(dir, "#qsort=reported&qdir=asc", "qr.html"));
+  REQUIRE(by_reported.size() == 5);
+  for (std::size_t k = 1; k < by_reported.size(); ++k)
+    CHECK(Q(by_reported[k - 1].reported) <= Q(by_reported[k].reported));
+  CHECK(by_reported[3].grasp == "1 3 4");
+  CHECK(by_reported[4].grasp == "2 3 4");
+  // The off ones first.
+  const std::vector<QualityRow> by_off = quality_rows_of(dump_dom(dir, "#qsort=off&qdir=desc", "qo.html"));
+  REQUIRE(by_off.size() == 5);
+  for (std::size_t k = 0; k < by_off.size(); ++k) CHECK((by_off[k].off == "yes") == (k < marked));
+}
