@@ -10,6 +10,7 @@
 #include "io.hpp"
 #include "quality_options.hpp"
 #include "exactgrasp/exact/reader.hpp"
+#include "exactgrasp/verify/quality_draw.hpp"
 
 namespace exactgrasp::cli {
 
@@ -71,6 +72,7 @@ int cmd_quality(Args& args) {
   declare_grasp_format(args);
   declare_quality_options(args);
   args.flag("--json");
+  args.option("--draw");
   args.parse();
   args.expect_positionals(2, 9, "CONTACTS i [j ...] (1 to 8 contacts)");
   const QualityParams params = quality_options(args);
@@ -95,6 +97,16 @@ int cmd_quality(Args& args) {
   if (q.fc)
     for (auto k : q.facet) facet.push_back(quality_point_name(grasp, params.metric, k, base));
   const std::string lower = fixed_decimal(q.lower, params.digits), upper = fixed_decimal(q.upper, params.digits);
+  // --draw FILE.svg: the wrench space with the inscribed ball, written atomically before stdout
+  if (auto path = args.value("--draw")) {
+    if (path->empty()) throw UsageError("--draw needs a file name (FILE.svg)");
+    QualityDrawOptions d;
+    d.index_base = base;
+    d.title = "quality " + std::string(metric_name(params.metric)) + " of grasp " + g + " (" + args.positionals()[0] + ")";
+    AtomicFile f(*path);
+    f.stream() << draw_quality_svg(set, grasp, params, q, d);
+    f.commit();
+  }
   if (args.has("--json")) {
     nlohmann::json out;
     out["format"] = "exactgrasp-quality/1";

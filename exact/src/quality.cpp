@@ -496,6 +496,22 @@ std::vector<std::size_t> rank_by_quality(const ContactSet& set, const std::vecto
   return out;
 }
 
+std::vector<std::array<double, 3>> quality_points_approx(const ContactSet& set, const Grasp& grasp,
+                                                         const QualityParams& params) {
+  check_params(set, grasp, params);
+  std::vector<std::array<double, 3>> out;
+  try {
+    std::vector<P3<Q>> w;
+    for (const auto& p : quality_points<Q>(set, grasp, params, w)) out.push_back({p.x.get_d(), p.y.get_d(), p.t.get_d()});
+  } catch (const Irrational&) {
+    out.clear();
+    std::vector<P3<Expr>> w;
+    for (const auto& p : quality_points<Expr>(set, grasp, params, w))
+      out.push_back({p.x.doubleValue(), p.y.doubleValue(), p.t.doubleValue()});
+  }
+  return out;
+}
+
 std::string quality_point_name(const Grasp& grasp, QualityMetric metric, std::size_t k, unsigned index_base) {
   const auto wrench = [&](std::size_t c, std::size_t side) {
     return "w_" + std::to_string(std::uint64_t{grasp.at(c)} + index_base) + (side == 0 ? "l" : "r");

@@ -71,6 +71,11 @@ Quality grasp_quality_oracle(const ContactSet& set, const Grasp& grasp, const Qu
 // per contact, 0 = the zero force), contacts numbered from index_base.
 std::string quality_point_name(const Grasp& grasp, QualityMetric metric, std::size_t k, unsigned index_base = 0);
 
+// The points of the grasp's wrench space (point k named by quality_point_name), each coordinate
+// rounded to double: for pictures only (nothing is decided from them).
+std::vector<std::array<double, 3>> quality_points_approx(const ContactSet& set, const Grasp& grasp,
+                                                         const QualityParams& params);
+
 // The largest |p − center| over the set's contacts, squared (GraspIt!'s max radius, squared).
 Q max_radius_squared(const ContactSet& set, const Vec2& center);
 
