@@ -207,7 +207,8 @@ const std::vector<Command>& commands() {
        "                      pairs', one 'quality-off' line per grasp with |value - eps| > EPS\n"
        "                      (--tolerate-quality, default 0), the exact eps of docs/quality.md\n"
        "                      (--metric, --center X Y, --torque-scale, --torque-scaling, --normalise,\n"
-       "                      --digits as for 'exactgrasp quality'); any such grasp makes the exit 1\n"
+       "                      --digits as for 'exactgrasp quality'); any such grasp makes the exit 1;\n"
+       "                      with --json a 'quality' object, with --html a reported-vs-exact table\n"
        "Reports:\n"
        "  --max-explained N   explain the first N differences (default 1000); all are listed\n"
        "  --json              one JSON document on stdout instead (docs/formats.md)\n"
@@ -264,7 +265,7 @@ const std::vector<Command>& commands() {
       {"quality", "the exact Ferrari-Canny epsilon of a grasp (eps_L1, eps_Linf; docs/quality.md)",
        "usage: exactgrasp quality [--metric L1|Linf] [--center X Y] [--torque-scale R|max-radius]\n"
        "                          [--torque-scaling S] [--normalise normal|edge|none] [--digits D]\n"
-       "                          [--one-based | --ids] [--json] CONTACTS i [j ...]\n\n"
+       "                          [--one-based | --ids] [--json] [--draw FILE.svg] CONTACTS i [j ...]\n\n"
        "Prints the Ferrari-Canny epsilon of the grasp (1 to 8 contacts): the radius of the largest\n"
        "origin-centred ball in its grasp wrench space, exactly (docs/quality.md). With rational\n"
        "wrenches 'eps^2 RATIONAL' (and 'eps RATIONAL' when it is one); always 'eps in [LOWER, UPPER]',\n"
@@ -280,7 +281,9 @@ const std::vector<Command>& commands() {
        "  --normalise N           normal (default): unit normal component; edge: unit-length edges;\n"
        "                          none: the edges as given (always rational)\n"
        "  --digits D              the enclosure's digits (default 20, at most 1000)\n"
-       "  --json                  one JSON document (docs/formats.md \"quality\")\n\n"
+       "  --json                  one JSON document (docs/formats.md \"quality\")\n"
+       "  --draw FILE.svg         also write a picture: the wrench space in three projections with\n"
+       "                          the inscribed ball (radius eps) and the closest facet\n\n"
        "Exit status: 0 success, 2 bad input or usage.\n",
        cmd_quality},
       {"certify", "write a certificate (proof of FC or not FC) for each grasp",

@@ -18,7 +18,7 @@ foreach(src IN LISTS test_sources)
 endforeach()
 
 # The browser test exits 77 when no chromium is installed (scripts/setup.sh installs it).
-set_tests_properties(test_html_report PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240)  # 16 browser runs
+set_tests_properties(test_html_report PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240)  # 20 browser runs
 # The standalone proof checker: its test runs it, and it must link GMP and the C library only.
 target_compile_definitions(test_proof PRIVATE EXACTGRASP_CHECK_BINARY="$<TARGET_FILE:exactgrasp-check>")
 target_link_libraries(test_proof PRIVATE exactgrasp_proofcheck)
@@ -112,7 +112,7 @@ set(exactgrasp_test_costs
   consumer_add_subdirectory    130      0
   slurm_live                   80       0
   python_module                31       0
-  test_html_report             35       44
+  test_html_report             50       60
   test_cli_quality             35       73
   mutate_proofs_smoke          30       116
   test_quality                 28       97
