@@ -203,9 +203,15 @@ TEST_CASE("verify --json --quality-column: the box5 example, exactly") {
         "{\"grasp\":[2,3,4],\"line\":5,\"reported\":\"9/20\",\"exact\":\"in [0.408248, 0.408249]\",\"fc\":true,"
         "\"eps2\":\"1/6\",\"eps\":null,\"lower\":\"0.408248\",\"upper\":\"0.408249\",\"eps_decimal\":\"0.40825\",\"rank\":0,"
         "\"off\":true}]}");
-  // --one-based: the grasps count from 1 as every other grasp array of the report
-  const Result one = expect(dir, {"verify", "--json", "--one-based", "--columns", "i,j,k", "--quality-column", "quality",
-                                  "--center", "2", "1", "box5.txt", "theirs.csv"},
-                            2);
-  CHECK(contains(one.err, "theirs.csv"));  // 0 is not a 1-based index
+  // --one-based: the grasps count from 1, as every other grasp array of the report and the text
+  dir.write("one.csv", "i,j,k,quality\n1,2,3,0.5\n1,4,5,0.4082\n2,4,5,0.41\n3,4,5,0.45\n");
+  const std::vector<std::string> one = {"verify", "--one-based", "--columns", "i,j,k", "--quality-column", "quality",
+                                        "--center", "2", "1", "--digits", "6", "--tolerate-quality", "0.001", "box5.txt", "one.csv"};
+  std::vector<std::string> one_json = one;
+  one_json.insert(one_json.begin() + 1, "--json");
+  const nlohmann::json oq = nlohmann::json::parse(expect(dir, one_json, 1).out)["quality"];
+  CHECK(oq["grasps"][0]["grasp"] == nlohmann::json({1, 2, 3}));
+  CHECK(oq["grasps"][3]["grasp"] == nlohmann::json({3, 4, 5}));
+  CHECK(contains(expect(dir, one, 1).out, "\n" + section_from_json(oq)));
+  CHECK(contains(section_from_json(oq), "quality-off 2 4 5  reported 41/100  exact in [0.408248, 0.408249]  line 4\n"));
 }
