@@ -76,9 +76,13 @@ TEST_CASE("the rational pyramid: the standard 4-edge pyramid for axis normals, i
     }
   fuzz::Rng rng(7);
   for (int t = 0; t < 200; ++t) {
-    const Vec3 n{Q(rng.between(-9, 9)), Q(rng.between(-9, 9)), qq(rng.between(-9, 9), 1 + rng.below(5))};
+    // Each draw its own statement (an argument list leaves their order to the compiler), every
+    // number canonical (GMP's operations require it: Q(15, 10) made results such as 0/2).
+    const Q nx(rng.between(-9, 9)), ny(rng.between(-9, 9));
+    const long za = rng.between(-9, 9), zb = 1 + static_cast<long>(rng.below(5));
+    const Vec3 n{nx, ny, qq(za, zb)};
     if (is_zero(n)) continue;
-    const Q mu(rng.between(1, 20), 10);
+    const Q mu = qq(rng.between(1, 20), 10);
     const int m = static_cast<int>(rng.between(3, 9));
     for (const auto& x : pyramid_edges(n, mu, m)) {
       // normal part exactly n, tangential part inside the circle of radius mu |n|
@@ -145,14 +149,17 @@ TEST_CASE("force closure does not depend on the torque reference c or the scale 
     for (int k = 0; k < 3; ++k) {
       Vec3 n{Q(rng.between(-2, 2)), Q(rng.between(-2, 2)), Q(rng.between(-2, 2))};
       if (is_zero(n)) n = {0, 0, 1};
-      cs.push_back(hard({Q(rng.between(-3, 3)), Q(rng.between(-3, 3)), Q(rng.between(-3, 3))}, n,
-                        qq(rng.between(0, 4), 2), 4, qq(rng.between(0, 1), 5)));
+      const Vec3 p{Q(rng.between(-3, 3)), Q(rng.between(-3, 3)), Q(rng.between(-3, 3))};
+      const long mu2 = rng.between(0, 4), gamma5 = rng.between(0, 1);  // in this order
+      cs.push_back(hard(p, n, qq(mu2, 2), 4, qq(gamma5, 5)));
     }
     const auto set = set_of(cs);
     const std::uint32_t g[3] = {0, 1, 2};
     const bool base = decide<6>(primitives(grasp_wrenches(set, g))).fc;
-    const Vec3 c{qq(rng.between(-50, 50), 7), qq(rng.between(-50, 50), 3), Q(rng.between(-50, 50))};
-    const Q rho(rng.between(1, 1000), rng.between(1, 1000));
+    const long cx = rng.between(-50, 50), cy = rng.between(-50, 50), cz = rng.between(-50, 50);
+    const Vec3 c{qq(cx, 7), qq(cy, 3), Q(cz)};
+    const long rn = rng.between(1, 1000), rd = rng.between(1, 1000);
+    const Q rho = qq(rn, rd);  // canonical, drawn in a stated order
     CHECK(decide<6>(primitives(grasp_wrenches(set, g, c, rho))).fc == base);
     (base ? fc : not_fc)++;
   }

@@ -67,7 +67,9 @@ SpatialSet coplanar(Rng& rng, std::size_t n) {
     Vec3 nrm = small_vec(rng, 2);
     if (rng.coin()) nrm[2] = 0;  // in the plane: the planar question's normals
     if (spatial::is_zero(nrm)) nrm[0] = 1;
-    s.contacts.push_back(pyramid({Q(rng.between(-3, 3)), Q(rng.between(-3, 3)), 0}, nrm, pick_mu(rng)));
+    const Vec3 pos{Q(rng.between(-3, 3)), Q(rng.between(-3, 3)), 0};  // drawn before mu (a braced list is ordered,
+    const Q mu = pick_mu(rng);                                          // an argument list is not)
+    s.contacts.push_back(pyramid(pos, nrm, mu));
   }
   return s;
 }
@@ -77,7 +79,9 @@ SpatialSet collinear(Rng& rng, std::size_t n) {
   const Vec3 dir = small_vec(rng, 2);
   for (std::size_t i = 0; i < n; ++i) {
     const Q t(rng.between(-3, 3));
-    s.contacts.push_back(pyramid({t * dir[0], t * dir[1], t * dir[2]}, small_vec(rng, 2), pick_mu(rng)));
+    const Vec3 nrm = small_vec(rng, 2);  // the normal before mu: one statement each, in this order
+    const Q mu = pick_mu(rng);
+    s.contacts.push_back(pyramid({t * dir[0], t * dir[1], t * dir[2]}, nrm, mu));
   }
   return s;
 }
@@ -113,7 +117,9 @@ SpatialSet sphere(Rng& rng, std::size_t n) {
     for (auto& x : v)
       if (rng.coin()) x = -x;
     const Vec3 p{ratio(v[0], q[3]), ratio(v[1], q[3]), ratio(v[2], q[3])};
-    s.contacts.push_back(pyramid(p, {-p[0], -p[1], -p[2]}, pick_mu(rng), rng.coin() ? 4 : 3));
+    const Q mu = pick_mu(rng);  // mu before the edge count: one statement each, in this order
+    const int edges = rng.coin() ? 4 : 3;
+    s.contacts.push_back(pyramid(p, {-p[0], -p[1], -p[2]}, mu, edges));
   }
   return s;
 }
