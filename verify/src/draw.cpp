@@ -12,6 +12,14 @@
 #include "exactgrasp/exact/reader.hpp"
 
 namespace exactgrasp {
+std::string svg_number(double v) {
+  if (!std::isfinite(v)) v = 0;
+  v = std::clamp(v, -1e6, 1e6);
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", v);
+  return b;
+}
+
 namespace {
 
 std::string esc(const std::string& s) { return xml_escape(s); }
@@ -88,15 +96,7 @@ std::vector<std::string> wrap(const std::string& line, double room, double inden
   }
 }
 
-// A coordinate for the SVG. Callers only pass finite values inside the picture (clamped here
-// again, so that no "inf" or "nan" can reach the file).
-std::string num(double v) {
-  if (!std::isfinite(v)) v = 0;
-  v = std::clamp(v, -1e6, 1e6);
-  char b[32];
-  std::snprintf(b, sizeof b, "%.2f", v);
-  return b;
-}
+std::string num(double v) { return svg_number(v); }
 
 // Picture layout (pixels): the view on the left, a column for overview, legend and scale.
 constexpr double kWidth = 800, kViewW = 620, kViewMaxH = 600, kMargin = 64;

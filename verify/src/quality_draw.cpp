@@ -15,14 +15,8 @@ namespace {
 
 using P3d = std::array<double, 3>;
 
-// A pixel coordinate: finite, clamped, two decimals (as draw.cpp writes them).
-std::string px(double v) {
-  if (!std::isfinite(v)) v = 0;
-  v = std::clamp(v, -1e6, 1e6);
-  char b[32];
-  std::snprintf(b, sizeof b, "%.2f", v);
-  return b;
-}
+// A pixel coordinate, as draw.cpp writes them.
+std::string px(double v) { return svg_number(v); }
 
 // The pixel convex hull of 2-D points (Andrew's monotone chain), counter-clockwise: the outline
 // drawn for a projection of the hull (pixels only: nothing is decided from it).

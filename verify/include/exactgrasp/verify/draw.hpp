@@ -36,6 +36,10 @@ struct DrawOptions {
   std::string id = "eg";                          // prefix of the SVG's internal ids (unique per page)
 };
 
+// A coordinate for an SVG: two decimals, clamped to ±1e6, and 0 for a value that is not finite
+// (so no "inf" or "nan" reaches a file). Doubles only place pixels; they decide nothing.
+std::string svg_number(double v);
+
 // Text for XML/HTML content and attribute values: & < > " escaped, control characters as spaces,
 // well-formed UTF-8 of XML characters only (ill-formed bytes, U+FFFE and U+FFFF become U+FFFD).
 std::string xml_escape(const std::string& text);
