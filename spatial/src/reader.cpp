@@ -14,7 +14,6 @@ namespace exactgrasp::spatial {
 namespace {
 
 constexpr std::array<const char*, 7> kColumns = {"x", "y", "z", "nx", "ny", "nz", "mu"};
-constexpr std::array<const char*, 3> kOptional = {"id", "edges_count", "gamma"};
 constexpr const char* kShape = "a spatial contact line has 7 fields (x y z nx ny nz mu)";
 
 std::string_view unquote(std::string_view f) {
