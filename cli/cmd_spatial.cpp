@@ -9,13 +9,13 @@
 #include "cli.hpp"
 #include "io.hpp"
 #include "check_core.h"
-#include "sha256.h"
 #include "spatial_core.h"
 #include "exactgrasp/exact/json_exact.hpp"
 #include "exactgrasp/exact/reader.hpp"
 #include "exactgrasp/spatial/certificate.hpp"
 #include "exactgrasp/spatial/enumerate.hpp"
 #include "exactgrasp/spatial/reader.hpp"
+#include "exactgrasp/verify/checker.hpp"
 #include "exactgrasp/verify/report_reader.hpp"
 
 namespace exactgrasp::cli {
@@ -59,16 +59,6 @@ std::string grasp_text(std::span<const std::uint32_t> g, unsigned base) {
   std::string s;
   for (std::size_t k = 0; k < g.size(); ++k) s += (k ? " " : "") + std::to_string(g[k] + base);
   return s;
-}
-
-// The SHA-256 of the canonical contact text, as exactgrasp-check's `about` line names it.
-std::string digest_of(const std::string& text) {
-  eg_sha256 s;
-  eg_sha256_init(&s);
-  eg_sha256_add(&s, text.data(), text.size());
-  char hex[65];
-  eg_sha256_hex(&s, hex);
-  return hex;
 }
 
 std::string noun(std::size_t k) {
@@ -312,7 +302,7 @@ int spatial_check(Args& args) {
   std::cout << "certificates " << lines << " hold " << lines - fails << " fail " << fails << "\n" << report;
   if (lines == 0) std::cout << "no certificates: nothing is proved\n";
   std::cout << "about " << noun(k) << " of " << set.size() << " spatial contacts, sha256 "
-            << digest_of(spatial::canonical_contacts(set)) << "\n";
+            << sha256_hex(spatial::canonical_contacts(set)) << "\n";
   return lines > 0 && fails == 0 ? 0 : 1;
 }
 

@@ -150,8 +150,9 @@ std::uint64_t complete_check_bytes(std::size_t n, std::size_t arity) {
   return (arity == 2 ? m * (m - 1) / 2 : m * (m - 1) * (m - 2) / 6) + 1;
 }
 
-std::string contacts_sha256(const ContactSet& set) {
-  const std::string text = Prover::canonical_contacts(set);
+std::string contacts_sha256(const ContactSet& set) { return sha256_hex(Prover::canonical_contacts(set)); }
+
+std::string sha256_hex(const std::string& text) {
   eg_sha256 s;
   eg_sha256_init(&s);
   eg_sha256_add(&s, text.data(), text.size());

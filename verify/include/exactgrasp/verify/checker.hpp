@@ -51,6 +51,8 @@ std::vector<std::string> check_certificates(const ContactSet& set, const std::ve
 // The SHA-256 of the set's canonical contact text (Prover::canonical_contacts, what
 // `certify --contacts-out` writes and exactgrasp-check reads): `sha256sum` of that file.
 std::string contacts_sha256(const ContactSet& set);
+// The SHA-256 of `text` in lowercase hex (proofcheck's sha256.c, as exactgrasp-check computes it).
+std::string sha256_hex(const std::string& text);
 // What a verdict is about: "triples of N contacts, sha256 HEX" (arity 2: "pairs").
 std::string claim_text(const ContactSet& set, std::size_t arity);
 
