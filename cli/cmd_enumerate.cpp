@@ -296,8 +296,7 @@ int cmd_enumerate(Args& args) {
     }
   }
   const ContactSet set = read_contact_file(args.positionals()[0], read_options);
-  if (!entry->exact)  // never a garbage answer with exit 0
-    if (const auto problem = fast::double_range_problem(set)) throw InputError(problem->where, problem->message);
+  if (!entry->exact) fast::require_double_range(set);  // before any output: never a garbage answer with exit 0
   if (args.has("--json") && !args.has("--shadow")) throw UsageError("--json goes with --shadow");
   if (args.has("--shadow")) {
     if (!entry->shadow)

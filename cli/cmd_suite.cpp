@@ -18,6 +18,7 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include <unistd.h>
@@ -176,12 +177,33 @@ Contact errata_contact(long px, long py, long lx, long ly, long rx, long ry) {
   return c;
 }
 
+// The generator families v1 was built from, in their order then (the exact ones, then each one's
+// near- copy): families added later (filter-limits, incidences) are not in v1, whose cases
+// stay byte-identical; a later version may take them.
+const std::vector<const fuzz::Family*>& v1_families() {
+  static const std::vector<const fuzz::Family*> list = [] {
+    static const char* const names[] = {"a1", "b1ii", "a3", "a4", "edge-line", "anchor-plane", "anchor-infinity",
+                                        "origin", "equal-alpha", "equal-beta", "parallel", "duplicates", "mu0",
+                                        "line-of-action", "rectangle", "lshape", "polygon", "circle", "small-int",
+                                        "generic"};
+    std::vector<const fuzz::Family*> v;
+    for (const char* prefix : {"", "near-"})
+      for (const char* name : names) {
+        const fuzz::Family* f = fuzz::find_family(std::string(prefix) + name);
+        if (!f) throw std::logic_error(std::string("suite v1: no generator family ") + prefix + name);
+        v.push_back(f);
+      }
+    return v;
+  }();
+  return list;
+}
+
 // Every case of v1, in a fixed order: generated from fixed seeds, so the same on every machine.
 std::vector<Recipe> v1_recipes(const std::string& source_dir) {
   std::vector<Recipe> out;
   std::vector<const fuzz::Family*> exact_families;
-  for (const auto& f : fuzz::families())
-    if (!f.near) exact_families.push_back(&f);
+  for (const fuzz::Family* f : v1_families())
+    if (!f->near) exact_families.push_back(f);
   std::uint64_t index = 0;
   auto generate = [&](const fuzz::Family& f, std::size_t min_n, std::size_t max_n, fuzz::Rng& rng) {
     fuzz::GenOptions gen;
@@ -190,7 +212,8 @@ std::vector<Recipe> v1_recipes(const std::string& source_dir) {
     return fuzz::generate(f, rng, gen);
   };
   // 1. Every family, exact and near (the 2^-30 .. 2^-60 offsets), small and medium sizes.
-  for (const auto& f : fuzz::families()) {
+  for (const fuzz::Family* fp : v1_families()) {
+    const fuzz::Family& f = *fp;
     const int small = f.near ? 10 : 20, medium = f.near ? 2 : 5;
     for (int k = 0; k < small + medium; ++k) {
       fuzz::Rng rng(fuzz::case_seed(kSeed, index++));

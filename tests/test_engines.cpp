@@ -10,6 +10,7 @@
 #include "cli_support.hpp"
 #include "exactgrasp/exactgrasp.hpp"
 #include "exactgrasp/fast/engines.hpp"
+#include "exactgrasp/fast/shadow.hpp"
 #include "exactgrasp/fuzz/engines.hpp"
 
 using namespace cli_test;
@@ -134,4 +135,42 @@ TEST_CASE("the fuzzer runs every registry engine under its name, the exact ones 
     CHECK(lines(a.triples) == lines(fc_triples(set, EnumerateOptions{e.kind})));
     CHECK(lines(a.pairs) == lines(fc_pairs(set, EnumerateOptions{e.kind})));
   }
+}
+
+TEST_CASE("every tolerant registry engine refuses a set out of the double range, wherever it is called") {
+  // A torque component of 2^-341 (one bit below the range, docs/fast.md) and one of exactly 2^-340
+  // (in it). Through the registry the fuzzer's notes, the API and the command line all refuse the
+  // first: the fast engine used to run on it from a campaign's --keep note and crash (SIGSEGV on a
+  // filter-limits case of 1000 contacts), and to answer garbage where it did not.
+  auto set_with_torque = [](int bits) {
+    mpz_class den;
+    mpz_ui_pow_ui(den.get_mpz_t(), 2, static_cast<unsigned long>(bits));
+    const Q y(mpz_class(1), den);  // position (0, 2^-bits), normal (1, 0), μ = 0: torque −2^-bits
+    ContactSet s = read_contacts("1 1 -1 0 1\n-1 0 1 0 1\n0 -1 0 1 1\n", "<three>");
+    Contact c;
+    c.p = {Q(0), y};
+    c.left = c.right = {Q(1), Q(0)};
+    s.contacts.push_back(c);
+    return s;
+  };
+  const ContactSet out = set_with_torque(341), in = set_with_torque(340);
+  const fuzz::Engines all = fuzz::all_engines();
+  for (const EngineEntry& e : engines()) {
+    CAPTURE(e.name);
+    fuzz::CaseContext c_out(out), c_in(in);
+    const fuzz::Answer& a_out = all.run(e.name, c_out);
+    const fuzz::Answer& a_in = all.run(e.name, c_in);
+    CHECK(a_in.status == fuzz::Answer::Status::ok);
+    if (e.exact) {
+      CHECK(a_out.status == fuzz::Answer::Status::ok);
+      continue;
+    }
+    CHECK(a_out.status == fuzz::Answer::Status::failed);
+    CHECK(a_out.message.find("too small for the double engines") != std::string::npos);
+    EngineInput input(out, e.default_tolerance);
+    CHECK_THROWS_AS(e.triples(input, [](std::uint32_t, std::uint32_t, std::uint32_t) {}, nullptr), InputError);
+    CHECK_THROWS_AS(e.fc_pairs(input, nullptr), InputError);
+    CHECK_THROWS_AS(fc_triples(out, EnumerateOptions{e.kind}), InputError);
+  }
+  CHECK_THROWS_AS(fast::run_shadow(out, fast::kDefaultTolerance, false), InputError);
 }

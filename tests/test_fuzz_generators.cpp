@@ -9,6 +9,7 @@
 #include <set>
 
 #include "exactgrasp/exact/reader.hpp"
+#include "exactgrasp/exact/wrench_table.hpp"
 #include "exactgrasp/fuzz/campaign.hpp"
 #include "exactgrasp/fuzz/corpus.hpp"
 #include "exactgrasp/fuzz/generators.hpp"
@@ -17,7 +18,7 @@ using namespace exactgrasp;
 using fuzz::Generated;
 
 // Update (with the value the test prints) only when a generator is changed on purpose.
-#define GOLDEN_HASH "767a8a0c777770af"  // with the line-of-action family (issue 26)
+#define GOLDEN_HASH "de18702110e86b7f"  // with the filter-limits and incidences families (issue 21)
 
 namespace {
 
@@ -323,5 +324,106 @@ TEST_CASE("grid families are grid-sampled") {
       const Vec2 u{c.p.x - centre.x, c.p.y - centre.y}, u0{c0.p.x - centre.x, c0.p.y - centre.y};
       CHECK(dot(u, u) == dot(u0, u0));
     }
+  }
+}
+
+namespace {
+// Bits of the primitive integer vector of w (the filter's view, WrenchTable: a positive multiple
+// of w with coprime integer components): its largest component's size in bits.
+std::array<mpz_class, 3> primitive_of(const Wrench& w) {
+  mpz_class l = 1;
+  for (const Q* q : {&w.x, &w.y, &w.t}) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), q->get_den_mpz_t());
+  std::array<mpz_class, 3> v{w.x.get_num() * (l / w.x.get_den()), w.y.get_num() * (l / w.y.get_den()),
+                             w.t.get_num() * (l / w.t.get_den())};
+  mpz_class g = 0;
+  for (const auto& z : v) mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), z.get_mpz_t());
+  if (g > 1)
+    for (auto& z : v) z /= g;
+  return v;
+}
+std::size_t bits(const std::array<mpz_class, 3>& v) {
+  std::size_t b = 0;
+  for (const auto& z : v) b = std::max(b, mpz_sgn(z.get_mpz_t()) == 0 ? 0 : mpz_sizeinbase(z.get_mpz_t(), 2));
+  return b;
+}
+}  // namespace
+
+TEST_CASE("filter-limits reaches both sides of every filter threshold") {
+  // kMaxBits = 200 (a filterable component), frame_sign's s < 2^1000 with both operands
+  // filterable, a frame row n too large for a double (2^1024), and nearly frictionless frames.
+  const fuzz::Family* fam = fuzz::find_family("filter-limits");
+  REQUIRE(fam);
+  fuzz::GenOptions o;
+  o.min_n = 6, o.max_n = 12;
+  std::size_t at_limit = 0, over_limit = 0, s_below = 0, s_above = 0, row_huge = 0, near_frictionless = 0;
+  for (std::uint64_t seed = 0; seed < 60; ++seed) {
+    fuzz::Rng rng(5000 + seed);
+    const Generated g = fuzz::generate(*fam, rng, o);
+    check_valid(g, o);
+    const std::vector<Wrench> w = boundary_wrenches(g.set);
+    std::vector<std::size_t> wb;
+    for (const auto& x : w) wb.push_back(bits(primitive_of(x)));
+    for (auto b : wb) {
+      if (b >= 190 && b <= 200) ++at_limit;
+      if (b > 200 && b <= 215) ++over_limit;
+    }
+    const WrenchTable t(g.set);
+    for (std::size_t i = 0; i < g.set.size(); ++i) {
+      const Contact& c = g.set.contacts[i];
+      // μ = 2^-k: the edges' cross product is tiny against their product of lengths.
+      const Q cr = cross(c.left, c.right), l2 = dot(c.left, c.left);
+      if (sgn(cr) != 0 && abs(cr) * (mpz_class(1) << 19) < l2) ++near_frictionless;
+      const auto f = t.frame_row(2 * i, 2 * i + 1);
+      if (!f.ok) {
+        if (bits(f.n) > 1024) ++row_huge;
+        continue;
+      }
+      for (std::size_t r = 0; r < w.size(); ++r) {
+        if (wb[r] > 200) continue;
+        const auto v = primitive_of(w[r]);
+        mpz_class sum = 0;
+        for (int k = 0; k < 3; ++k) sum += abs(f.n[k]) * abs(v[k]);
+        const std::size_t sb = mpz_sgn(sum.get_mpz_t()) == 0 ? 0 : mpz_sizeinbase(sum.get_mpz_t(), 2);
+        if (sb >= 990 && sb <= 1000) ++s_below;
+        if (sb > 1001 && sb <= 1010) ++s_above;
+        // frame_sign on the exact path and the filter's agree (the same sign either way).
+        int e = sgn(f.n[0] * v[0] + f.n[1] * v[1] + f.n[2] * v[2]);
+        CHECK(t.frame_sign(f, r) == e);
+      }
+    }
+  }
+  CHECK(at_limit > 10);
+  CHECK(over_limit > 10);
+  CHECK(s_below > 10);
+  CHECK(s_above > 10);
+  CHECK(row_huge > 0);
+  CHECK(near_frictionless > 10);
+}
+
+TEST_CASE("incidences: shared positions, frameless contacts and edge lines through other contacts, at any n") {
+  const fuzz::Family* fam = fuzz::find_family("incidences");
+  REQUIRE(fam);
+  for (const std::size_t n : {8u, 40u, 1000u}) {
+    CAPTURE(n);
+    fuzz::GenOptions o;
+    o.min_n = o.max_n = n;
+    fuzz::Rng rng(77 + n);
+    const Generated g = fuzz::generate(*fam, rng, o);
+    check_valid(g, o);
+    REQUIRE(g.set.size() == n);
+    std::size_t shared = 0, frameless = 0, through = 0;
+    const auto& cs = g.set.contacts;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (cs[i].left == cs[i].right || sgn(cross(cs[i].left, cs[i].right)) == 0) ++frameless;
+      for (std::size_t j = 0; j < n && (n < 100 || j < 100); ++j) {
+        if (j == i) continue;
+        if (cs[i].p == cs[j].p) ++shared;
+        // j lies on the line of action of i's left edge.
+        else if (sgn(cross(cs[i].left, Vec2{cs[j].p.x - cs[i].p.x, cs[j].p.y - cs[i].p.y})) == 0) ++through;
+      }
+    }
+    CHECK(shared > 0);
+    CHECK(frameless > 0);
+    CHECK(through > n / 4);
   }
 }

@@ -97,8 +97,7 @@ EngineKind engine_from_name(std::string_view name) {
 void check_enumeration(const ContactSet& set, const EnumerateOptions& options) {
   if (std::isnan(options.tolerance))
     throw InputError(field(kCode, "tolerance"), "the tolerance is NaN (give a number >= 0, or < 0 for the default)");
-  if (engine_entry(options.engine).exact) return;
-  if (const auto problem = fast::double_range_problem(set)) throw InputError(problem->where, problem->message);
+  if (!engine_entry(options.engine).exact) fast::require_double_range(set);
 }
 
 void fc_triples(const ContactSet& set, const std::function<void(std::uint32_t, std::uint32_t, std::uint32_t)>& out,

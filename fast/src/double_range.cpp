@@ -28,4 +28,8 @@ std::optional<DoubleRangeProblem> double_range_problem(const ContactSet& set) {
   return std::nullopt;
 }
 
+void require_double_range(const ContactSet& set) {
+  if (const auto problem = double_range_problem(set)) throw InputError(problem->where, problem->message);
+}
+
 }  // namespace exactgrasp::fast

@@ -7,6 +7,7 @@
 #include "exactgrasp/exact/oracle.hpp"
 #include "exactgrasp/exact/wrench_table.hpp"
 #include "exactgrasp/fast/double_brute.hpp"
+#include "exactgrasp/fast/double_range.hpp"
 #include "exactgrasp/fast/fast_engine.hpp"
 
 namespace exactgrasp {
@@ -37,20 +38,30 @@ std::uint64_t exact_run(EngineInput& in, unsigned threads, BufferedSink& sink,
 void brute_triples(EngineInput& in, const TripleOut& out, EngineStats*) { for_each_fc_triple(in.table(), out); }
 PairList brute_pairs(EngineInput& in, EngineStats*) { return fc_pairs(in.table()); }
 
+// The tolerant engines first refuse what doubles cannot compute with (fast/double_range.hpp).
 void fast_triples(EngineInput& in, const TripleOut& out, EngineStats* stats) {
+  fast::require_double_range(in.set());
   fast::fast_fc_triples(in.set(), in.tolerance(), out, stats);
 }
-PairList fast_pairs(EngineInput& in, EngineStats* stats) { return fast::fast_fc_pairs(in.set(), in.tolerance(), stats); }
+PairList fast_pairs(EngineInput& in, EngineStats* stats) {
+  fast::require_double_range(in.set());
+  return fast::fast_fc_pairs(in.set(), in.tolerance(), stats);
+}
 std::uint64_t fast_run(EngineInput& in, unsigned threads, BufferedSink& sink,
                        const std::function<void(std::string_view)>& write, const EnumerationOptions& opt,
                        EngineStats* stats, FilterStats*) {
+  fast::require_double_range(in.set());
   return fast::fast_enumerate(in.set(), in.tolerance(), threads, sink, write, opt, stats);
 }
 
 void double_brute_triples(EngineInput& in, const TripleOut& out, EngineStats*) {
+  fast::require_double_range(in.set());
   for (const auto& [i, j, k] : fast::double_fc_triples(in.set(), in.tolerance())) out(i, j, k);
 }
-PairList double_brute_pairs(EngineInput& in, EngineStats*) { return fast::double_fc_pairs(in.set(), in.tolerance()); }
+PairList double_brute_pairs(EngineInput& in, EngineStats*) {
+  fast::require_double_range(in.set());
+  return fast::double_fc_pairs(in.set(), in.tolerance());
+}
 
 // kind, name, help, exact, pairs, threads, shadow, default tolerance, triples, pairs, enumerate.
 const EngineEntry kEngines[] = {

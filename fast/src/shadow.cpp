@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "exactgrasp/exact/exact_engine.hpp"
+#include "exactgrasp/fast/double_range.hpp"
 
 namespace exactgrasp::fast {
 namespace {
@@ -47,6 +48,7 @@ void diff(const std::vector<std::vector<std::uint32_t>>& fast, const std::vector
 }  // namespace
 
 ShadowReport run_shadow(const ContactSet& set, double tolerance, bool pairs, CaseBMode case_b) {
+  require_double_range(set);  // the double kernel decides the engine's path
   ShadowReport r;
   r.arity = pairs ? 2 : 3;
   const DoubleSigns f(set, tolerance);

@@ -378,7 +378,9 @@ CampaignResult run_campaign(const CampaignOptions& o, const Engines& engines, st
       for (const auto& t : fd.extra_pairs) fast_lines.push_back("fast extra-pair " + grasp_text(t));
       // An engine with a shadow (fast): the first decision where it and the exact conditions part.
       const EngineEntry* row = find_engine(o.fast_label);
-      if (row && row->shadow && fd.any()) fast_lines.push_back(fast_first_condition(small, o.tolerance));
+      // Only on a list difference: a refusal (out of the double range) has no decision to name.
+      if (row && row->shadow && fd.status == Answer::Status::ok && fd.any())
+        fast_lines.push_back(fast_first_condition(small, o.tolerance));
     }
     std::string name;
     if (corpus) {

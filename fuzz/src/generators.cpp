@@ -737,6 +737,72 @@ Generated make_generic(Rng& g, const GenOptions& o) {
   return b.finish("generic", 0, false);
 }
 
+// The floating-point filter's limits (docs/filter.md "The constants"): contacts of a convex
+// polygon with small integer vertices, each moved by an exact offset e/2^b (e odd, below 2^10) whose b puts its
+// primitive integer wrench about the 200-bit filterable limit (kMaxBits: b in [192, 206]), or
+// makes an anchor's frame row n (quadratic in the anchor's wrenches) straddle frame_sign's
+// s < 2^1000 (b in [380, 420] against partners of up to 200 bits; b in [490, 520] against small
+// partners, some rows past 2^1024 where the frame filter turns off); a quarter of the contacts
+// nearly frictionless (μ = 2^-k, k in [20, 60]: w_il and w_ir nearly parallel, the frame nearly
+// singular). No roles: the thresholds reached are checked in tests/test_fuzz_generators.cpp.
+Generated make_filter_limits(Rng& g, const GenOptions& o) {
+  Builder b{g, o, {}, {}, -1};
+  // A polygon of small integer vertices and contacts at small rationals along its edges (as the
+  // polygon family): the base wrenches have a few bits, so the offsets set their size.
+  const std::vector<Vec2> v = random_convex(g, static_cast<std::size_t>(g.between(3, 6)), 3);
+  const Q mu = nice_mu(g, false);
+  const std::size_t n = draw_n(g, o);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t e = g.below(v.size());
+    const Vec2 d = v[(e + 1) % v.size()] - v[e];
+    const std::int64_t den = g.between(2, 6);
+    Contact c = contact_from_normal(v[e] + rat(g.between(1, den - 1), den) * d, {-d.y, d.x}, mu);
+    const std::uint64_t kind = g.below(4);
+    static const int lo[] = {0, 192, 380, 490}, hi[] = {0, 206, 420, 520};
+    if (kind != 0) {
+      const Q eps = pow2_inv(static_cast<int>(g.between(lo[kind], hi[kind])));
+      const Q ex = rat(2 * g.between(-511, 511) + 1, 1) * eps;
+      const Q ey = rat(2 * g.between(-511, 511) + 1, 1) * eps;
+      c.p = c.p + Vec2{ex, ey};
+    }
+    if (g.below(4) == 0) {
+      const Vec2 nrm = c.left + c.right;  // the edges are n ± μ n⊥
+      c = contact_from_normal(c.p, nrm, pow2_inv(static_cast<int>(g.between(20, 60))));
+    }
+    b.add(c);
+  }
+  return b.finish("filter-limits", 0, false);
+}
+
+// Many exact incidences at any n (for large-n campaigns against the @anchors engines): contacts
+// at lattice points of the boundary of the square [0, G]², drawn with repetition so that
+// positions are shared, inward axis-aligned normals (a corner: one of its two sides' or the
+// diagonal), μ in {0, 1/2, 1}: μ = 1's edge lines run along lattice diagonals through many other
+// contacts (concurrent edge lines at every lattice point), μ = 0 makes frameless anchors.
+// G ≈ n/8, so about two contacts share each position.
+Generated make_incidences(Rng& g, const GenOptions& o) {
+  Builder b{g, o, {}, {}, -1};
+  const std::size_t n = draw_n(g, o);
+  const std::int64_t G = std::max<std::int64_t>(2, static_cast<std::int64_t>(n / 8) + 1);
+  static const int mu_num[] = {0, 1, 1, 1}, mu_den[] = {1, 2, 1, 1};
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::int64_t side = static_cast<std::int64_t>(g.below(4));
+    const std::int64_t t = g.between(0, G);
+    const Vec2 p = side == 0 ? Vec2{Q(t), Q(0)} : side == 1 ? Vec2{Q(G), Q(t)} : side == 2 ? Vec2{Q(G - t), Q(G)} : Vec2{Q(0), Q(G - t)};
+    static const int nx[] = {0, -1, 0, 1}, ny[] = {1, 0, -1, 0};
+    Vec2 nrm{Q(nx[side]), Q(ny[side])};
+    const bool corner = t == 0 || t == G;
+    if (corner && g.coin()) {
+      // The corner also lies on the previous side (t = 0) or the next (t = G): the diagonal between.
+      const std::int64_t other = t == 0 ? (side + 3) % 4 : (side + 1) % 4;
+      nrm = Vec2{Q(nx[side] + nx[other]), Q(ny[side] + ny[other])};
+    }
+    const std::size_t m = g.below(4);
+    b.add(contact_from_normal(p, nrm, rat(mu_num[m], mu_den[m])));
+  }
+  return b.finish("incidences", 0, false);
+}
+
 Generated make_near(Rng&, const GenOptions&) { return {}; }  // placeholder: generate() handles near-
 
 }  // namespace
@@ -792,6 +858,10 @@ const std::vector<Family>& families() {
         F("circle", "rational points on a circle, radial normals", "", make_circle),
         F("small-int", "small integer positions, normals, mu, explicit edges", "", make_small_int),
         F("generic", "random rational points on a random convex polygon (generic)", "", make_generic),
+        F("filter-limits", "the filter's limits: 200-bit wrenches, frame rows about s = 2^1000, nearly frictionless frames",
+          "", make_filter_limits),
+        F("incidences", "many exact incidences at any n: shared lattice positions, concurrent edge lines, mu = 0",
+          "", make_incidences),
     };
     const std::size_t exact = v.size();
     for (std::size_t k = 0; k < exact; ++k) {

@@ -28,4 +28,9 @@ struct DoubleRangeProblem {
 // The first contact whose wrench components leave the range above, if any.
 std::optional<DoubleRangeProblem> double_range_problem(const ContactSet& set);
 
+// InputError (at the offending contact, with the reason above) if the set leaves the range: every
+// tolerant engine of the registry (fast/engines.hpp) calls it before it computes, so no caller
+// (CLI, library, Python, fuzz, suite) gets a garbage answer or a crash from out-of-range doubles.
+void require_double_range(const ContactSet& set);
+
 }  // namespace exactgrasp::fast
