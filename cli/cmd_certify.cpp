@@ -3,6 +3,7 @@
 #include <charconv>
 #include "grasp_options.hpp"
 #include "io.hpp"
+#include "quality_options.hpp"
 #include "exactgrasp/exact/reader.hpp"
 #include "exactgrasp/verify/certificate_io.hpp"
 #include "exactgrasp/verify/prover.hpp"
@@ -123,6 +124,47 @@ int merge_parts(Args& args, const ContactSet& set, std::size_t arity) {
   return 0;
 }
 
+// certify --quality: a quality certificate per grasp (docs/formats.md "Quality certificates"), the
+// canonical text form only.
+int certify_quality(Args& args, const ContactSet& set, std::size_t arity, const std::vector<Grasp>& grasps, bool given) {
+  for (const char* o : {"--complete", "--canonical", "--shard", "--contacts-out"})
+    if (args.has(o) || args.value(o)) throw UsageError(std::string("--quality writes quality certificates: no ") + o);
+  if (args.value("--digits")) throw UsageError("--digits sets a decimal enclosure; a quality certificate is exact: no --digits");
+  const QualityParams params = quality_options(args, "--quality");
+  const auto certificate = [&](Grasp g) {
+    std::sort(g.begin(), g.end());
+    try {
+      return quality_certificate_line(g, quality_certificate(set, g, params));
+    } catch (const QualityNotRational& e) {
+      throw InputError(Where{args.positionals()[0], 0, 0, e.contact < set.size() ? "contact " + std::to_string(e.contact) : ""},
+                       e.what());
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--quality: ") + e.what());
+    }
+  };
+  with_output(args, [&](std::ostream& os) {
+    std::string buf = quality_certificate_header(arity, set.size(), params) + "\n";
+    const auto put = [&](const Grasp& g) {
+      buf += certificate(g);
+      buf += '\n';
+      if (buf.size() > (1u << 16)) os << buf, buf.clear();
+    };
+    if (given) {
+      for (const auto& g : grasps) put(g);
+    } else {
+      const auto n = static_cast<std::uint32_t>(set.size());
+      for (std::uint32_t i = 0; i < n; ++i)
+        for (std::uint32_t j = i + 1; j < n; ++j) {
+          if (arity == 2) put({i, j});
+          else
+            for (std::uint32_t k = j + 1; k < n; ++k) put({i, j, k});
+        }
+    }
+    os << buf;
+  });
+  return 0;
+}
+
 }  // namespace
 
 int cmd_certify(Args& args) {
@@ -135,12 +177,18 @@ int cmd_certify(Args& args) {
   args.option("-o");
   declare_grasp_format(args);
   declare_spatial_options(args);
+  declare_quality_options(args, "--quality");
   args.parse();
+  const bool quality = args.value("--quality").has_value();
+  if (!quality && has_quality_options(args, "--quality"))
+    throw UsageError("--center, --torque-scale, --torque-scaling and --normalise are quality parameters: add --quality L1|Linf");
   if (!args.positionals().empty() && spatial_input(args, args.positionals()[0])) {
+    if (quality) throw UsageError("--quality: quality certificates are planar; the contact set is spatial");
     args.expect_positionals(1, 2, "CONTACTS [GRASPS]");
     return spatial_certify(args);
   }
   const std::size_t arity = args.has("--pairs") ? 2 : 3;
+  if (args.has("--merge") && quality) throw UsageError("--merge joins proof parts: no --quality");
   if (args.has("--merge")) {
     args.expect_positionals(2, ~std::size_t{0}, "CONTACTS PART...");
     for (const char* o : {"--complete", "--canonical", "--shard", "--contacts-out", "--header", "--columns", "--one-based", "--ids"})
@@ -163,6 +211,7 @@ int cmd_certify(Args& args) {
   } else if (format.header || format.one_based || format.ids || !format.columns.empty()) {
     throw UsageError("--header, --columns, --one-based and --ids describe GRASPS, which is not given");
   }
+  if (quality) return certify_quality(args, set, arity, grasps, args.positionals().size() == 2);
   if (auto path = args.value("--contacts-out")) {
     AtomicFile f(*path);
     f.stream() << Prover::canonical_contacts(set);

@@ -4,7 +4,7 @@ enable_language(C)
 pkg_check_modules(EG_GMP_C REQUIRED IMPORTED_TARGET gmp)
 
 # The checks themselves, also used by `exactgrasp check --complete`.
-add_library(exactgrasp_proofcheck STATIC check_core.c spatial_core.c sha256.c)
+add_library(exactgrasp_proofcheck STATIC check_core.c spatial_core.c quality_core.c sha256.c)
 # exactgrasp_verify links it (check --complete), so it goes into the installed package too
 # (a static library's private dependency), its headers only in the build tree.
 target_include_directories(exactgrasp_proofcheck PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)

@@ -21,6 +21,7 @@
 #include <string.h>
 
 #include "check_core.h"
+#include "quality_core.h"
 #include "spatial_core.h"
 #include "sha256.h"
 
@@ -135,6 +136,11 @@ static void ascending(Input *in, const unsigned long *g, size_t m) {
 
 static int usage(void) {
   fputs("usage: exactgrasp-check [--echo] [--complete] [--triples | --pairs | --fingers K] [--max-input BYTES] CONTACTS PROOF [GRASPS]\n"
+        "       exactgrasp-check --quality L1|Linf [--center X Y] [--torque-scale R|max-radius | --torque-scaling S]\n"
+        "                        [--normalise normal|edge|none] (--claim-eps2 Q | --at-least-eps2 Q | --at-most-eps2 Q)\n"
+        "                        [--triples | --pairs] [--max-input BYTES] CONTACTS CERTIFICATES\n"
+        "  --quality: quality certificates (certify --quality); the metric, its parameters and the claim on eps^2\n"
+        "  are the user's: a certificate made for others fails\n"
         "  --triples (default) / --pairs: what the proof must be about; a proof of the other arity is refused\n"
         "  --fingers K: grasps of K contacts (2 = --pairs, 3 = --triples; spatial contact sets: 2 to 8)\n"
         "  The dimension is the contact file's: spatial canonical contacts (11+ fields) are checked in R^6\n"
@@ -422,12 +428,124 @@ static int run_spatial(const char *const path[3], unsigned claimed, int echo, in
   return fails || have_missing || list_problem ? 1 : 0;
 }
 
+/* ---- quality certificates (quality_core.h; docs/formats.md "Quality certificates") ---- */
+
+/* A command-line rational: an integer, a fraction a/b (b != 0) or a decimal d.ddd; 0 if malformed. */
+static int cli_rational(const char *s, mpq_t out) {
+  const char *dot = strchr(s, '.'), *d = s + (*s == '-');
+  if (!dot) {
+    if (!*d || strspn(d, "0123456789/") != strlen(d) || strlen(s) > 10000 || mpq_set_str(out, s, 10) ||
+        !mpz_sgn(mpq_denref(out)))
+      return 0;
+    mpq_canonicalize(out);
+    return 1;
+  }
+  const size_t whole = (size_t)(dot - d), frac = strlen(dot + 1);
+  if (whole + frac == 0 || strspn(d, "0123456789") != whole || strspn(dot + 1, "0123456789") != frac || whole + frac > 10000)
+    return 0;
+  char *digits = malloc(whole + frac + 2);
+  if (!digits) return 0;
+  snprintf(digits, whole + frac + 2, "%.*s%s", (int)whole, d, dot + 1);
+  mpz_set_str(mpq_numref(out), digits, 10);
+  mpz_ui_pow_ui(mpq_denref(out), 10, (unsigned long)frac);
+  free(digits);
+  mpq_canonicalize(out);
+  if (*s == '-') mpq_neg(out, out);
+  return 1;
+}
+
+typedef struct {
+  int metric, normalise, max_radius, claim, have_claim;
+  mpq_t cx, cy, rho, value;
+} quality_args;
+
+/* The check of quality certificates: the parameters and the claim from the command line, the
+ * points from CONTACTS, every `e` line through quality_core.c. */
+static int run_quality(const char *const path[3], unsigned claimed, quality_args *qa) {
+  static Input pr, ct;
+  open_input(&pr, path[1]);
+  if (!next_line(&pr)) die(&pr, "expected 'q ARITY N METRIC CX CY RHO NORM'");
+  static char header[MAX_LINE];
+  snprintf(header, sizeof header, "%s", pr.buf);
+  if (strcmp(need(&pr, "expected 'q ARITY N METRIC CX CY RHO NORM'"), "q"))
+    die(&pr, "expected 'q ARITY N METRIC CX CY RHO NORM' (a quality certificate: certify --quality)");
+  const unsigned arity = (unsigned)index_of(&pr, need(&pr, "expected the arity"), 4, "expected arity 2 or 3");
+  const unsigned long n = index_of(&pr, need(&pr, "expected the number of contacts"), 1ul << 20, "expected N < 2^20");
+  if (arity < 2) die(&pr, "expected arity 2 or 3");
+  static egq *q;
+  q = egq_new(n, claimed, qa->metric, qa->normalise, qa->cx, qa->cy, qa->rho, qa->max_radius, qa->claim, qa->value);
+  if (!q) die(&pr, "out of memory");
+  static mpq_t c6[6];
+  for (int k = 0; k < 6; ++k) mpq_init(c6[k]);
+  static eg_sha256 digest_state;
+  eg_sha256_init(&digest_state);
+  open_input(&ct, path[0]);
+  ct.digest = &digest_state;
+  unsigned long i = 0;
+  for (; next_line(&ct); ++i) {
+    if (i >= n) die(&ct, "more contacts than the certificates' header says");
+    for (int k = 0; k < 6; ++k) rational(&ct, need(&ct, "expected x y lx ly rx ry"), c6[k]);
+    no_more(&ct);
+    egq_contact(q, i, c6[0]);
+  }
+  if (i < n) die(&ct, "fewer contacts than the certificates' header says");
+  char digest[65];
+  eg_sha256_hex(&digest_state, digest);
+  const char *unready = egq_ready(q);
+  if (unready) die(&ct, unready);
+  char *claim = egq_claim_text(q), *want = egq_header(q);
+  if (strcmp(header, want)) {
+    printf("refused: the certificates are for '%.200s', but '%.200s' is claimed\n", header, want);
+    printf("about %s of %s of %lu contacts, sha256 %s\n", claim, claimed == 2 ? "pairs" : "triples", n, digest);
+    return 1;
+  }
+  unsigned long long lines = 0, fails = 0;
+  while (next_line(&pr)) {
+    const char *why;
+    if (strncmp(pr.buf, "e ", 2)) die(&pr, "expected a line of kind e");
+    ++lines;
+    const int r = egq_line(q, pr.buf + 2, &why);
+    if (r == EGQ_MALFORMED || r == EGQ_UNUSABLE) die(&pr, why);
+    if (r == EGQ_FAILS && ++fails <= MAX_SHOWN) printf("fails line %lu: %s\n", pr.line, why);
+  }
+  if (fails > MAX_SHOWN) printf("... and %llu more failures\n", fails - MAX_SHOWN);
+  printf("certificates %llu hold %llu fail %llu\n", lines, lines - fails, fails);
+  if (lines == 0) printf("no certificates: nothing is proved\n");
+  printf("about %s of %s of %lu contacts, sha256 %s\n", claim, claimed == 2 ? "pairs" : "triples", n, digest);
+  return fails || lines == 0 ? 1 : 0;
+}
+
 int main(int argc, char **argv) {
   int echo = 0, complete = 0, pos = 0;
   unsigned claimed = 3; /* the arity the user claims: --triples (default) or --pairs */
   const char *path[3] = {NULL, NULL, NULL};
+  static quality_args qa; /* --quality and its parameters */
+  int quality = 0, scale_given = 0;
+  mpq_inits(qa.cx, qa.cy, qa.rho, qa.value, NULL);
+  mpq_set_ui(qa.rho, 1, 1), qa.normalise = EGQ_NORMAL;
   for (int a = 1; a < argc; ++a) {
-    if (!strcmp(argv[a], "--echo")) echo = 1;
+    if (!strcmp(argv[a], "--quality")) {
+      if (++a == argc || (strcmp(argv[a], "L1") && strcmp(argv[a], "Linf"))) return usage();
+      quality = 1, qa.metric = strcmp(argv[a], "L1") ? EGQ_LINF : EGQ_L1;
+    } else if (!strcmp(argv[a], "--center")) {
+      if (a + 2 >= argc || !cli_rational(argv[a + 1], qa.cx) || !cli_rational(argv[a + 2], qa.cy)) return usage();
+      a += 2;
+    } else if (!strcmp(argv[a], "--torque-scale") || !strcmp(argv[a], "--torque-scaling")) {
+      const int scaling = !strcmp(argv[a], "--torque-scaling");
+      if (scale_given++ || ++a == argc) return usage();
+      if (!scaling && !strcmp(argv[a], "max-radius")) qa.max_radius = 1;
+      else if (!cli_rational(argv[a], qa.rho) || mpq_sgn(qa.rho) <= 0) return usage();
+      else if (scaling) mpq_inv(qa.rho, qa.rho);
+    } else if (!strcmp(argv[a], "--normalise")) {
+      if (++a == argc) return usage();
+      if (!strcmp(argv[a], "normal")) qa.normalise = EGQ_NORMAL;
+      else if (!strcmp(argv[a], "edge")) qa.normalise = EGQ_EDGE;
+      else if (!strcmp(argv[a], "none")) qa.normalise = EGQ_NONE;
+      else return usage();
+    } else if (!strcmp(argv[a], "--claim-eps2") || !strcmp(argv[a], "--at-least-eps2") || !strcmp(argv[a], "--at-most-eps2")) {
+      qa.claim = argv[a][2] == 'c' ? EGQ_EQUAL : argv[a][5] == 'l' ? EGQ_AT_LEAST : EGQ_AT_MOST;
+      if (qa.have_claim++ || ++a == argc || !cli_rational(argv[a], qa.value) || mpq_sgn(qa.value) < 0) return usage();
+    } else if (!strcmp(argv[a], "--echo")) echo = 1;
     else if (!strcmp(argv[a], "--complete")) complete = 1;
     else if (!strcmp(argv[a], "--triples")) claimed = 3;
     else if (!strcmp(argv[a], "--pairs")) claimed = 2;
@@ -442,6 +560,14 @@ int main(int argc, char **argv) {
     else return usage();
   }
   if (pos < 2 || (pos == 3 && !complete)) return usage();
+  if (quality || qa.have_claim) { /* quality certificates: a metric and a claim, planar, no complete proof */
+    if (!quality || !qa.have_claim || complete || echo || pos != 2 || claimed > 3) return usage();
+    if (spatial_contacts(path[0])) {
+      fputs("exactgrasp-check: --quality: quality certificates are planar; the contact set is spatial\n", stderr);
+      return 2;
+    }
+    return run_quality(path, claimed, &qa);
+  }
   if (spatial_contacts(path[0])) return run_spatial(path, claimed, echo, complete);
   if (claimed > 3) {
     fputs("exactgrasp-check: --fingers above 3 needs a spatial contact set\n", stderr);

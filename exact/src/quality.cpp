@@ -203,11 +203,12 @@ bool full_dimensional(const std::vector<P3<NT>>& pts) {
   return false;
 }
 
-// The hull path: CGAL's convex_hull_3 over kernel K (exact predicates), every facet exactly.
+// The hull's boundary as outward triangles of point indices (CGAL's convex_hull_3 over kernel K,
+// exact predicates; coplanar faces triangulated); empty when the points do not span R³.
 template <class NT, class K>
-EpsResult<NT> hull_eps(const std::vector<P3<NT>>& pts) {
-  EpsResult<NT> best;
-  if (!full_dimensional(pts)) return best;
+std::vector<std::array<std::size_t, 3>> hull_triangles(const std::vector<P3<NT>>& pts) {
+  std::vector<std::array<std::size_t, 3>> out;
+  if (!full_dimensional(pts)) return out;
   using Point = typename K::Point_3;
   std::vector<Point> cp;
   cp.reserve(pts.size());
@@ -224,7 +225,6 @@ EpsResult<NT> hull_eps(const std::vector<P3<NT>>& pts) {
       if (cp[k] == q) return k;
     throw std::logic_error("quality: a hull vertex is not an input point");
   };
-  bool first = true;
   for (auto f : mesh.faces()) {
     std::array<std::size_t, 3> v{};
     std::size_t n = 0;
@@ -233,6 +233,17 @@ EpsResult<NT> hull_eps(const std::vector<P3<NT>>& pts) {
       v[n++] = index_of(mesh.point(vd));
     }
     if (n != 3) throw std::logic_error("quality: a hull face is not a triangle");
+    out.push_back(v);
+  }
+  return out;
+}
+
+// eps from the hull's triangles: every facet's distance exactly.
+template <class NT>
+EpsResult<NT> facets_eps(const std::vector<P3<NT>>& pts, const std::vector<std::array<std::size_t, 3>>& facets) {
+  EpsResult<NT> best;
+  bool first = true;
+  for (const auto& v : facets) {
     const P3<NT> normal = cross3(sub(pts[v[1]], pts[v[0]]), sub(pts[v[2]], pts[v[0]]));  // outward
     const NT h = dot3(normal, pts[v[0]]);
     if (nt_sign(h) <= 0) return EpsResult<NT>{};  // the origin is on this facet's plane or beyond
@@ -241,6 +252,12 @@ EpsResult<NT> hull_eps(const std::vector<P3<NT>>& pts) {
     first = false;
   }
   return best;
+}
+
+// The hull path: every facet of hull_triangles exactly.
+template <class NT, class K>
+EpsResult<NT> hull_eps(const std::vector<P3<NT>>& pts) {
+  return facets_eps(pts, hull_triangles<NT, K>(pts));
 }
 
 // The oracle: eps = max(0, min_u h(u)/|u|) over every candidate facet normal u (both signs).
@@ -435,6 +452,110 @@ Quality compute(const ContactSet& set, const Grasp& grasp, const QualityParams& 
 }
 
 }  // namespace
+
+namespace {
+
+// The primitive integer vector positively proportional to the rationals v (v != 0).
+std::array<mpz_class, 4> primitive(const std::array<Q, 4>& v) {
+  mpz_class l = 1, g = 0;
+  for (const auto& x : v) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), x.get_den_mpz_t());
+  std::array<mpz_class, 4> out;
+  for (std::size_t k = 0; k < 4; ++k) {
+    out[k] = v[k].get_num() * (l / v[k].get_den());
+    mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), out[k].get_mpz_t());
+  }
+  for (auto& x : out) x /= g;
+  return out;
+}
+
+// A plane N·x = 0 through the origin with every point on its closed side N·x <= 0, for points that
+// do not span R³ with the origin strictly inside their hull (a grasp that is not force closure):
+// a hull facet with offset <= 0 when the points span R³, else a normal of their affine hull.
+P3<Q> separating_normal(const std::vector<P3<Q>>& pts, const std::vector<std::array<std::size_t, 3>>& facets) {
+  for (const auto& v : facets) {
+    const P3<Q> n = cross3(sub(pts[v[1]], pts[v[0]]), sub(pts[v[2]], pts[v[0]]));
+    if (sgn(dot3(n, pts[v[0]])) <= 0) return n;  // N·x <= h <= 0
+  }
+  const P3<Q>& p0 = pts[0];
+  const P3<Q> zero{Q(0), Q(0), Q(0)};
+  P3<Q> d1 = zero;
+  for (const auto& p : pts)
+    if (!is_zero3(sub(p, p0))) {
+      d1 = sub(p, p0);
+      break;
+    }
+  if (is_zero3(d1)) return is_zero3(p0) ? P3<Q>{Q(1), Q(0), Q(0)} : P3<Q>{-p0.x, -p0.y, -p0.t};  // one point
+  for (const auto& p : pts) {
+    const P3<Q> n = cross3(d1, sub(p, p0));
+    if (is_zero3(n)) continue;
+    return sgn(dot3(n, p0)) > 0 ? P3<Q>{-n.x, -n.y, -n.t} : n;  // a plane: N·x = N·p0 for every point
+  }
+  // collinear: a normal of the line and of p0 (N·x = 0 on the whole line)
+  const P3<Q> n = cross3(d1, p0);
+  if (!is_zero3(n)) return n;
+  for (const P3<Q>& e : {P3<Q>{Q(1), Q(0), Q(0)}, P3<Q>{Q(0), Q(1), Q(0)}, P3<Q>{Q(0), Q(0), Q(1)}}) {
+    const P3<Q> m = cross3(d1, e);
+    if (!is_zero3(m)) return m;
+  }
+  throw std::logic_error("quality: no separating plane");
+}
+
+}  // namespace
+
+QualityCertificate quality_certificate(const ContactSet& set, const Grasp& grasp, const QualityParams& params) {
+  check_params(set, grasp, params);
+  for (auto g : grasp) {
+    try {
+      edge_scales<Q>(set.contacts[g], params.normalisation);
+    } catch (const Irrational&) {
+      throw QualityNotRational(g, std::string("its ") + (params.normalisation == ForceNormalisation::UnitEdge ? "unit edges" : "unit normal") +
+                                      " (--normalise " + normalisation_name(params.normalisation) +
+                                      ") need the square root of a rational that is not a square: the wrenches are "
+                                      "irrational and no quality certificate exists (--normalise none, or edges of rational length)");
+    }
+  }
+  if (params.max_radius && !rational_sqrt(max_radius_squared(set, params.center)))
+    throw QualityNotRational(set.size(), "--torque-scale max-radius: the largest squared distance from the center to a "
+                                         "contact is not a rational square: the torque scale is irrational and no quality "
+                                         "certificate exists (give --torque-scale R)");
+  std::vector<P3<Q>> w;
+  const auto pts = quality_points<Q>(set, grasp, params, w);
+  QualityCertificate c;
+  c.facets = hull_triangles<Q, RationalKernel>(pts);
+  const EpsResult<Q> r = facets_eps(pts, c.facets);
+  P3<Q> normal;
+  Q offset = 0;
+  if (r.fc) {
+    c.eps2 = r.h * r.h / r.n2;
+    normal = r.normal;
+    offset = r.h;
+  } else {
+    normal = separating_normal(pts, c.facets);
+    c.facets.clear();
+  }
+  const auto z = primitive({normal.x, normal.y, normal.t, offset});
+  c.normal = {z[0], z[1], z[2]};
+  c.offset = z[3];
+  return c;
+}
+
+std::string quality_certificate_header(std::size_t arity, std::size_t n, const QualityParams& params) {
+  return "q " + std::to_string(arity) + " " + std::to_string(n) + " " + metric_name(params.metric) + " " +
+         params.center.x.get_str() + " " + params.center.y.get_str() + " " +
+         (params.max_radius ? std::string("max-radius") : params.torque_scale.get_str()) + " " +
+         normalisation_name(params.normalisation);
+}
+
+std::string quality_certificate_line(const Grasp& grasp, const QualityCertificate& cert) {
+  std::string s = "e";
+  for (auto g : grasp) s += " " + std::to_string(g);
+  s += " " + cert.eps2.get_str();
+  for (const auto& z : cert.normal) s += " " + z.get_str();
+  s += " " + cert.offset.get_str() + " " + std::to_string(cert.facets.size());
+  for (const auto& f : cert.facets)
+    for (auto k : f) s += " " + std::to_string(k);
+  return s;
+}
 
 int ExactEps::compare(const ExactEps& other) const {
   const Rep zero;

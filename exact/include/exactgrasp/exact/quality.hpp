@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -86,6 +87,33 @@ Q max_radius_squared(const ContactSet& set, const Vec2& center);
 std::vector<std::size_t> rank_by_quality(const ContactSet& set, const std::vector<Grasp>& grasps,
                                          const QualityParams& params, const std::optional<Q>& min,
                                          const std::optional<std::uint64_t>& top, std::vector<Quality>* values = nullptr);
+
+// A quality certificate (docs/quality.md "Certificates"): eps² = eps2 exactly, proved by the upper
+// plane normal·x = offset (integers, offset >= 0, every point on its closed inner side, at distance²
+// eps2) and, when eps2 > 0, the hull's boundary as outward triangles of point indices (the point k of
+// quality_point_name), each a supporting plane at distance² >= eps2.
+struct QualityCertificate {
+  Q eps2;
+  std::array<mpz_class, 3> normal;
+  mpz_class offset;
+  std::vector<std::array<std::size_t, 3>> facets;
+};
+
+// Why a certificate cannot be written: a wrench of `contact` (an index into the set; the set's size
+// for --torque-scale max-radius) is irrational.
+struct QualityNotRational : std::invalid_argument {
+  QualityNotRational(std::size_t c, const std::string& why) : std::invalid_argument(why), contact(c) {}
+  std::size_t contact;
+};
+
+// The certificate of `grasp` (ascending contact indices). Throws QualityNotRational where a square
+// root is irrational, std::invalid_argument on parameters grasp_quality refuses.
+QualityCertificate quality_certificate(const ContactSet& set, const Grasp& grasp, const QualityParams& params);
+
+// The canonical text of quality certificates (docs/formats.md "Quality certificates"): the header
+// "q ARITY N METRIC CX CY RHO NORM" and a grasp's line "e g.. E U0 U1 U2 H F a0 b0 c0 ...".
+std::string quality_certificate_header(std::size_t arity, std::size_t n, const QualityParams& params);
+std::string quality_certificate_line(const Grasp& grasp, const QualityCertificate& cert);
 
 // "center (X, Y), torque scale R, normalise N": the parameters in words, for reports.
 std::string quality_parameters_text(const QualityParams& p);
