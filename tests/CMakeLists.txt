@@ -24,6 +24,9 @@ target_compile_definitions(test_proof PRIVATE EXACTGRASP_CHECK_BINARY="$<TARGET_
 target_compile_definitions(test_spatial_cli PRIVATE EXACTGRASP_CHECK_BINARY="$<TARGET_FILE:exactgrasp-check>")
 add_dependencies(test_spatial_cli exactgrasp exactgrasp-check)
 target_link_libraries(test_proof PRIVATE exactgrasp_proofcheck)
+target_link_libraries(test_quality_cert PRIVATE exactgrasp_proofcheck)
+target_compile_definitions(test_quality_cert PRIVATE EXACTGRASP_CHECK_BINARY="$<TARGET_FILE:exactgrasp-check>")
+add_dependencies(test_quality_cert exactgrasp exactgrasp-check)
 add_dependencies(test_proof exactgrasp exactgrasp-check)
 add_test(NAME proofcheck_links_gmp_only
          COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:exactgrasp-check> -DSANITIZE=${EXACTGRASP_SANITIZE}
