@@ -504,7 +504,7 @@ TEST_CASE("certify --quality and both checkers: verdicts, about lines, refusals,
   dir.write("irr.txt", "0 0 1 0 1/2\n2 0 -1 -1 1/2\n1 2 0 -1 1/2\n");
   r = cli_test::run_in(dir, {"certify", "--quality", "L1", "-o", "irr.q", "irr.txt"});
   CHECK(r.status == 2);
-  CHECK(cli_test::contains(r.err, "irr.txt: contact 1: its unit normal (--normalise normal) need"));
+  CHECK(cli_test::contains(r.err, "irr.txt: contact 1: its unit normal (--normalise normal) needs"));
   CHECK_FALSE(dir.exists("irr.q"));
   r = cli_test::run_in(dir, {"certify", "--quality", "L1", "--normalise", "none", "--contacts-out", "irr.set", "-o", "irr.q", "irr.txt"});
   CHECK(r.status == 2);  // --contacts-out is certify's FC form

@@ -509,8 +509,8 @@ QualityCertificate quality_certificate(const ContactSet& set, const Grasp& grasp
       edge_scales<Q>(set.contacts[g], params.normalisation);
     } catch (const Irrational&) {
       throw QualityNotRational(g, std::string("its ") + (params.normalisation == ForceNormalisation::UnitEdge ? "unit edges" : "unit normal") +
-                                      " (--normalise " + normalisation_name(params.normalisation) +
-                                      ") need the square root of a rational that is not a square: the wrenches are "
+                                      " (--normalise " + normalisation_name(params.normalisation) + ") " +
+                                      (params.normalisation == ForceNormalisation::UnitEdge ? "need" : "needs") + " the square root of a rational that is not a square: the wrenches are "
                                       "irrational and no quality certificate exists (--normalise none, or edges of rational length)");
     }
   }
