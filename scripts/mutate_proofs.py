@@ -21,6 +21,15 @@ all of them on one closed side), and checks the verdict's `about` line (the clai
 the SHA-256 of the canonical contact text: the file's bytes for exactgrasp-check). An accepted
 false claim, an `about` line naming something else, exit 3, another status, a signal or a timeout
 is a finding; its files are kept in OUT/finding-NNNN-KIND/ with the command that reproduces it.
+Quality rounds (three in ten; docs/formats.md "Quality certificates") certify a few grasps with
+`exactgrasp certify --quality` under random parameters (metric, centre, torque scale, normalisation)
+and a claim on eps^2 true for every line, tamper with the certificate (facets dropped, duplicated,
+flipped, re-indexed, another line's; the plane, eps^2 or a grasp changed), the command line (another
+metric, centre, torque scale, normalisation, claim or arity, the header sometimes forged to match)
+or the contact file, and run `exactgrasp-check --quality` or `exactgrasp check --quality`; an
+accepted run claims that every line's grasp has eps^2 REL Q under the command line's parameters,
+which the judge recomputes with its own support-function oracle (Fractions, no hull), and that the
+about line names exactly that claim.
 Rounds without tampering (controls) must be accepted. Before the campaign the judge is tested on
 deliberately false acceptances (a checker that says yes to everything): --self-test runs only that.
 
@@ -567,11 +576,14 @@ class Round:
     def claimed_arity(self):
         """The arity the flags claim: the last of --pairs / --triples, else triples."""
         a = 3
-        for f in self.flags:
+        for f in (quality_flags(self.qp) if is_quality(self) else self.flags):
             a = 2 if f == '--pairs' else 3 if f == '--triples' else a
         return a
 
     def argv(self, tools, names):
+        if is_quality(self):
+            exe = [tools.check] if self.checker == 'qual-std' else [tools.eg, 'check']
+            return exe + quality_flags(self.qp) + [names['contacts'], names['proof']]
         exe = [tools.check] if self.checker == 'text' else [tools.eg, 'check']
         return (exe + (['--complete'] if self.complete else []) + self.flags
                 + [names['contacts'], names['proof']] + ([names['grasps']] if self.grasps is not None else []))
@@ -1345,6 +1357,416 @@ def t_spacing(r, rng, ctx):
 
 
 # ---------------------------------------------------------------------------------------------
+# Quality certificates (docs/formats.md "Quality certificates"): rounds of `exactgrasp-check
+# --quality` ('qual-std') and `exactgrasp check --quality` ('qual-eg'). What is claimed: every
+# line's grasp has eps^2 REL Q under the metric and parameters of the command line, for the
+# contact file given; the judge recomputes eps^2 with its own support-function oracle.
+
+QFORMS = ('qual-std', 'qual-eg')
+QABOUT = re.compile(r'about (L1|Linf) eps\^2 (=|>=|<=) (\S+) \(center \((\S+), (\S+)\), torque scale (\S+), '
+                    r'normalise (\w+)\) of (triples|pairs) of ([0-9]+) contacts, sha256 ([0-9a-f]{64})\)?$')
+CLAIM_OPTION = {'=': '--claim-eps2', '>=': '--at-least-eps2', '<=': '--at-most-eps2'}
+
+
+def is_quality(r):
+    return r.checker in QFORMS
+
+
+def quality_flags(qp):
+    """The command line of a quality round's parameters and claim (a dict, see make_quality_round)."""
+    f = ['--quality', qp['metric']]
+    if qp['center'] is not None:
+        f += ['--center', str(qp['center'][0]), str(qp['center'][1])]
+    if qp['scale'] is not None:
+        f += ['--torque-scale' if qp['scale'][0] == 'scale' else '--torque-scaling', str(qp['scale'][1])]
+    if qp['normalise'] is not None:
+        f += ['--normalise', qp['normalise']]
+    return f + qp['arity_flag'] + [CLAIM_OPTION[qp['claim'][0]], str(qp['claim'][1])]
+
+
+def quality_rho(qp):
+    if qp['scale'] is None:
+        return Fraction(1)
+    return qp['scale'][1] if qp['scale'][0] == 'scale' else 1 / qp['scale'][1]
+
+
+def quality_about(qp, arity, n, digest):
+    c = qp['center'] or (Fraction(0), Fraction(0))
+    return 'about %s eps^2 %s %s (center (%s, %s), torque scale %s, normalise %s) of %s of %d contacts, sha256 %s' % (
+        qp['metric'], qp['claim'][0], qp['claim'][1], c[0], c[1], quality_rho(qp), qp['normalise'] or 'normal',
+        'triples' if arity == 3 else 'pairs', n, digest)
+
+
+def quality_header(qp, arity, n):
+    c = qp['center'] or (Fraction(0), Fraction(0))
+    return 'q %d %d %s %s %s %s %s' % (arity, n, qp['metric'], c[0], c[1], quality_rho(qp), qp['normalise'] or 'normal')
+
+
+def _qsqrt(q):
+    """The square root of a Fraction if it is rational, else None."""
+    if q < 0:
+        return None
+    a, b = math.isqrt(q.numerator), math.isqrt(q.denominator)
+    return Fraction(a, b) if a * a == q.numerator and b * b == q.denominator else None
+
+
+def _qdot(a, b):
+    return sum(x * y for x, y in zip(a, b))
+
+
+def _qcross(a, b):
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def quality_wrenches(cs, g, qp):
+    """The normalised boundary wrenches (2 per contact) of docs/quality.md, or None if a square root
+    is irrational."""
+    cx, cy = qp['center'] or (Fraction(0), Fraction(0))
+    rho, norm = quality_rho(qp), qp['normalise'] or 'normal'
+    w = []
+    for i in g:
+        x, y, lx, ly, rx, ry = cs[i]
+        l, r = (lx, ly), (rx, ry)
+        ll, rr = _qdot(l, l), _qdot(r, r)
+        if norm == 'none':
+            s = (Fraction(1), Fraction(1))
+        elif norm == 'edge':
+            s = (_qsqrt(1 / ll), _qsqrt(1 / rr))
+        else:  # unit normal component: e / (e . n), n the unit bisector of the unit edges
+            sl, sr = _qsqrt(ll), _qsqrt(rr)
+            if sl is None or sr is None:
+                return None
+            b = (lx / sl + rx / sr, ly / sl + ry / sr)
+            bl = _qsqrt(_qdot(b, b))
+            if bl is None or _qdot(l, b) <= 0 or _qdot(r, b) <= 0:
+                return None
+            s = (bl / _qdot(l, b), bl / _qdot(r, b))
+        if s[0] is None or s[1] is None:
+            return None
+        for (ex, ey), k in ((l, s[0]), (r, s[1])):
+            w.append((ex * k, ey * k, ((x - cx) * ey - (y - cy) * ex) * k / rho))
+    return w
+
+
+def quality_eps2(cs, g, qp):
+    """eps^2 of grasp g (exact, by the support function over every candidate facet normal; no hull),
+    or None if the wrenches are irrational."""
+    w = quality_wrenches(cs, g, qp)
+    if w is None:
+        return None
+    if qp['metric'] == 'L1':
+        pts = w
+        cands = [_qcross(tuple(b - a for a, b in zip(p, q)), tuple(c - a for a, c in zip(p, r)))
+                 for p, q, r in itertools.combinations(pts, 3)]
+    else:
+        edges = []
+        for c in range(len(g)):
+            edges += [w[2 * c], w[2 * c + 1], tuple(b - a for a, b in zip(w[2 * c], w[2 * c + 1]))]
+        cands = [_qcross(a, b) for a, b in itertools.combinations(edges, 2)]
+    best = None
+    for u in cands:
+        if u == (0, 0, 0):
+            continue
+        for v in (u, tuple(-x for x in u)):
+            if qp['metric'] == 'L1':
+                h = max(_qdot(v, p) for p in pts)
+            else:
+                h = sum(max(0, _qdot(v, w[2 * c]), _qdot(v, w[2 * c + 1])) for c in range(len(g)))
+            if h <= 0:
+                return Fraction(0)
+            d = h * h / _qdot(v, v)
+            best = d if best is None or d < best else best
+    return best if best is not None else Fraction(0)
+
+
+def certify_quality(tools, canonical, qp, grasps):
+    """The honest certificate text `exactgrasp certify --quality` writes for the grasps."""
+    qset, qgrasps, qcert = (os.path.join(tools.work, f) for f in ('qset.txt', 'qgrasps.txt', 'qcert.txt'))
+    with open(qset, 'wb') as f:
+        f.write(canonical)
+    with open(qgrasps, 'w') as f:
+        f.write(''.join(' '.join(map(str, g)) + '\n' for g in grasps))
+    flags = quality_flags(qp)
+    certify = [x for x in flags[:flags.index(CLAIM_OPTION[qp['claim'][0]])] if x != '--triples']
+    tools.must([tools.eg, 'certify'] + certify + ['-o', qcert, qset, qgrasps])
+    with open(qcert) as f:
+        return f.read()
+
+
+def quality_lines(proof, arity, n):
+    """The grasps of a quality certificate's e lines (what the verdict is about)."""
+    lines, _ = split_lines(proof)
+    out = []
+    for line in lines[1:]:
+        f = line.split(' ')
+        if f[0] != 'e' or len(f) < arity + 1 or not all(_is_index(x) for x in f[1:arity + 1]):
+            raise Unreadable('not an e line: %r' % line[:80])
+        g = tuple(int(x) for x in f[1:arity + 1])
+        if list(g) != sorted(set(g)) or g[-1] >= n:
+            raise Unreadable('not ascending indices below n: %r' % line[:80])
+        out.append(g)
+    return out
+
+
+def quality_claim_problem(r, out):
+    """Why an accepted quality run's claim is false, or None."""
+    a = r.claimed_arity()
+    try:
+        cs = (read_canonical_contacts(r.contacts) if r.checker == 'qual-std'
+              else read_contacts(r.contacts, r.contacts_name))
+    except Unreadable as e:
+        return 'accepted a contact file the contract refuses: %s' % e
+    n = len(cs)
+    digest = hashlib.sha256(r.contacts if r.checker == 'qual-std' else canonical_text(cs).encode()).hexdigest()
+    text = out.decode('utf-8', 'replace')
+    last = text.rstrip('\n').split('\n')[-1] if text.strip() else ''
+    want = quality_about(r.qp, a, n, digest)
+    if last != want:
+        return 'the verdict is not about the claim: %r, the claim is %r' % (last, want)
+    m = re.search(r'^certificates ([1-9][0-9]*) hold \1 fail 0$', text, re.M)
+    if not m:
+        return 'no "certificates N hold N fail 0" line with N > 0'
+    try:
+        grasps = quality_lines(r.proof, a, n)
+    except Unreadable as e:
+        return 'accepted what the judge cannot read: %s' % e
+    if int(m.group(1)) != len(grasps):
+        return 'the verdict counts %s certificates, the file has %d lines' % (m.group(1), len(grasps))
+    rel, q = r.qp['claim']
+    for g in grasps:
+        e = quality_eps2(cs, g, r.qp)
+        if e is None:
+            return 'accepted a certificate of %s, whose wrenches are irrational' % (g,)
+        if not (e == q if rel == '=' else e >= q if rel == '>=' else e <= q):
+            return 'grasp %s has eps^2 = %s, the claim is eps^2 %s %s' % (g, e, rel, q)
+    return None
+
+
+def _qline(r, rng, need_facets=True):
+    """(lines, newline, k, fields) of a random e line (with facets if asked) or None."""
+    lines, nl = split_lines(r.proof)
+    a = r.arity
+    cand = []
+    for k in range(1, len(lines)):
+        f = lines[k].split(' ')
+        if len(f) >= a + 7 and f[0] == 'e' and (not need_facets or f[a + 6] not in ('0',)):
+            cand.append(k)
+    if not cand:
+        return None
+    k = rng.choice(cand)
+    return lines, nl, k, lines[k].split(' ')
+
+
+def _qfacets(f, a):
+    """(count, list of facets as lists of index texts) of a line's fields."""
+    count = int(f[a + 6]) if _is_index(f[a + 6]) else 0
+    return count, [f[a + 7 + 3 * t:a + 10 + 3 * t] for t in range(count)]
+
+
+def _qput(r, lines, nl, k, f, a, facets, fix_count=True):
+    head = f[:a + 6] + [str(len(facets)) if fix_count else f[a + 6]]
+    lines[k] = ' '.join(head + [x for t in facets for x in t])
+    r.proof = join_lines(lines, nl)
+    return True
+
+
+@tamper('q-facet-dropped', forms=QFORMS)
+def t_q_drop(r, rng, ctx):
+    p = _qline(r, rng)
+    if not p:
+        return False
+    lines, nl, k, f = p
+    _, facets = _qfacets(f, r.arity)
+    del facets[rng.randrange(len(facets))]
+    return _qput(r, lines, nl, k, f, r.arity, facets, rng.random() < 0.85)
+
+
+@tamper('q-facet-duplicated', forms=QFORMS)
+def t_q_dup(r, rng, ctx):
+    p = _qline(r, rng)
+    if not p:
+        return False
+    lines, nl, k, f = p
+    _, facets = _qfacets(f, r.arity)
+    facets.insert(rng.randrange(len(facets) + 1), list(rng.choice(facets)))
+    return _qput(r, lines, nl, k, f, r.arity, facets)
+
+
+@tamper('q-facet-flipped', forms=QFORMS)
+def t_q_flip(r, rng, ctx):
+    p = _qline(r, rng)
+    if not p:
+        return False
+    lines, nl, k, f = p
+    _, facets = _qfacets(f, r.arity)
+    t = rng.choice(facets)
+    i, j = rng.sample(range(3), 2)
+    t[i], t[j] = t[j], t[i]
+    return _qput(r, lines, nl, k, f, r.arity, facets)
+
+
+@tamper('q-point-index', forms=QFORMS)
+def t_q_point(r, rng, ctx):
+    p = _qline(r, rng)
+    if not p:
+        return False
+    lines, nl, k, f = p
+    _, facets = _qfacets(f, r.arity)
+    points = 2 * r.arity if r.qp0['metric'] == 'L1' else 3 ** r.arity
+    t = rng.choice(facets)
+    t[rng.randrange(3)] = str(rng.randrange(points + (1 if rng.random() < 0.1 else 0)))
+    return _qput(r, lines, nl, k, f, r.arity, facets)
+
+
+@tamper('q-facets-other-line', forms=QFORMS)
+def t_q_other(r, rng, ctx):
+    """The facets (and maybe the plane and E) of another line of the file."""
+    lines, nl = split_lines(r.proof)
+    a = r.arity
+    if len(lines) < 3:
+        return False
+    i, j = rng.sample(range(1, len(lines)), 2)
+    fi, fj = lines[i].split(' '), lines[j].split(' ')
+    cut = rng.choice([a + 6, a + 2, a + 1])
+    lines[i] = ' '.join(fi[:cut] + fj[cut:])
+    r.proof = join_lines(lines, nl)
+    return lines[i] != ' '.join(fi)
+
+
+@tamper('q-plane-shifted', forms=QFORMS)
+def t_q_plane(r, rng, ctx):
+    p = _qline(r, rng, need_facets=False)
+    if not p:
+        return False
+    lines, nl, k, f = p
+    at = r.arity + 2 + rng.randrange(4)
+    try:
+        f[at] = str(int(f[at]) + rng.choice([1, -1, 2]))
+    except ValueError:
+        return False
+    lines[k] = ' '.join(f)
+    r.proof = join_lines(lines, nl)
+    return True
+
+
+@tamper('q-eps-changed', forms=QFORMS)
+def t_q_eps(r, rng, ctx):
+    p = _qline(r, rng, need_facets=False)
+    if not p:
+        return False
+    lines, nl, k, f = p
+    try:
+        e = canonical_rational(f[r.arity + 1])
+    except Unreadable:
+        return False
+    tiny = Fraction(1, 2 ** 60)
+    f[r.arity + 1] = str(rng.choice([e * (1 + tiny), e * (1 - tiny), e + 1, Fraction(0), e / 2, e + tiny]))
+    lines[k] = ' '.join(f)
+    r.proof = join_lines(lines, nl)
+    return True
+
+
+@tamper('q-grasp-changed', forms=QFORMS)
+def t_q_grasp(r, rng, ctx):
+    """A line's grasp changed to another grasp (ascending), its certificate kept."""
+    p = _qline(r, rng, need_facets=False)
+    if not p:
+        return False
+    lines, nl, k, f = p
+    g = sorted(rng.sample(range(ctx['n']), r.arity)) if ctx['n'] >= r.arity else None
+    if not g or [str(x) for x in g] == f[1:r.arity + 1]:
+        return False
+    f[1:r.arity + 1] = [str(x) for x in g]
+    lines[k] = ' '.join(f)
+    r.proof = join_lines(lines, nl)
+    return True
+
+
+@tamper('q-line-dropped-or-copied', forms=QFORMS)
+def t_q_lines(r, rng, ctx):
+    lines, nl = split_lines(r.proof)
+    if len(lines) < 2:
+        return False
+    k = rng.randrange(1, len(lines))
+    if rng.random() < 0.5:
+        del lines[k]
+    else:
+        lines.insert(rng.randrange(1, len(lines) + 1), lines[k])
+    r.proof = join_lines(lines, nl)
+    return True
+
+
+def _q_param(r, rng, key):
+    qp, tiny = r.qp, Fraction(1, 2 ** 60)
+    if key == 'metric':
+        qp['metric'] = 'Linf' if qp['metric'] == 'L1' else 'L1'
+    elif key == 'center':
+        c = list(qp['center'] or (Fraction(0), Fraction(0)))
+        c[rng.randrange(2)] += rng.choice([Fraction(1), -Fraction(1), tiny, Fraction(1, 3)])
+        qp['center'] = tuple(c)
+    elif key == 'scale':
+        rho = quality_rho(qp)
+        qp['scale'] = rng.choice([('scale', rho * 2), ('scale', rho * (1 + tiny)), ('scaling', rho), ('scaling', 1 / rho)])
+    elif key == 'normalise':
+        qp['normalise'] = rng.choice([x for x in (None, 'none', 'normal', 'edge') if x != qp['normalise']])
+    if rng.random() < 0.3:  # the header forged to match the command line
+        lines, nl = split_lines(r.proof)
+        if lines:
+            lines[0] = quality_header(qp, r.claimed_arity(), ctx_n(r))
+            r.proof = join_lines(lines, nl)
+    return True
+
+
+def ctx_n(r):
+    lines, _ = split_lines(r.proof)
+    f = lines[0].split(' ') if lines else []
+    return int(f[2]) if len(f) > 2 and _is_index(f[2]) else 0
+
+
+@tamper('q-other-metric', forms=QFORMS)
+def t_q_metric(r, rng, ctx):
+    return _q_param(r, rng, 'metric')
+
+
+@tamper('q-other-center', forms=QFORMS)
+def t_q_center(r, rng, ctx):
+    return _q_param(r, rng, 'center')
+
+
+@tamper('q-other-torque-scale', forms=QFORMS)
+def t_q_scale(r, rng, ctx):
+    return _q_param(r, rng, 'scale')
+
+
+@tamper('q-other-normalise', forms=QFORMS)
+def t_q_norm(r, rng, ctx):
+    return _q_param(r, rng, 'normalise')
+
+
+@tamper('q-claim-changed', forms=QFORMS)
+def t_q_claim(r, rng, ctx):
+    """The claim's relation or value: 2^-60-relative off, +1/1000, 0, or another line's eps^2."""
+    rel, q = r.qp['claim']
+    tiny = Fraction(1, 2 ** 60)
+    es = [e for e in ctx['eps2'] if e > 0] or [Fraction(1, 1000)]
+    e = rng.choice(es)
+    r.qp['claim'] = (rng.choice(['=', '>=', '<=', rel, rel]),
+                     rng.choice([e, e * (1 + tiny), e * (1 - tiny), q * (1 + tiny), q + Fraction(1, 1000), Fraction(0)]))
+    return r.qp['claim'] != (rel, q)
+
+
+@tamper('q-arity-flag', forms=QFORMS)
+def t_q_arity(r, rng, ctx):
+    r.qp['arity_flag'] = ['--triples'] if r.qp['arity_flag'] == ['--pairs'] else ['--pairs']
+    return True
+
+
+for _name in ('contact-moved-by-1', 'contact-moved-by-2^-60', 'contact-edges-swapped', 'contact-edge-scaled',
+              'contact-removed', 'contacts-reordered', 'crlf', 'spacing', 'truncate'):
+    TAMPERS[_name] = (TAMPERS[_name][0], TAMPERS[_name][1] + QFORMS, TAMPERS[_name][2])
+
+
+# ---------------------------------------------------------------------------------------------
 # The judge.
 
 SANITIZER = re.compile(r'ERROR: (?:Address|Leak|Thread|Memory)Sanitizer|runtime error:|WARNING: ThreadSanitizer')
@@ -1377,6 +1799,8 @@ class Judge:
 
     def claim_problem(self, r, out, paths):
         """Why the claim of an accepted run is false, or None if it is true."""
+        if is_quality(r):
+            return quality_claim_problem(r, out)
         a = r.claimed_arity()
         try:
             cs = (read_canonical_contacts(r.contacts) if r.checker == 'text'
@@ -1470,7 +1894,7 @@ class Campaign:
         self.checker = checker or self.run_checker  # the self-test gives a lying one
         self.quiet = quiet
         self.counts = {}  # kind -> outcome -> count
-        self.by_checker = {'text': 0, 'json': 0}
+        self.by_checker = {'text': 0, 'json': 0, 'qual-std': 0, 'qual-eg': 0}
         self.rounds = self.findings = self.no_about = 0
         self.no_about_seen = set()
         self.harness_errors = 0
@@ -1488,8 +1912,40 @@ class Campaign:
             return 'gen-' + family + suffix, data
         return self.rng.choice(self.pool)[:2]
 
+    def make_quality_round(self):
+        """A quality round: a few grasps of a contact set, certify --quality's honest certificate
+        with random parameters, and a claim on eps^2 that is true for every line."""
+        rng = self.rng
+        name, data = self.base()
+        base = os.path.join(self.tools.work, 'base' + os.path.splitext(name)[1])
+        with open(base, 'wb') as f:
+            f.write(data)
+        arity = 3 if rng.random() < 0.7 else 2
+        canonical = self.tools.honest(base, data, 'text', arity, False)[1]
+        cs = read_canonical_contacts(canonical)
+        n = len(cs)
+        every = list(itertools.combinations(range(n), arity))
+        grasps = sorted(rng.sample(every, min(len(every), rng.randint(1, 4))))
+        small = [Fraction(0), Fraction(1), Fraction(-1), Fraction(1, 2), Fraction(-3, 2), Fraction(2)]
+        qp = {'metric': rng.choice(['L1', 'Linf']),
+              'center': (rng.choice(small), rng.choice(small)) if rng.random() < 0.5 else None,
+              'scale': rng.choice([None, None, ('scale', Fraction(2)), ('scale', Fraction(1, 3)), ('scaling', Fraction(3))]),
+              'normalise': rng.choice(['none', 'none', 'normal', 'edge', None]),
+              'arity_flag': ['--pairs'] if arity == 2 else rng.choice([[], ['--triples']]), 'claim': None}
+        if any(quality_wrenches(cs, g, qp) is None for g in grasps):
+            qp['normalise'] = 'none'
+        eps2 = [quality_eps2(cs, g, qp) for g in grasps]
+        rel = rng.choice(['>=', '<='] + (['='] if len(set(eps2)) == 1 else []))
+        qp['claim'] = (rel, min(eps2) if rel == '>=' else max(eps2))
+        proof = certify_quality(self.tools, canonical, qp, grasps)
+        r = Round(checker=rng.choice(QFORMS), arity=arity, complete=False, base=name, contacts_name='set.txt',
+                  contacts=canonical, proof=proof, grasps=None, flags=[], qp=qp, qp0=dict(qp))
+        return r, {'n': n, 'eps2': eps2}
+
     def make_round(self):
         rng = self.rng
+        if rng.random() < 0.3:
+            return self.make_quality_round()
         name, data = self.base()
         base = os.path.join(self.tools.work, 'base' + os.path.splitext(name)[1])
         with open(base, 'wb') as f:
@@ -1548,7 +2004,8 @@ class Campaign:
 
     def write(self, r, where):
         names = {'contacts': os.path.join(where, r.contacts_name),
-                 'proof': os.path.join(where, 'proof.txt' if r.checker == 'text' else 'proof.jsonl'),
+                 'proof': os.path.join(where, 'proof.txt' if r.checker == 'text' else 'cert.txt' if is_quality(r)
+                                       else 'proof.jsonl'),
                  'grasps': os.path.join(where, 'grasps.txt')}
         for f in os.listdir(where):
             os.unlink(os.path.join(where, f))
@@ -1578,7 +2035,7 @@ class Campaign:
         except Exception:  # what the checker said was not judged: kept as a finding
             outcome, why = 'broken', 'the judge failed:\n' + traceback.format_exc()
         last = out.decode(errors='replace').rstrip('\n').split('\n')[-1]
-        if status == 1 and not ABOUT.search(last):
+        if status == 1 and not (QABOUT if is_quality(r) else ABOUT).search(last):
             self.no_about += 1
             self.no_about_seen.add(re.sub(r'[0-9]+', 'N', last)[:100])
         self.by_checker[r.checker] += 1
@@ -1613,8 +2070,9 @@ class Campaign:
     def summary(self, seconds, seed):
         cols = ['rejected', 'malformed', 'accepted-true', 'accepted-false', 'control-rejected', 'broken']
         lines = ['mutate_proofs: seed %d, %.0f s, %d rounds (%.1f per second): exactgrasp-check %d, '
-                 'exactgrasp check %d' % (seed, seconds, self.rounds, self.rounds / max(seconds, 1e-9),
-                                          self.by_checker['text'], self.by_checker['json']),
+                 'exactgrasp check %d, exactgrasp-check --quality %d, exactgrasp check --quality %d' % (
+                     seed, seconds, self.rounds, self.rounds / max(seconds, 1e-9), self.by_checker['text'],
+                     self.by_checker['json'], self.by_checker['qual-std'], self.by_checker['qual-eg']),
                  '%-28s %7s %7s %7s %9s %9s %8s %7s' % ('tampering', 'runs', 'exit 1', 'exit 2', 'acc-true',
                                                         'acc-false', 'ctl-rej', 'broken')]
         for k in sorted(self.counts, key=lambda k: (k.startswith('('), k)):
@@ -1659,6 +2117,15 @@ def liar(judge_tools):
     judge's recomputed truth can catch it."""
     def check(r, paths):
         a = r.claimed_arity()
+        if is_quality(r):
+            try:
+                cs = (read_canonical_contacts(r.contacts) if r.checker == 'qual-std'
+                      else read_contacts(r.contacts, r.contacts_name))
+                digest = hashlib.sha256(r.contacts if r.checker == 'qual-std' else canonical_text(cs).encode()).hexdigest()
+            except Unreadable:
+                cs, digest = [], '0' * 64
+            k = sum(1 for line in split_lines(r.proof)[0][1:] if line.startswith('e '))
+            return 0, ('certificates %d hold %d fail 0\n%s\n' % (k, k, quality_about(r.qp, a, len(cs), digest))).encode(), b''
         try:
             cs = (read_canonical_contacts(r.contacts) if r.checker == 'text'
                   else read_contacts(r.contacts, r.contacts_name))
@@ -1786,6 +2253,63 @@ def self_test(tools, pool, quiet):
         expect(got[0] == 'broken', 'a sanitizer report is a finding, whatever the status: %s' % (got,))
         got = verdict(checker, 3, True, True, status=1, out=b'incomplete\n')
         expect(got[0] == 'control-rejected', 'an honest proof rejected is a finding')
+    # Quality rounds on box5: grasp 0 1 2 has L1 eps^2 = 1/14 and Linf 4/21 (normalise none), 0 3 4 L1 1/17.
+    qcanon = tools.honest(base, box5, 'text', 3, False)[1]
+    qcs = read_canonical_contacts(qcanon)
+    tiny = Fraction(1, 2 ** 60)
+
+    def qparams(metric='L1', claim=('=', Fraction(1, 14)), **kw):
+        qp = {'metric': metric, 'center': None, 'scale': None, 'normalise': 'none', 'arity_flag': [], 'claim': claim}
+        qp.update(kw)
+        return qp
+
+    expect(quality_eps2(qcs, (0, 1, 2), qparams()) == Fraction(1, 14), 'the quality oracle: box5 L1 1/14')
+    expect(quality_eps2(qcs, (0, 1, 2), qparams('Linf')) == Fraction(4, 21), 'the quality oracle: box5 Linf 4/21')
+    expect(quality_eps2(qcs, (0, 3, 4), qparams()) == Fraction(1, 17), 'the quality oracle: box5 L1 0 3 4: 1/17')
+    expect(quality_eps2(qcs, (0, 1, 3), qparams()) == 0, 'the quality oracle: box5 0 1 3 is not FC')
+
+    def qverdict(checker, qp, grasps, change=None, status=None, out=None):
+        r = Round(checker=checker, arity=3, complete=False, base='box5.txt', contacts_name='set.txt', contacts=qcanon,
+                  proof=certify_quality(tools, qcanon, qp, grasps), grasps=None, flags=[], qp=dict(qp), qp0=dict(qp))
+        if change:
+            change(r)
+            r.kinds = ['crafted']
+        paths = camp.write(r, camp.round_dir)
+        if status is None:
+            status, out, _ = lie(r, paths)
+        return judge(r, status, out, b'', paths)
+
+    def qset(**kw):
+        def f(r):
+            r.qp.update(kw)
+        return f
+
+    def qmove(r):
+        moved = [list(c) for c in qcs]
+        moved[0][0] += 1
+        r.contacts = canonical_text(moved).encode()
+
+    camp = Campaign(tools, judge, random.Random(1), work, [('box5.txt', box5, 5)], quiet=True)
+    for checker in QFORMS:
+        for metric, e in (('L1', Fraction(1, 14)), ('Linf', Fraction(4, 21))):
+            for rel in ('=', '>=', '<='):
+                got = qverdict(checker, qparams(metric, (rel, e)), [(0, 1, 2)])
+                expect(got[0] == 'accepted-true', 'an honest quality claim (%s, %s %s) is true: %s' % (checker, metric, rel, got))
+        for what, qp, grasps, change in [
+                ('eps^2 >= 1/14 (1 + 2^-60)', qparams(claim=('>=', Fraction(1, 14) * (1 + tiny))), [(0, 1, 2)], None),
+                ('eps^2 <= 1/14 (1 - 2^-60)', qparams(claim=('<=', Fraction(1, 14) * (1 - tiny))), [(0, 1, 2)], None),
+                ('eps^2 = 1/14 for 0 3 4 too', qparams(), [(0, 1, 2), (0, 3, 4)], None),
+                ('Linf on the command line', qparams(), [(0, 1, 2)], qset(metric='Linf')),
+                ('another center', qparams(), [(0, 1, 2)], qset(center=(Fraction(1), Fraction(0)))),
+                ('another torque scale', qparams(), [(0, 1, 2)], qset(scale=('scale', Fraction(2)))),
+                ('unit edges (irrational)', qparams(), [(0, 1, 2)], qset(normalise='edge')),
+                ('a contact moved', qparams(), [(0, 1, 2)], qmove)]:
+            got = qverdict(checker, qp, grasps, change)
+            expect(got[0] == 'accepted-false', 'a false quality claim (%s, %s) is flagged: %s' % (what, checker, got))
+        got = qverdict(checker, qparams(), [(0, 1, 2)], status=0,
+                       out=b'certificates 1 hold 1 fail 0\nabout Linf eps^2 = 1/14 (center (0, 0), torque scale 1, '
+                           b'normalise none) of triples of 5 contacts, sha256 ' + b'ab' * 32 + b'\n')
+        expect(got[0] == 'accepted-false', 'a wrong quality about line is flagged: %s' % (got,))
     # A short campaign through the liar: false acceptances found, kept, and the status is 1.
     out_dir = os.path.join(work, 'liar-campaign')
     shutil.rmtree(out_dir, ignore_errors=True)
