@@ -474,7 +474,9 @@ static int run_quality(const char *const path[3], unsigned claimed, quality_args
   if (arity < 2) die(&pr, "expected arity 2 or 3");
   static egq *q;
   q = egq_new(n, claimed, qa->metric, qa->normalise, qa->cx, qa->cy, qa->rho, qa->max_radius, qa->claim, qa->value);
-  if (!q) die(&pr, "out of memory");
+  static egc *valid; /* the FC checker's contact rules (nonzero edges, not opposite), as for proofs */
+  valid = egc_new(n, 2, 0);
+  if (!q || !valid) die(&pr, "out of memory");
   static mpq_t c6[6];
   for (int k = 0; k < 6; ++k) mpq_init(c6[k]);
   static eg_sha256 digest_state;
@@ -486,6 +488,8 @@ static int run_quality(const char *const path[3], unsigned claimed, quality_args
     if (i >= n) die(&ct, "more contacts than the certificates' header says");
     for (int k = 0; k < 6; ++k) rational(&ct, need(&ct, "expected x y lx ly rx ry"), c6[k]);
     no_more(&ct);
+    const char *why = egc_contact(valid, i, c6[0]);
+    if (why) die(&ct, why);
     egq_contact(q, i, c6[0]);
   }
   if (i < n) die(&ct, "fewer contacts than the certificates' header says");
