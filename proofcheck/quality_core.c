@@ -95,21 +95,14 @@ void egq_contact(egq *q, unsigned long i, mpq_srcptr c6) {
       mpq_inv(t, k ? rr : ll);
       if (!rational_sqrt(s[k], t)) c->bad = "a unit edge needs the square root of", mpq_set(c->bad_value, t);
     }
-  } else if (q->normalise == EGQ_NORMAL && mpq_equal(ll, rr)) { /* b = l + r, s = |b| / (l·b) */
-    mpq_add(b0, l0, r0), mpq_add(b1, l1, r1);
-    dot2(t, lb, b0, b1, b0, b1);
-    dot2(lb, s[1], l0, l1, b0, b1);
-    if (!rational_sqrt(s[0], t)) c->bad = "the unit normal needs the square root of", mpq_set(c->bad_value, t);
-    else if (mpq_sgn(lb) <= 0) c->bad = "the edges are opposite: no normal, ", mpq_set(c->bad_value, lb);
-    else mpq_div(s[0], s[0], lb), mpq_set(s[1], s[0]);
-  } else if (q->normalise == EGQ_NORMAL) { /* b = l/|l| + r/|r|, s_e = |b| / (e·b) */
-    mpq_t sl, sr, bl;
-    mpq_inits(sl, sr, bl, NULL);
-    if (!rational_sqrt(sl, ll)) c->bad = "the unit normal needs the square root of", mpq_set(c->bad_value, ll);
-    else if (!rational_sqrt(sr, rr)) c->bad = "the unit normal needs the square root of", mpq_set(c->bad_value, rr);
+  } else if (q->normalise == EGQ_NORMAL) { /* b = |r| l + |l| r ∝ t l + r, t = |r|/|l|; s_e = |b| / (e·b) */
+    mpq_t tt, bl;
+    mpq_inits(tt, bl, NULL);
+    mpq_div(t, rr, ll);
+    if (!rational_sqrt(tt, t)) c->bad = "the unit normal needs the square root of", mpq_set(c->bad_value, t);
     if (!c->bad) {
-      mpq_div(b0, l0, sl), mpq_div(t, r0, sr), mpq_add(b0, b0, t);
-      mpq_div(b1, l1, sl), mpq_div(t, r1, sr), mpq_add(b1, b1, t);
+      mpq_mul(b0, tt, l0), mpq_add(b0, b0, r0);
+      mpq_mul(b1, tt, l1), mpq_add(b1, b1, r1);
       dot2(t, lb, b0, b1, b0, b1);
       if (!rational_sqrt(bl, t)) c->bad = "the unit normal needs the square root of", mpq_set(c->bad_value, t);
     }
@@ -118,7 +111,7 @@ void egq_contact(egq *q, unsigned long i, mpq_srcptr c6) {
       if (mpq_sgn(lb) <= 0) c->bad = "the edges are opposite: no normal, ", mpq_set(c->bad_value, lb);
       else mpq_div(s[k], bl, lb);
     }
-    mpq_clears(sl, sr, bl, NULL);
+    mpq_clears(tt, bl, NULL);
   }
   for (int k = 0; k < 2; ++k) {
     mpq_mul(c->f[k][0], k ? r0 : l0, s[k]);

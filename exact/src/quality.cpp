@@ -117,9 +117,11 @@ std::array<NT, 2> edge_scales(const Contact& c, ForceNormalisation norm) {
         const NT s = nt_sqrt(lift_as<NT>(dot(b, b) / (lb * lb)));
         return {s, s};
       }
-      const NT sl = nt_sqrt(lift_as<NT>(ll)), sr = nt_sqrt(lift_as<NT>(rr));
-      const NT bx = lift_as<NT>(c.left.x) / sl + lift_as<NT>(c.right.x) / sr;
-      const NT by = lift_as<NT>(c.left.y) / sl + lift_as<NT>(c.right.y) / sr;
+      // b = |r| l + |l| r ∝ t l + r with t = |r|/|l| = sqrt(rr/ll): rational wherever the forces are
+      // (docs/quality.md "What is exact"), one square root fewer than l/|l| + r/|r|.
+      const NT t = nt_sqrt(lift_as<NT>(rr / ll));
+      const NT bx = t * lift_as<NT>(c.left.x) + lift_as<NT>(c.right.x);
+      const NT by = t * lift_as<NT>(c.left.y) + lift_as<NT>(c.right.y);
       const NT bl = nt_sqrt(bx * bx + by * by);
       return {bl / (lift_as<NT>(c.left.x) * bx + lift_as<NT>(c.left.y) * by),
               bl / (lift_as<NT>(c.right.x) * bx + lift_as<NT>(c.right.y) * by)};
