@@ -3,12 +3,12 @@
 #include <map>
 
 #include "io.hpp"
-#include "quality_core.h"
 #include "quality_options.hpp"
 #include "exactgrasp/exact/reader.hpp"
 #include "exactgrasp/verify/certificate_io.hpp"
 #include "exactgrasp/verify/checker.hpp"
 #include "exactgrasp/verify/grasp_list.hpp"
+#include "exactgrasp/verify/quality_certificates.hpp"
 
 namespace exactgrasp::cli {
 
@@ -42,10 +42,11 @@ void complete_bound(const Args& args, std::size_t arity, ReadOptions& read) {
                              " of " + std::to_string(limit.bytes) + " bytes; raise --max-memory if the machine has more";
 }
 
-// The claim on eps² (--claim-eps2, --at-least-eps2, --at-most-eps2: exactly one) as the core's kind.
-std::pair<int, Q> quality_claim(const Args& args) {
-  std::optional<std::pair<int, Q>> claim;
-  for (const auto& [option, kind] : {std::pair{"--claim-eps2", EGQ_EQUAL}, {"--at-least-eps2", EGQ_AT_LEAST}, {"--at-most-eps2", EGQ_AT_MOST}})
+// The claim on eps² (--claim-eps2, --at-least-eps2, --at-most-eps2: exactly one).
+std::pair<EpsClaim, Q> quality_claim(const Args& args) {
+  std::optional<std::pair<EpsClaim, Q>> claim;
+  for (const auto& [option, kind] : {std::pair{"--claim-eps2", EpsClaim::Equal}, {"--at-least-eps2", EpsClaim::AtLeast},
+                                     {"--at-most-eps2", EpsClaim::AtMost}})
     if (auto v = args.value(option)) {
       if (claim) throw UsageError("--claim-eps2, --at-least-eps2 and --at-most-eps2 exclude each other: give one");
       const Q q = parse_rational(*v, Where{"<command line>", 0, 0, option});
@@ -57,74 +58,25 @@ std::pair<int, Q> quality_claim(const Args& args) {
 }
 
 // check --quality: quality certificates (docs/formats.md "Quality certificates"), every line
-// through the standalone checker's core (proofcheck/quality_core.c), the metric, its parameters and
-// the claim the user's.
+// through the standalone checker's core, the metric, its parameters and the claim the user's.
 int check_quality(const Args& args, const ContactSet& set, std::size_t arity) {
   if (args.value("--digits")) throw UsageError("--digits sets a decimal enclosure; a quality certificate is exact: no --digits");
   const QualityParams p = quality_options(args, "--quality");
   const auto [kind, value] = quality_claim(args);
-  struct Core {
-    egq* q;
-    ~Core() { egq_free(q); }
-  } core{egq_new(set.size(), static_cast<unsigned>(arity), p.metric == QualityMetric::L1 ? EGQ_L1 : EGQ_LINF,
-                 p.normalisation == ForceNormalisation::None ? EGQ_NONE : p.normalisation == ForceNormalisation::UnitEdge ? EGQ_EDGE : EGQ_NORMAL,
-                 p.center.x.get_mpq_t(), p.center.y.get_mpq_t(), p.torque_scale.get_mpq_t(), p.max_radius, kind, value.get_mpq_t())};
-  if (!core.q) throw std::bad_alloc();
-  for (std::size_t i = 0; i < set.size(); ++i) {
-    const Contact& c = set.contacts[i];
-    mpq_class six[6] = {c.p.x, c.p.y, c.left.x, c.left.y, c.right.x, c.right.y};
-    mpq_t raw[6];
-    for (int k = 0; k < 6; ++k) *raw[k] = *six[k].get_mpq_t();  // shallow views, read only
-    egq_contact(core.q, i, raw[0]);
-  }
-  const std::string& contacts = args.positionals()[0];
-  if (const char* why = egq_ready(core.q)) throw InputError(Where{contacts, 0, 0, "--torque-scale"}, why);
-  const auto owned = [](char* s) {
-    std::string out(s ? s : "");
-    std::free(s);
-    return out;
-  };
-  const std::string want = owned(egq_header(core.q)), claim = owned(egq_claim_text(core.q));
-  const std::string about = "about " + claim + " of " + claim_text(set, arity);
   const std::string& path = args.positionals()[1];
-  const std::string text = read_file(path);
-  std::size_t line_no = 0, lines = 0, fails = 0;
-  std::string report;
-  for (std::size_t s = 0; s < text.size();) {
-    const std::size_t e = text.find('\n', s);
-    ++line_no;
-    const Where at{path, line_no, 1, ""};
-    if (e == std::string::npos) throw InputError(at, "the last line has no newline");
-    std::string line = text.substr(s, e - s);
-    s = e + 1;
-    if (line.find('\0') != std::string::npos) throw InputError(at, "NUL byte");
-    if (line_no == 1) {
-      if (line.rfind("q ", 0) != 0)
-        throw InputError(at, "expected 'q ARITY N METRIC CX CY RHO NORM' (a quality certificate: certify --quality)");
-      const std::string counted = "q " + std::to_string(arity) + " " + std::to_string(set.size()) + " ";
-      if (line.rfind(counted, 0) != 0 && line.rfind("q " + std::to_string(5 - arity) + " " + std::to_string(set.size()) + " ", 0) != 0)
-        throw InputError(at, "the header '" + quote_excerpt(line, 64) + "' does not state " + std::to_string(set.size()) +
-                                 " contacts (the number in CONTACTS)");
-      if (line != want) {
-        std::cout << "refused: the certificates are for '" << quote_excerpt(line, 200) << "', but '" << want << "' is claimed\n"
-                  << about << "\n";
-        return 1;
-      }
-      continue;
-    }
-    if (line.rfind("e ", 0) != 0) throw InputError(at, "expected a line of kind e");
-    ++lines;
-    const char* why = nullptr;
-    const int r = egq_line(core.q, line.data() + 2, &why);
-    if (r == EGQ_MALFORMED || r == EGQ_UNUSABLE) throw InputError(at, why);
-    if (r == EGQ_FAILS && ++fails <= 100) report += "fails line " + std::to_string(line_no) + ": " + why + "\n";
+  const QualityCertificateCheck r =
+      check_quality_certificates(set, arity, p, kind, value, read_file(path), path, args.positionals()[0]);
+  if (r.refused) {
+    std::cout << "refused: the certificates are for '" << quote_excerpt(r.header, 200) << "', but '" << r.expected_header
+              << "' is claimed\nabout " << r.about << "\n";
+    return 1;
   }
-  if (line_no == 0) throw InputError(Where{path, 1, 1, ""}, "expected 'q ARITY N METRIC CX CY RHO NORM'");
-  if (fails > 100) report += "... and " + std::to_string(fails - 100) + " more failures\n";
-  std::cout << report << "certificates " << lines << " hold " << lines - fails << " fail " << fails << "\n";
-  if (lines == 0) std::cout << "no certificates: nothing is proved\n";
-  std::cout << about << "\n";
-  return fails || lines == 0 ? 1 : 0;
+  for (const auto& [line, why] : r.failures) std::cout << "fails line " << line << ": " << why << "\n";
+  if (r.fails > r.failures.size()) std::cout << "... and " << r.fails - r.failures.size() << " more failures\n";
+  std::cout << "certificates " << r.lines << " hold " << r.lines - r.fails << " fail " << r.fails << "\n";
+  if (r.lines == 0) std::cout << "no certificates: nothing is proved\n";
+  std::cout << "about " << r.about << "\n";
+  return r.ok() ? 0 : 1;
 }
 
 }  // namespace
