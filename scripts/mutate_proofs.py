@@ -1433,10 +1433,13 @@ def quality_wrenches(cs, g, qp):
         elif norm == 'edge':
             s = (_qsqrt(1 / ll), _qsqrt(1 / rr))
         else:  # unit normal component: e / (e . n), n the unit bisector of the unit edges
-            sl, sr = _qsqrt(ll), _qsqrt(rr)
-            if sl is None or sr is None:
+            # n is along b = |r| l + |l| r, that is along t l + r with t = |r|/|l|; e . n = e . b / |b|.
+            # If t is irrational so is e . n (unless the edges are parallel, when t = |r|/|l| too):
+            # the forces are rational iff t and |t l + r| are.
+            t = _qsqrt(rr / ll)
+            if t is None:
                 return None
-            b = (lx / sl + rx / sr, ly / sl + ry / sr)
+            b = (t * lx + rx, t * ly + ry)
             bl = _qsqrt(_qdot(b, b))
             if bl is None or _qdot(l, b) <= 0 or _qdot(r, b) <= 0:
                 return None
@@ -1560,7 +1563,8 @@ def _qline(r, rng, need_facets=True):
 def _qfacets(f, a):
     """(count, list of facets as lists of index texts) of a line's fields."""
     count = int(f[a + 6]) if _is_index(f[a + 6]) else 0
-    return count, [f[a + 7 + 3 * t:a + 10 + 3 * t] for t in range(count)]
+    facets = [f[a + 7 + 3 * t:a + 10 + 3 * t] for t in range(count)]
+    return count, [t for t in facets if len(t) == 3]
 
 
 def _qput(r, lines, nl, k, f, a, facets, fix_count=True):
@@ -1577,6 +1581,8 @@ def t_q_drop(r, rng, ctx):
         return False
     lines, nl, k, f = p
     _, facets = _qfacets(f, r.arity)
+    if not facets:
+        return False
     del facets[rng.randrange(len(facets))]
     return _qput(r, lines, nl, k, f, r.arity, facets, rng.random() < 0.85)
 
@@ -1588,6 +1594,8 @@ def t_q_dup(r, rng, ctx):
         return False
     lines, nl, k, f = p
     _, facets = _qfacets(f, r.arity)
+    if not facets:
+        return False
     facets.insert(rng.randrange(len(facets) + 1), list(rng.choice(facets)))
     return _qput(r, lines, nl, k, f, r.arity, facets)
 
@@ -1599,6 +1607,8 @@ def t_q_flip(r, rng, ctx):
         return False
     lines, nl, k, f = p
     _, facets = _qfacets(f, r.arity)
+    if not facets:
+        return False
     t = rng.choice(facets)
     i, j = rng.sample(range(3), 2)
     t[i], t[j] = t[j], t[i]
@@ -1612,6 +1622,8 @@ def t_q_point(r, rng, ctx):
         return False
     lines, nl, k, f = p
     _, facets = _qfacets(f, r.arity)
+    if not facets:
+        return False
     points = 2 * r.arity if r.qp0['metric'] == 'L1' else 3 ** r.arity
     t = rng.choice(facets)
     t[rng.randrange(3)] = str(rng.randrange(points + (1 if rng.random() < 0.1 else 0)))
