@@ -545,3 +545,55 @@ TEST_CASE("every fuzz family through the command line: certify --quality's file 
   }
   CHECK(files == 2 * fuzz::families().size());
 }
+
+TEST_CASE("exactgrasp-check --quality refuses a contact file the contact rules refuse (opposite or zero edges), exit 2") {
+  // Found by scripts/mutate_proofs.py (a contact's edge scaled by -1): the quality reader took the
+  // contacts without the proof checker's rules.
+  cli_test::TempDir dir;
+  dir.write("raw.txt", "0 0 1 1 -1 1\n2 0 -1 1 -1 -1\n1 2 1 -1 -1 -1\n");
+  auto r = cli_test::run_in(dir, {"certify", "--contacts-out", "set.txt", "-o", "/dev/null", "raw.txt"});
+  CLI_REQUIRE_CLEAN(r);
+  r = cli_test::run_in(dir, {"certify", "--quality", "Linf", "--normalise", "none", "-o", "q.txt", "set.txt"});
+  CLI_REQUIRE_CLEAN(r);
+  REQUIRE(r.status == 0);
+  r = both(dir, {"--quality", "Linf", "--normalise", "none", "--at-least-eps2", "0", "set.txt", "q.txt"});
+  CHECK(r.status == 0);
+  for (const std::string bad : {"0 0 1 1 -1 -1\n", "0 0 0 0 -1 1\n", "0 0 1 1 0 0\n"}) {
+    CAPTURE(bad);
+    const auto lines = cli_test::lines_of(dir.read("set.txt"));
+    dir.write("bad.txt", bad + lines[1] + "\n" + lines[2] + "\n");
+    const auto a = run_checker(dir, {"--quality", "Linf", "--normalise", "none", "--at-least-eps2", "0", "bad.txt", "q.txt"});
+    CHECK_MESSAGE(a.status == 2, a);
+    CHECK(cli_test::contains(a.err, "bad.txt:1: contact 0: the "));
+    const auto b = cli_test::run_in(dir, {"check", "--quality", "Linf", "--normalise", "none", "--at-least-eps2", "0", "bad.txt", "q.txt"});
+    CHECK_MESSAGE(b.status == 2, b);
+  }
+}
+
+TEST_CASE("unit normals of edges of irrational but proportional lengths are rational: certified (t = |r|/|l| rational)") {
+  // Contact 1's edges (1, 1) and (2, -2): |l| = sqrt 2, |r| = 2 sqrt 2, the unit bisector (1, 0), so
+  // the normalised forces (1, 1) and (1, -1) are rational. The same contact with those edges under
+  // --normalise none has the same eps²; (1, 1) and (1, -2) (t = sqrt(5/2)) have none.
+  ContactSet s, same;
+  for (ContactSet* set : {&s, &same}) {
+    set->contacts.push_back(contact_from_normal({2, 0}, {-1, 0}, Q(1, 2)));
+    Contact c;
+    c.p = {0, 0};
+    c.left = set == &s ? Vec2{1, 1} : Vec2{1, 1};
+    c.right = set == &s ? Vec2{2, -2} : Vec2{1, -1};
+    set->contacts.push_back(c);
+    set->contacts.push_back(contact_from_normal({1, 1}, {0, -1}, Q(1, 2)));
+  }
+  const QualityParams normal = params(QualityMetric::L1, ForceNormalisation::UnitNormal);
+  const Quality q = grasp_quality(s, {0, 1, 2}, normal);
+  CHECK(q.rational);
+  CHECK(q.eps2 == grasp_quality(same, {0, 1, 2}, normal).eps2);
+  CHECK(q.eps2 == grasp_quality_oracle(s, {0, 1, 2}, normal).eps2);
+  const QualityCertificate c = quality_certificate(s, {0, 1, 2}, normal);
+  CHECK(c.eps2 == q.eps2);
+  CHECK(core_check(s, 3, normal, EGQ_EQUAL, q.eps2, fields_of({0, 1, 2}, c)).code == EGQ_HOLDS);
+  s.contacts[1].right = {1, -2};
+  CHECK_THROWS_AS(quality_certificate(s, {0, 1, 2}, normal), QualityNotRational);
+  CHECK_FALSE(grasp_quality(s, {0, 1, 2}, normal).rational);
+  CHECK(core_check(s, 3, normal, EGQ_EQUAL, q.eps2, fields_of({0, 1, 2}, c)).code == EGQ_UNUSABLE);
+}
