@@ -502,6 +502,63 @@ P3<Q> separating_normal(const std::vector<P3<Q>>& pts, const std::vector<std::ar
   throw std::logic_error("quality: no separating plane");
 }
 
+// The hull's boundary triangulated canonically, whatever CGAL's triangulation of coplanar faces
+// (which follows its memory layout): the triangles grouped by plane into the hull's faces, each
+// face's corners (its convex polygon, by gift wrapping from the lexicographically least point,
+// collinear points dropped) in outward counter-clockwise order from the least index, then a fan,
+// the triangles sorted. Every ridge is one segment between two corners in both of its faces.
+std::vector<std::array<std::size_t, 3>> canonical_triangles(const std::vector<P3<Q>>& pts,
+                                                            const std::vector<std::array<std::size_t, 3>>& tris) {
+  std::vector<std::pair<std::array<Q, 4>, std::vector<std::size_t>>> faces;  // plane (N/|N|_1 scaled, h) and points
+  for (const auto& v : tris) {
+    const P3<Q> n = cross3(sub(pts[v[1]], pts[v[0]]), sub(pts[v[2]], pts[v[0]]));
+    const Q h = dot3(n, pts[v[0]]);
+    const Q norm = abs(n.x) + abs(n.y) + abs(n.t);  // scale: one plane, one key
+    const std::array<Q, 4> key{n.x / norm, n.y / norm, n.t / norm, h / norm};
+    auto it = std::find_if(faces.begin(), faces.end(), [&](const auto& f) { return f.first == key; });
+    if (it == faces.end()) it = faces.insert(faces.end(), {key, {}});
+    for (auto k : v)
+      if (std::find(it->second.begin(), it->second.end(), k) == it->second.end()) it->second.push_back(k);
+  }
+  std::vector<std::array<std::size_t, 3>> out;
+  for (const auto& [key, idx] : faces) {
+    const P3<Q> n{key[0], key[1], key[2]};
+    // sign of n·((b − a) × (c − a)): > 0 when a, b, c turn counter-clockwise seen from outside
+    const auto orient = [&](std::size_t a, std::size_t b, std::size_t c) {
+      return sgn(dot3(n, cross3(sub(pts[b], pts[a]), sub(pts[c], pts[a]))));
+    };
+    const auto less = [&](std::size_t a, std::size_t b) {
+      const P3<Q>& p = pts[a];
+      const P3<Q>& q = pts[b];
+      return p.x != q.x ? p.x < q.x : p.y != q.y ? p.y < q.y : p.t < q.t;
+    };
+    const auto dist2 = [&](std::size_t a, std::size_t b) { return dot3(sub(pts[b], pts[a]), sub(pts[b], pts[a])); };
+    const std::size_t start = *std::min_element(idx.begin(), idx.end(), less);
+    std::vector<std::size_t> corners{start};
+    for (std::size_t cur = start;;) {
+      std::size_t next = cur;
+      for (auto c : idx) {
+        if (c == cur || is_zero3(sub(pts[c], pts[cur]))) continue;
+        if (next == cur) {
+          next = c;
+          continue;
+        }
+        const int o = orient(cur, next, c);
+        if (o < 0 || (o == 0 && dist2(cur, c) > dist2(cur, next))) next = c;  // c is to the right, or farther on the line
+      }
+      if (next == start || next == cur) break;
+      corners.push_back(next);
+      cur = next;
+      if (corners.size() > idx.size()) throw std::logic_error("quality: a hull face is not convex");
+    }
+    if (corners.size() < 3) throw std::logic_error("quality: a hull face has fewer than three corners");
+    std::rotate(corners.begin(), std::min_element(corners.begin(), corners.end()), corners.end());
+    for (std::size_t k = 1; k + 1 < corners.size(); ++k) out.push_back({corners[0], corners[k], corners[k + 1]});
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 }  // namespace
 
 QualityCertificate quality_certificate(const ContactSet& set, const Grasp& grasp, const QualityParams& params) {
@@ -524,6 +581,7 @@ QualityCertificate quality_certificate(const ContactSet& set, const Grasp& grasp
   const auto pts = quality_points<Q>(set, grasp, params, w);
   QualityCertificate c;
   c.facets = hull_triangles<Q, RationalKernel>(pts);
+  if (!c.facets.empty()) c.facets = canonical_triangles(pts, c.facets);
   const EpsResult<Q> r = facets_eps(pts, c.facets);
   P3<Q> normal;
   Q offset = 0;

@@ -10,6 +10,7 @@ binary value: ``0.1`` is 3602879701896397/36028797018963968, not 1/10 — pass `
 Bad input raises ``InputError`` (a ``ValueError``) with the message the command line prints.
 """
 import builtins as _builtins
+import itertools as _itertools
 import json as _json
 import math as _math
 import numbers as _numbers
@@ -25,7 +26,8 @@ from ._core import Certificate, Contacts, Difference, Generated, InputError, Spa
 __version__ = _core.__version__
 __all__ = [
     "Certificate", "CheckReport", "Contacts", "Difference", "Fraction", "Generated", "InputError", "Margin",
-    "SpatialContacts", "VerifyReport", "certify", "check", "contacts", "enumerate", "families", "fc_grasps", "fc_pairs",
+    "SpatialContacts", "VerifyReport", "certify", "certify_quality", "check", "check_quality", "QualityCheckReport",
+    "contacts", "enumerate", "families", "fc_grasps", "fc_pairs",
     "fc_triples",
     "generate", "is_force_closure", "margin", "parse", "quality", "Quality", "read", "verify",
 ]
@@ -412,6 +414,82 @@ def quality(contacts, grasp, metric="L1", *, center=(0, 0), torque_scale=1, torq
     r = _core._quality(_as_contacts(contacts), _grasp(grasp), metric, _rational_text(cx, "center[0]"),
                        _rational_text(cy, "center[1]"), ts, normalise, int(digits))
     return Quality(*r)
+
+
+def _quality_scale(torque_scale, torque_scaling):
+    """The torque scale's text for the core (torque_scaling S is 1/S)."""
+    if torque_scaling is not None:
+        if torque_scale != 1:
+            raise ValueError("give torque_scale (divides) or torque_scaling (multiplies), not both")
+        s = Fraction(_rational_text(torque_scaling, "torque_scaling"))
+        if s <= 0:
+            raise ValueError("torque_scaling must be > 0")
+        torque_scale = 1 / s
+    return "max-radius" if torque_scale == "max-radius" else _rational_text(torque_scale, "torque_scale")
+
+
+def certify_quality(contacts, grasps=None, metric="L1", *, center=(0, 0), torque_scale=1, torque_scaling=None,
+                    normalise="normal", pairs=False):
+    """Quality certificates (docs/quality.md "Certificates") for the grasps (every triple, or pair
+    with pairs=True, when None) as the text `exactgrasp certify --quality` writes: a header and one
+    line per grasp proving its eps² exactly. Rational wrenches only: an InputError names the contact
+    whose normalised wrenches need an irrational square root."""
+    c = _as_contacts(contacts)
+    arity = 2 if pairs else 3
+    if grasps is None:
+        grasps = list(_itertools.combinations(range(len(c)), arity))
+    rows = [_grasp(g, f"grasps[{r}]") for r, g in _builtins.enumerate(_np.asarray(grasps, dtype=object).reshape(-1, arity))]
+    cx, cy = center
+    return _core._certify_quality(c, rows, metric, _rational_text(cx, "center[0]"), _rational_text(cy, "center[1]"),
+                                  _quality_scale(torque_scale, torque_scaling), normalise, arity)
+
+
+class QualityCheckReport:
+    """The verdict on quality certificates (as `exactgrasp check --quality`): `total`, `held`,
+    `failures` [(line, why)] (the first 100; `failed` counts all), `refused` (the header is for other
+    parameters than the ones given: nothing checked), `about` (the claim: metric, relation, value,
+    parameters, arity, n and the contact set's SHA-256) and `ok` (no refusal, at least one line,
+    none fails)."""
+
+    def __init__(self, refused, header, expected_header, total, failed, failures, about):
+        self.refused, self.header, self.expected_header = refused, header, expected_header
+        self.total, self.failed, self.failures, self.about = total, failed, list(failures), about
+        self.held = total - failed
+
+    @property
+    def ok(self):
+        return not self.refused and self.total > 0 and self.failed == 0
+
+    def __bool__(self):
+        return self.ok
+
+    def __repr__(self):
+        if self.refused:
+            return f"<exactgrasp.QualityCheckReport refused: for '{self.header}', not '{self.expected_header}'>"
+        return f"<exactgrasp.QualityCheckReport certificates {self.total} hold {self.held} fail {self.failed}>"
+
+
+def check_quality(contacts, certificates, metric="L1", *, center=(0, 0), torque_scale=1, torque_scaling=None,
+                  normalise="normal", pairs=False, claim_eps2=None, at_least_eps2=None, at_most_eps2=None):
+    """Check quality certificates (a text starting with "q ", or a file's path) with the checker's
+    core, as `exactgrasp check --quality`: the points from `contacts` and the parameters given
+    here, never from the certificates, and the claim yours: exactly one of claim_eps2 (eps² = Q),
+    at_least_eps2 (>=) and at_most_eps2 (<=). Returns a QualityCheckReport."""
+    claims = [(k, v) for k, v in (("claim_eps2", claim_eps2), ("at_least_eps2", at_least_eps2),
+                                  ("at_most_eps2", at_most_eps2)) if v is not None]
+    if len(claims) != 1:
+        raise ValueError("give exactly one of claim_eps2, at_least_eps2 and at_most_eps2")
+    c = _as_contacts(contacts)
+    if isinstance(certificates, str) and certificates.startswith("q "):
+        text, path = certificates, "<python>"
+    else:
+        path = _os.fspath(certificates)
+        text = _core._read_file(path).decode("utf-8", errors="surrogateescape")
+    cx, cy = center
+    r = _core._check_quality(c, text, path, 2 if pairs else 3, metric, _rational_text(cx, "center[0]"),
+                             _rational_text(cy, "center[1]"), _quality_scale(torque_scale, torque_scaling), normalise,
+                             claims[0][0], _rational_text(claims[0][1], claims[0][0]))
+    return QualityCheckReport(*r)
 
 
 def certify(contacts, grasps=None, *, pairs=False):

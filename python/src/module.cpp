@@ -21,6 +21,7 @@
 
 #include "exactgrasp/exact/exact_engine.hpp"
 #include "exactgrasp/exact/quality.hpp"
+#include "exactgrasp/verify/quality_certificates.hpp"
 #include "exactgrasp/exactgrasp.hpp"
 #include "exactgrasp/fast/engines.hpp"
 #include "exactgrasp/verify/certificate_io.hpp"
@@ -523,6 +524,50 @@ PYBIND11_MODULE(_core, m) {
       throw py::value_error(e.what());
     }
     return kept;
+  });
+
+  // certify_quality(): the text certify --quality writes (docs/formats.md "Quality certificates").
+  m.def("_certify_quality", [quality_params](const ContactSet& s, const std::vector<std::vector<long long>>& grasps,
+                                             const std::string& metric, const std::string& cx, const std::string& cy,
+                                             const std::string& torque_scale, const std::string& normalise, std::size_t arity) {
+    const QualityParams p = quality_params(metric, cx, cy, torque_scale, normalise, 20);
+    std::vector<Grasp> gs;
+    for (const auto& g : grasps) {
+      Grasp h = grasp_of(s, g, kPython);
+      if (h.size() != arity)
+        throw InputError(Where{"<python>", 0, 0, "grasps"}, "a grasp of " + std::to_string(h.size()) + " contact(s); expected " +
+                                                                 std::to_string(arity) + (arity == 2 ? " (pairs=True)" : " (triples)"));
+      std::sort(h.begin(), h.end());
+      gs.push_back(std::move(h));
+    }
+    std::string out = quality_certificate_header(arity, s.size(), p) + "\n";
+    try {
+      py::gil_scoped_release release;
+      for (const auto& g : gs) out += quality_certificate_line(g, quality_certificate(s, g, p)) + "\n";
+    } catch (const QualityNotRational& e) {
+      throw InputError(Where{"<python>", 0, 0, e.contact < s.size() ? "contact " + std::to_string(e.contact) : ""}, e.what());
+    } catch (const std::invalid_argument& e) {
+      throw py::value_error(e.what());
+    }
+    return out;
+  });
+  // check_quality(): the same check as check --quality (check_quality_certificates).
+  m.def("_check_quality", [quality_params](const ContactSet& s, const std::string& text, const std::string& path,
+                                           std::size_t arity, const std::string& metric, const std::string& cx,
+                                           const std::string& cy, const std::string& torque_scale, const std::string& normalise,
+                                           const std::string& claim, const std::string& value) {
+    const QualityParams p = quality_params(metric, cx, cy, torque_scale, normalise, 20);
+    const Q v = parse_rational(value, Where{"<python>", 0, 0, claim});
+    if (sgn(v) < 0) throw py::value_error(claim + " must be >= 0");
+    const EpsClaim kind = claim == "claim_eps2" ? EpsClaim::Equal : claim == "at_least_eps2" ? EpsClaim::AtLeast : EpsClaim::AtMost;
+    QualityCertificateCheck r;
+    {
+      py::gil_scoped_release release;
+      r = check_quality_certificates(s, arity, p, kind, v, text, path, "<python>");
+    }
+    py::list failures;
+    for (const auto& [line, why] : r.failures) failures.append(py::make_tuple(line, why));
+    return py::make_tuple(r.refused, r.header, r.expected_header, r.lines, r.fails, failures, r.about);
   });
 
   py::class_<Certificate>(m, "Certificate", "A proof that a grasp is (fc) or is not force closure.")

@@ -834,6 +834,44 @@ def test_quality_bad_arguments():
         eg.quality(_pair(), [0, 1], center=(True, 0))
 
 
+def test_quality_certificates_equal_the_cli_and_check_exactly(tmp_path):
+    p = os.path.join(SOURCE, "tests", "data", "cli", "box5.txt")
+    c = eg.read(p)
+    for metric, e2 in (("L1", Fraction(1, 14)), ("Linf", Fraction(4, 21))):
+        opts = ("--quality", metric, "--center", "0", "0", "--torque-scaling", "1")
+        text = eg.certify_quality(c, None, metric, center=(0, 0), torque_scaling=1)
+        assert text == cli("certify", *opts, p).stdout  # byte for byte
+        path = tmp_path / "q.txt"
+        path.write_text(text)
+        line = text.splitlines()[1]
+        assert line.startswith("e 0 1 2 " + str(e2) + " ")
+        one = text.splitlines()[0] + "\n" + line + "\n"
+        assert eg.check_quality(c, one, metric, claim_eps2=e2).ok
+        assert eg.check_quality(c, one, metric, at_least_eps2=e2 * (1 - Fraction(TINY))).ok
+        r = eg.check_quality(c, one, metric, at_least_eps2=e2 * (1 + Fraction(TINY)))
+        assert not r.ok and r.failed == 1 and "less than the claimed" in r.failures[0][1]
+        assert not eg.check_quality(c, one, metric, at_most_eps2=e2 * (1 - Fraction(TINY))).ok
+        # the whole file, as exactgrasp check --quality: the same counts and about line
+        r = eg.check_quality(c, str(path), metric, at_least_eps2=Fraction(1, 1000))
+        out = cli("check", "--quality", metric, "--at-least-eps2", "1/1000", p, str(path), check=False)
+        assert out.returncode == 1 and not r.ok
+        assert f"certificates {r.total} hold {r.held} fail {r.failed}" in out.stdout
+        assert out.stdout.splitlines()[-1] == "about " + r.about
+        # other parameters than the certificates': refused
+        other = "Linf" if metric == "L1" else "L1"
+        assert eg.check_quality(c, text, other, at_least_eps2=0).refused
+        assert eg.check_quality(c, text, metric, center=(1, 0), at_least_eps2=0).refused
+    with pytest.raises(ValueError):
+        eg.check_quality(c, text, "L1", claim_eps2=0, at_most_eps2=0)
+    with pytest.raises(ValueError):
+        eg.check_quality(c, text, "L1")
+    # irrational wrenches: an InputError naming the contact
+    s = eg.parse("0 0 1 0 1/2\n2 0 -1 -1 1/2\n1 2 0 -1 1/2\n")
+    with pytest.raises(eg.InputError, match="contact 1"):
+        eg.certify_quality(s, [(0, 1, 2)])
+    assert eg.certify_quality(s, [(0, 1, 2)], normalise="none").startswith("q 3 3 L1 0 0 1 none\n")
+
+
 def test_fc_triples_min_quality_and_top_equal_the_cli():
     p = os.path.join(SOURCE, "tests", "data", "cli", "box5.txt")
     c = eg.read(p)
