@@ -3,10 +3,12 @@
 #include <map>
 
 #include "io.hpp"
+#include "quality_options.hpp"
 #include "exactgrasp/exact/reader.hpp"
 #include "exactgrasp/verify/certificate_io.hpp"
 #include "exactgrasp/verify/checker.hpp"
 #include "exactgrasp/verify/grasp_list.hpp"
+#include "exactgrasp/verify/quality_certificates.hpp"
 
 namespace exactgrasp::cli {
 
@@ -40,6 +42,43 @@ void complete_bound(const Args& args, std::size_t arity, ReadOptions& read) {
                              " of " + std::to_string(limit.bytes) + " bytes; raise --max-memory if the machine has more";
 }
 
+// The claim on eps² (--claim-eps2, --at-least-eps2, --at-most-eps2: exactly one).
+std::pair<EpsClaim, Q> quality_claim(const Args& args) {
+  std::optional<std::pair<EpsClaim, Q>> claim;
+  for (const auto& [option, kind] : {std::pair{"--claim-eps2", EpsClaim::Equal}, {"--at-least-eps2", EpsClaim::AtLeast},
+                                     {"--at-most-eps2", EpsClaim::AtMost}})
+    if (auto v = args.value(option)) {
+      if (claim) throw UsageError("--claim-eps2, --at-least-eps2 and --at-most-eps2 exclude each other: give one");
+      const Q q = parse_rational(*v, Where{"<command line>", 0, 0, option});
+      if (sgn(q) < 0) throw UsageError(std::string(option) + " needs eps^2 >= 0, got '" + *v + "'");
+      claim = std::pair{kind, q};
+    }
+  if (!claim) throw UsageError("--quality checks a claim on eps^2: give --claim-eps2 Q, --at-least-eps2 Q or --at-most-eps2 Q");
+  return *claim;
+}
+
+// check --quality: quality certificates (docs/formats.md "Quality certificates"), every line
+// through the standalone checker's core, the metric, its parameters and the claim the user's.
+int check_quality(const Args& args, const ContactSet& set, std::size_t arity) {
+  if (args.value("--digits")) throw UsageError("--digits sets a decimal enclosure; a quality certificate is exact: no --digits");
+  const QualityParams p = quality_options(args, "--quality");
+  const auto [kind, value] = quality_claim(args);
+  const std::string& path = args.positionals()[1];
+  const QualityCertificateCheck r =
+      check_quality_certificates(set, arity, p, kind, value, read_file(path), path, args.positionals()[0]);
+  if (r.refused) {
+    std::cout << "refused: the certificates are for '" << quote_excerpt(r.header, 200) << "', but '" << r.expected_header
+              << "' is claimed\nabout " << r.about << "\n";
+    return 1;
+  }
+  for (const auto& [line, why] : r.failures) std::cout << "fails line " << line << ": " << why << "\n";
+  if (r.fails > r.failures.size()) std::cout << "... and " << r.fails - r.failures.size() << " more failures\n";
+  std::cout << "certificates " << r.lines << " hold " << r.lines - r.fails << " fail " << r.fails << "\n";
+  if (r.lines == 0) std::cout << "no certificates: nothing is proved\n";
+  std::cout << "about " << r.about << "\n";
+  return r.ok() ? 0 : 1;
+}
+
 }  // namespace
 
 int cmd_check(Args& args) {
@@ -48,8 +87,19 @@ int cmd_check(Args& args) {
   args.flag("--complete");
   args.option("--max-memory");
   declare_spatial_options(args);
+  declare_quality_options(args, "--quality");
+  for (const char* o : {"--claim-eps2", "--at-least-eps2", "--at-most-eps2"}) args.option(o);
   args.parse();
   args.expect_positionals(2, 3, "CONTACTS CERTIFICATES [GRASPS]");
+  if (args.value("--quality") || has_quality_options(args, "--quality") || args.value("--claim-eps2") ||
+      args.value("--at-least-eps2") || args.value("--at-most-eps2")) {
+    if (!args.value("--quality")) throw UsageError("quality parameters and claims need --quality L1|Linf");
+    if (args.has("--complete") || args.positionals().size() != 2 || args.value("--max-memory"))
+      throw UsageError("--quality checks quality certificates: CONTACTS CERTIFICATES, no --complete");
+    if (spatial_input(args, args.positionals()[0])) throw UsageError("--quality: quality certificates are planar; the contact set is spatial");
+    if (args.has("--pairs") && args.has("--triples")) throw UsageError("--pairs and --triples exclude each other");
+    return check_quality(args, read_contact_file(args.positionals()[0]), args.has("--pairs") ? 2 : 3);
+  }
   if (spatial_input(args, args.positionals()[0])) return spatial_check(args);
   const bool complete = args.has("--complete");
   if (args.positionals().size() == 3 && !complete)
