@@ -12,6 +12,8 @@
 #include <sstream>
 
 #include "cli_support.hpp"
+#include "exactgrasp/exact/explain.hpp"
+#include "exactgrasp/exact/oracle.hpp"
 #include "exactgrasp/exact/reader.hpp"
 #include "exactgrasp/fuzz/corpus.hpp"
 #include "exactgrasp/fuzz/generators.hpp"
@@ -129,6 +131,29 @@ TEST_CASE("prover: every certificate holds and every verdict is the definition's
       CHECK(lines == (arity == 2 ? s.size() * (s.size() - 1) / 2 : s.size() * (s.size() - 1) * (s.size() - 2) / 6));
     }
   }
+}
+
+TEST_CASE("one certificate a grasp: certify's JSON line is the library's certify, explain's, on every family") {
+  // exactgrasp certify (the Prover), the library's certify (explain, verify's reports, the C++ API
+  // and Python print it) and explain: the same bytes for every grasp. They used to be two
+  // constructions: on the default example box5, `certify` gave λ = 21 5 2 45 24 15 for {0, 3, 4}
+  // and `explain` λ = 206 42 42 455 249 166 (both valid), and on most FC grasps of a polygon.
+  std::size_t fc = 0;
+  for (const auto& g : cases_of_every_family()) {
+    CAPTURE(g.family);
+    const ContactSet& s = g.set;
+    Prover p(s);
+    for (const std::size_t arity : {std::size_t{2}, std::size_t{3}})
+      p.prove_all(arity, [&](const ProofLine& l) {
+        const Grasp grasp(l.contacts.begin(), l.contacts.end());
+        const Certificate c = certify(s, grasp);
+        CHECK(certificate_json_line(c) == p.json_line(l));
+        if (arity == 3)
+          CHECK(certificate_json_line(explain_triple(s, grasp[0], grasp[1], grasp[2]).certificate) == p.json_line(l));
+        fc += c.fc;
+      });
+  }
+  CHECK(fc > 100);
 }
 
 TEST_CASE("complete proofs hold, and every single tampering, drop, duplicate or swap fails") {

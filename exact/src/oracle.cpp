@@ -1,6 +1,7 @@
 #include "exactgrasp/exact/oracle.hpp"
 
 #include "exactgrasp/engine/brute_force.hpp"
+#include "exactgrasp/exact/grasp_prover.hpp"
 
 #include <stdexcept>
 
@@ -136,7 +137,21 @@ Certificate certify_wrenches(std::span<const Wrench> w) {
 }
 
 Certificate certify(const ContactSet& set, const Grasp& grasp) {
-  Certificate c = certify_wrenches(grasp_wrenches(set, grasp));
+  // GraspProver's certificate (the one `exactgrasp certify` writes), on the grasp's contacts
+  // alone: every step of it reads only the grasp's own wrenches, so it is the same as on the set.
+  ContactSet sub;
+  std::vector<std::uint32_t> local;
+  for (const auto c : grasp) {
+    if (c >= set.size()) throw std::out_of_range("contact index out of range");
+    local.push_back(static_cast<std::uint32_t>(sub.contacts.size()));
+    sub.contacts.push_back(set.contacts[c]);
+  }
+  if (grasp.empty()) throw std::invalid_argument("certify: empty grasp");
+  const WrenchTable table(sub);
+  GraspProver prover(table);
+  ProofLine line;
+  prover.prove(local, line);
+  Certificate c = prover.certificate(line);
   c.grasp = grasp;
   return c;
 }

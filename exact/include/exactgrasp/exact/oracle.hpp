@@ -26,9 +26,12 @@ std::vector<std::array<std::uint32_t, 2>> fc_pairs(const WrenchTable& table);
 void for_each_fc_triple(const WrenchTable& table,
                         const std::function<void(std::uint32_t, std::uint32_t, std::uint32_t)>& out);
 
-// The certificate of a grasp, built with exact arithmetic.
+// The certificate of a grasp: GraspProver's (exact/grasp_prover.hpp), the one every command
+// prints for it (exactgrasp certify, explain, verify's reports, the C++ API, Python).
 Certificate certify(const ContactSet& set, const Grasp& grasp);
-// The same on the grasp's wrenches (in the order w_{g0,l}, w_{g0,r}, w_{g1,l}, …).
+// The exact construction on a grasp's wrenches (in the order w_{g0,l}, w_{g0,r}, w_{g1,l}, …):
+// −w_m as a nonnegative combination of a simplicial cone, summed over m; GraspProver's fallback
+// and an independent one for tests.
 Certificate certify_wrenches(std::span<const Wrench> w);
 
 // Scales λ by a positive rational so that its entries are coprime integers (the same proof).

@@ -16,29 +16,20 @@
 
 #include "exactgrasp/exact/certificate.hpp"
 #include "exactgrasp/exact/contact.hpp"
+#include "exactgrasp/exact/grasp_prover.hpp"
 #include "exactgrasp/exact/triple_sink.hpp"
 #include "exactgrasp/exact/wrench_table.hpp"
 
 namespace exactgrasp {
 
-// One line of a proof, in numbers of the primitive integer wrenches.
-struct ProofLine {
-  enum Kind { fc, not_fc, cover };
-  Kind kind = fc;
-  // fc / not_fc: the grasp, as given; cover: the contacts of the cover, ascending (every grasp
-  // of them is proved not FC by the same plane).
-  std::vector<std::uint32_t> contacts;
-  std::array<std::uint32_t, 3> basis{};  // fc: the lexicographically first independent positions
-  std::vector<mpz_class> lambda;         // fc: λ̂ > 0, coprime, Σ λ̂_i ŵ_i = 0
-  std::array<mpz_class, 3> normal;       // not_fc, cover: primitive v with v·ŵ ≥ 0 on every wrench listed
-};
+// One line of a proof (ProofLine, in numbers of the primitive integer wrenches): exact/grasp_prover.hpp.
 
 struct ProofStats {
   std::uint64_t grasps = 0;       // grasps of the arity (complete proofs) or certified
   std::uint64_t fc = 0;           // FC lines
   std::uint64_t not_fc = 0;       // not-FC grasps
   std::uint64_t cover_lines = 0;  // cover and per-grasp not-FC lines written
-  std::uint64_t slow = 0;         // grasps that needed the oracle's general certify
+  std::uint64_t slow = 0;         // grasps that needed the exact construction (certify_wrenches)
 };
 
 // How many lines of a proof prove each not-FC grasp of `arity` contacts of n (a count per grasp,
@@ -64,7 +55,7 @@ class Prover {
   explicit Prover(const ContactSet& set);
   std::size_t contacts() const { return table_.contacts(); }
 
-  // The certificate of one grasp (distinct indices, in the order given).
+  // The certificate of one grasp (distinct indices, in the order given): GraspProver's.
   void prove(std::span<const std::uint32_t> grasp, ProofLine& out);
   // Every grasp of `arity` contacts in lexicographic order, one line each, written as it goes.
   void prove_all(std::size_t arity, const std::function<void(const ProofLine&)>& out);
@@ -87,17 +78,12 @@ class Prover {
   ProofStats stats;
 
  private:
-  bool solve_fc(const std::uint32_t* w, std::size_t m, ProofLine& out) const;
-  void set_plane(std::uint32_t a, std::uint32_t b, int sign, ProofLine& out) const;
-  void slow(std::span<const std::uint32_t> grasp, ProofLine& out);
   // The contacts whose two wrenches satisfy s·det[ŵ_a, ŵ_b, ŵ] ≥ 0.
   void support(std::uint32_t a, std::uint32_t b, int sign, std::vector<std::uint32_t>& out) const;
 
   const ContactSet& set_;
   WrenchTable table_;
-  std::vector<Q> to_raw_;               // w_i = ŵ_i · to_raw_[i]: λ_i = λ̂_i / to_raw_[i]
-  std::vector<std::array<double, 3>> unit_;  // ŵ_i / |ŵ_i| in doubles: chooses, never decides
-  std::vector<double> length_;               // |ŵ_i| in doubles
+  GraspProver core_;  // each grasp's certificate (exact/grasp_prover.hpp)
 };
 
 // One line of a part of a sharded complete proof (certify --complete --shard K/N), as the merge
