@@ -4,12 +4,15 @@
 // adding a row, and a row the front ends do not all honour fails here.
 #include <doctest/doctest.h>
 
+#include <array>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include "cli_support.hpp"
 #include "exactgrasp/exactgrasp.hpp"
 #include "exactgrasp/fast/engines.hpp"
+#include "exactgrasp/fast/fast_engine.hpp"
 #include "exactgrasp/fast/shadow.hpp"
 #include "exactgrasp/fuzz/engines.hpp"
 
@@ -173,4 +176,34 @@ TEST_CASE("every tolerant registry engine refuses a set out of the double range,
     CHECK_THROWS_AS(fc_triples(out, EnumerateOptions{e.kind}), InputError);
   }
   CHECK_THROWS_AS(fast::run_shadow(out, fast::kDefaultTolerance, false), InputError);
+}
+
+TEST_CASE("the double engine never crashes where its signs are not a consistent order") {
+  // A near-circle set (60 contacts, 2^-30..2^-60 offsets): with --tolerance 0 the doubles' signs
+  // are not transitive there, and std::sort's unguarded loops ran off the angular order
+  // (heap corruption, abort; SIGSEGV at 200 contacts). The tolerant kernels sort with
+  // kernel_sort (engine/sign_kernel.hpp): any answer, never a crash.
+  const std::string file = source_dir() + "/tests/data/cli/fast-sort-near-circle60.txt";
+  for (const char* tol : {"0", "1e-12"}) {
+    CAPTURE(tol);
+    TempDir dir;
+    const Result r = run_ok(dir, {"enumerate", file, "--engine", "fast", "--tolerance", tol});
+    CHECK(r.status == 0);
+    std::istringstream in(r.out);
+    std::uint32_t i, j, k, pi = 0, pj = 0, pk = 0;
+    bool first = true;
+    std::size_t lines = 0;
+    while (in >> i >> j >> k) {  // a grasp list: ascending triples, lexicographic, each once
+      CHECK((i < j && j < k && k < 60));
+      if (!first) CHECK(std::array{pi, pj, pk} < std::array{i, j, k});
+      first = false, pi = i, pj = j, pk = k, ++lines;
+    }
+    CHECK(lines > 0);
+  }
+  const ContactSet set = read_contact_file(file);
+  for (const double t : {0.0, 1e-12}) {
+    std::size_t count = 0;
+    fast::fast_fc_triples(set, t, [&](std::uint32_t, std::uint32_t, std::uint32_t) { ++count; }, nullptr);
+    CHECK(count > 0);
+  }
 }

@@ -108,7 +108,7 @@
     }
     // turn(p, q) = det[p, q, a] = −det[il, p, q]: q counter-clockwise from p.
     note_decision(k_, Decision::kAlphaOrder);
-    std::sort(ang_.begin(), ang_.end(), [&](const Ang& p, const Ang& q) {
+    kernel_sort<K>(ang_.begin(), ang_.end(), [&](const Ang& p, const Ang& q) {
       if (p.half != q.half) return p.half < q.half;
       return k_.orient(p.pa, A.il, p.w, q.w) < 0;
     });

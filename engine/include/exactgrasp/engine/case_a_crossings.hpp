@@ -31,7 +31,7 @@
     for (std::size_t p = 0; p < m; ++p) border_[p] = static_cast<std::uint32_t>(p);
     // orient(v, v', ir) = det[ir, v, v'].
     note_decision(k_, Decision::kBetaOrder);
-    std::sort(border_.begin(), border_.end(), [&](std::uint32_t p, std::uint32_t q) {
+    kernel_sort<K>(border_.begin(), border_.end(), [&](std::uint32_t p, std::uint32_t q) {
       return k_.orient(down_b_[p], A.ir, down_[p], down_[q]) > 0;
     });
     beta_pos_.resize(m);

@@ -249,7 +249,7 @@
         // O(lg n + K) per wrench of 𝔉′_α, a row evaluated only on what the list reports (a
         // refusal is counted in b_arc_row_mismatch). Kernels with a tolerance keep the double loop.
         std::erase_if(fb_, [&](std::uint32_t qq) { return raw_side_[qq] == 0; });
-        std::sort(fb_.begin(), fb_.end(), [&](std::uint32_t x, std::uint32_t y) { return antipodal_order(x, true, y, true, A) < 0; });
+        kernel_sort<K>(fb_.begin(), fb_.end(), [&](std::uint32_t x, std::uint32_t y) { return antipodal_order(x, true, y, true, A) < 0; });
         for (std::uint32_t pp : fa_) {
           if (raw_side_[pp] == 0) continue;  // p′ on Π_i: A.4 has no row
           auto lo = std::partition_point(fb_.begin(), fb_.end(), [&](std::uint32_t q) { return antipodal_order(q, true, pp, false, A) < 0; });

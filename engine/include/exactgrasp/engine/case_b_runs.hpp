@@ -76,8 +76,8 @@
     in_s(run1.first, run1.second, s1_);
     if (s1_.empty()) return;
     // ˢ𝒰 of run0: decreasing x_p.
-    std::sort(s0_.begin(), s0_.end(),
-              [&](std::uint32_t p, std::uint32_t q) { return sigma * k_.orient(p, q, A.ir) < 0; });
+    kernel_sort<K>(s0_.begin(), s0_.end(),
+                   [&](std::uint32_t p, std::uint32_t q) { return sigma * k_.orient(p, q, A.ir) < 0; });
     for (std::uint32_t q : s1_) {
       const std::uint32_t m = contact(q);
       std::size_t lo = 0, hi = s0_.size();  // the prefix with x_p + y_q > 0

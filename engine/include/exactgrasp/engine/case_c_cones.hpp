@@ -231,11 +231,11 @@
       if (te - t > 1) {
         if (e0.x != 0) {
           const int h = e0.x > 0 ? 1 : -1;
-          std::sort(cw_.begin() + t, cw_.begin() + te,
-                    [&](std::uint32_t w1, std::uint32_t w2) { return h * k_.orient(w1, w2, n1) > 0; });
+          kernel_sort<K>(cw_.begin() + t, cw_.begin() + te,
+                         [&](std::uint32_t w1, std::uint32_t w2) { return h * k_.orient(w1, w2, n1) > 0; });
         } else if (have_z0) {
-          std::sort(cw_.begin() + t, cw_.begin() + te,
-                    [&](std::uint32_t w1, std::uint32_t w2) { return k_.orient(w1, w2, z0) > 0; });
+          kernel_sort<K>(cw_.begin() + t, cw_.begin() + te,
+                         [&](std::uint32_t w1, std::uint32_t w2) { return k_.orient(w1, w2, z0) > 0; });
         }
       }
       run_last_[te - 1] = 1;

@@ -48,6 +48,7 @@
 #include "exactgrasp/engine/decisions.hpp"
 #include "exactgrasp/engine/engine_frame.hpp"
 #include "exactgrasp/engine/halfplane_tree.hpp"
+#include "exactgrasp/engine/kernel_sort.hpp"
 #include "exactgrasp/engine/seed_rows.hpp"
 #include "exactgrasp/engine/sign_kernel.hpp"
 #include "exactgrasp/engine/stats.hpp"
