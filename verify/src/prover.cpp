@@ -55,7 +55,7 @@ void append_list(std::string& s, const std::vector<std::uint32_t>& v, char sep) 
 
 }  // namespace
 
-Prover::Prover(const ContactSet& set) : set_(set), table_(set), core_(table_) {}
+Prover::Prover(const ContactSet& set) : table_(set), core_(table_) {}
 
 void Prover::prove(std::span<const std::uint32_t> grasp, ProofLine& out) {
   const std::uint64_t before = core_.slow;

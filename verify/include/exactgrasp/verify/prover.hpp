@@ -81,7 +81,6 @@ class Prover {
   // The contacts whose two wrenches satisfy s·det[ŵ_a, ŵ_b, ŵ] ≥ 0.
   void support(std::uint32_t a, std::uint32_t b, int sign, std::vector<std::uint32_t>& out) const;
 
-  const ContactSet& set_;
   WrenchTable table_;
   GraspProver core_;  // each grasp's certificate (exact/grasp_prover.hpp)
 };
