@@ -348,6 +348,65 @@ std::string arrow(const P2& a, const P2& b, const char* color, double width, con
   return s;
 }
 
+// ---- The witness: what the picture shows of the verdict ----
+// Not FC with v_t ≠ 0: the pivot (−v_y/v_t, v_x/v_t) of the separating plane v and its sense of
+// turning; v_t = 0: the free sliding direction. FC: the certificate's contact forces
+// F = λ_l e_l + λ_r e_r and where two of their lines of action meet (the balance point).
+// Points are offsets from `ref` (exact, then in double).
+struct Witness {
+  std::optional<P2> pivot;   // not FC, v_t != 0
+  int turn_sense = 0;        // +1 counter-clockwise, -1 clockwise
+  std::optional<P2> slide;   // not FC, v_t = 0: the free direction
+  std::vector<Vec2> forces;  // FC: F_i per grasp contact
+  std::optional<P2> balance;  // FC: where the lines of action meet
+  std::string pivot_text, balance_text;
+};
+
+Witness witness_of(const ContactSet& set, const Grasp& grasp, const GraspExplanation* ex, const DrawOptions& opt,
+                   const Vec2& ref) {
+  const auto offset = [&](const Q& x, const Q& y) { return P2{Q(x - ref.x).get_d(), Q(y - ref.y).get_d()}; };
+  Witness w;
+  std::optional<P2>& pivot = w.pivot;
+  int& turn_sense = w.turn_sense;
+  std::optional<P2>& slide = w.slide;
+  std::vector<Vec2>& forces = w.forces;
+  std::optional<P2>& balance = w.balance;
+  std::string &pivot_text = w.pivot_text, &balance_text = w.balance_text;
+  if (ex && ex->plane) {
+    const Wrench& v = *ex->plane;
+    if (sgn(v.t) != 0) {
+      const Q qx = -v.y / v.t, qy = v.x / v.t;
+      pivot = offset(qx, qy);
+      turn_sense = sgn(v.t);
+      pivot_text = "(" + short_q(qx) + ", " + short_q(qy) + ")";
+    } else {
+      slide = unit(Vec2{v.x, v.y});
+    }
+  } else if (ex && ex->fc) {
+    const Certificate cert = opt.certificate && opt.certificate->fc ? *opt.certificate : certify(set, grasp);
+    if (cert.fc && cert.lambda.size() == 2 * grasp.size()) {
+      for (std::size_t k = 0; k < grasp.size(); ++k) {
+        const Contact& c = set.contacts[grasp[k]];
+        forces.push_back({cert.lambda[2 * k] * c.left.x + cert.lambda[2 * k + 1] * c.right.x,
+                          cert.lambda[2 * k] * c.left.y + cert.lambda[2 * k + 1] * c.right.y});
+      }
+      // The lines of action p_a + t F_a and p_b + s F_b meet at t = (p_b - p_a) x F_b / (F_a x F_b).
+      for (std::size_t a = 0; a < grasp.size() && !balance; ++a)
+        for (std::size_t b = a + 1; b < grasp.size() && !balance; ++b) {
+          const Q den = cross(forces[a], forces[b]);
+          if (sgn(den) == 0) continue;
+          const Vec2& pa = set.contacts[grasp[a]].p;
+          const Vec2& pb = set.contacts[grasp[b]].p;
+          const Q t = cross(Vec2{pb.x - pa.x, pb.y - pa.y}, forces[b]) / den;
+          const Q bx = pa.x + t * forces[a].x, by = pa.y + t * forces[a].y;
+          balance = offset(bx, by);
+          balance_text = "(" + short_q(bx) + ", " + short_q(by) + ")";
+        }
+    }
+  }
+  return w;
+}
+
 }  // namespace
 
 std::string xml_escape(const std::string& s) {
@@ -395,44 +454,13 @@ std::string draw_svg(const ContactSet& set, const DrawOptions& opt) {
   for (std::size_t i = 0; i < n; ++i) absolute[i] = {set.contacts[i].p.x.get_d(), set.contacts[i].p.y.get_d()};
 
   // ---- The witness ----
-  std::optional<P2> pivot;   // not FC, v_t != 0
-  int turn_sense = 0;        // +1 counter-clockwise, -1 clockwise
-  std::optional<P2> slide;   // not FC, v_t = 0: the free direction
-  std::vector<Vec2> forces;  // FC: F_i per grasp contact
-  std::optional<P2> balance;  // FC: where the lines of action meet
-  std::string pivot_text, balance_text;
-  if (ex && ex->plane) {
-    const Wrench& v = *ex->plane;
-    if (sgn(v.t) != 0) {
-      const Q qx = -v.y / v.t, qy = v.x / v.t;
-      pivot = offset(qx, qy);
-      turn_sense = sgn(v.t);
-      pivot_text = "(" + short_q(qx) + ", " + short_q(qy) + ")";
-    } else {
-      slide = unit(Vec2{v.x, v.y});
-    }
-  } else if (ex && ex->fc) {
-    const Certificate cert = opt.certificate && opt.certificate->fc ? *opt.certificate : certify(set, grasp);
-    if (cert.fc && cert.lambda.size() == 2 * grasp.size()) {
-      for (std::size_t k = 0; k < grasp.size(); ++k) {
-        const Contact& c = set.contacts[grasp[k]];
-        forces.push_back({cert.lambda[2 * k] * c.left.x + cert.lambda[2 * k + 1] * c.right.x,
-                          cert.lambda[2 * k] * c.left.y + cert.lambda[2 * k + 1] * c.right.y});
-      }
-      // The lines of action p_a + t F_a and p_b + s F_b meet at t = (p_b - p_a) x F_b / (F_a x F_b).
-      for (std::size_t a = 0; a < grasp.size() && !balance; ++a)
-        for (std::size_t b = a + 1; b < grasp.size() && !balance; ++b) {
-          const Q den = cross(forces[a], forces[b]);
-          if (sgn(den) == 0) continue;
-          const Vec2& pa = set.contacts[grasp[a]].p;
-          const Vec2& pb = set.contacts[grasp[b]].p;
-          const Q t = cross(Vec2{pb.x - pa.x, pb.y - pa.y}, forces[b]) / den;
-          const Q bx = pa.x + t * forces[a].x, by = pa.y + t * forces[a].y;
-          balance = offset(bx, by);
-          balance_text = "(" + short_q(bx) + ", " + short_q(by) + ")";
-        }
-    }
-  }
+  const Witness witness = witness_of(set, grasp, ex, opt, ref);
+  const std::optional<P2>& pivot = witness.pivot;
+  const int turn_sense = witness.turn_sense;
+  const std::optional<P2>& slide = witness.slide;
+  const std::vector<Vec2>& forces = witness.forces;
+  const std::optional<P2>& balance = witness.balance;
+  const std::string &pivot_text = witness.pivot_text, &balance_text = witness.balance_text;
 
   // ---- The frame: the grasp's contacts (all contacts without a grasp), the witness if near ----
   std::vector<P2> focus;
