@@ -348,6 +348,48 @@ std::string arrow(const P2& a, const P2& b, const char* color, double width, con
   return s;
 }
 
+// The part of the plane the view shows, in offsets: the bounding box of `focus` (its finite
+// points), at least 0.4 of its span in each direction (coincident contacts: a tenth of the whole
+// set's extent, else 1), grown to hold the pivot and the balance point when they lie within a
+// span of it.
+struct Frame {
+  double cx, cy, w, h;  // centre and size
+};
+
+Frame frame_of(const std::vector<P2>& focus, const std::vector<P2>& absolute, const std::optional<P2>& pivot,
+               const std::optional<P2>& balance) {
+  Box f{0, 0, 0, 0};
+  bool have = false;
+  for (const P2& p : focus) {
+    if (!finite(p)) continue;
+    if (!have) f = {p.x, p.y, p.x, p.y}, have = true;
+    f = {std::min(f.x0, p.x), std::min(f.y0, p.y), std::max(f.x1, p.x), std::max(f.y1, p.y)};
+  }
+  double span = std::max(f.x1 - f.x0, f.y1 - f.y0);
+  if (!(span > 0) || !std::isfinite(span)) {
+    // Coincident contacts: a tenth of the whole set, else 1.
+    double lo = 0, hi = 0;
+    bool any = false;
+    for (const P2& p : absolute)
+      if (finite(p)) {
+        lo = any ? std::min({lo, p.x, p.y}) : std::min(p.x, p.y);
+        hi = any ? std::max({hi, p.x, p.y}) : std::max(p.x, p.y);
+        any = true;
+      }
+    span = hi - lo > 0 && std::isfinite(hi - lo) ? 0.1 * (hi - lo) : 1.0;
+  }
+  const auto include_if_near = [&](const std::optional<P2>& w) {
+    if (!w || !finite(*w)) return;
+    const double dx = std::max({f.x0 - w->x, w->x - f.x1, 0.0}), dy = std::max({f.y0 - w->y, w->y - f.y1, 0.0});
+    if (std::max(dx, dy) > span) return;
+    f = {std::min(f.x0, w->x), std::min(f.y0, w->y), std::max(f.x1, w->x), std::max(f.y1, w->y)};
+    span = std::max({span, f.x1 - f.x0, f.y1 - f.y0});
+  };
+  include_if_near(pivot);
+  include_if_near(balance);
+  return {(f.x0 + f.x1) / 2, (f.y0 + f.y1) / 2, std::max(f.x1 - f.x0, 0.4 * span), std::max(f.y1 - f.y0, 0.4 * span)};
+}
+
 // ---- The witness: what the picture shows of the verdict ----
 // Not FC with v_t ≠ 0: the pivot (−v_y/v_t, v_x/v_t) of the separating plane v and its sense of
 // turning; v_t = 0: the free sliding direction. FC: the certificate's contact forces
@@ -468,37 +510,8 @@ std::string draw_svg(const ContactSet& set, const DrawOptions& opt) {
     for (auto c : grasp) focus.push_back(offset(set.contacts[c].p.x, set.contacts[c].p.y));
   else
     for (std::size_t i = 0; i < n; ++i) focus.push_back(offset(set.contacts[i].p.x, set.contacts[i].p.y));
-  Box f{0, 0, 0, 0};
-  bool have = false;
-  for (const P2& p : focus) {
-    if (!finite(p)) continue;
-    if (!have) f = {p.x, p.y, p.x, p.y}, have = true;
-    f = {std::min(f.x0, p.x), std::min(f.y0, p.y), std::max(f.x1, p.x), std::max(f.y1, p.y)};
-  }
-  double span = std::max(f.x1 - f.x0, f.y1 - f.y0);
-  if (!(span > 0) || !std::isfinite(span)) {
-    // Coincident contacts: a tenth of the whole set, else 1.
-    double lo = 0, hi = 0;
-    bool any = false;
-    for (const P2& p : absolute)
-      if (finite(p)) {
-        lo = any ? std::min({lo, p.x, p.y}) : std::min(p.x, p.y);
-        hi = any ? std::max({hi, p.x, p.y}) : std::max(p.x, p.y);
-        any = true;
-      }
-    span = hi - lo > 0 && std::isfinite(hi - lo) ? 0.1 * (hi - lo) : 1.0;
-  }
-  const auto include_if_near = [&](const std::optional<P2>& w) {
-    if (!w || !finite(*w)) return;
-    const double dx = std::max({f.x0 - w->x, w->x - f.x1, 0.0}), dy = std::max({f.y0 - w->y, w->y - f.y1, 0.0});
-    if (std::max(dx, dy) > span) return;
-    f = {std::min(f.x0, w->x), std::min(f.y0, w->y), std::max(f.x1, w->x), std::max(f.y1, w->y)};
-    span = std::max({span, f.x1 - f.x0, f.y1 - f.y0});
-  };
-  include_if_near(pivot);
-  include_if_near(balance);
-  const double fw = std::max(f.x1 - f.x0, 0.4 * span), fh = std::max(f.y1 - f.y0, 0.4 * span);
-  const double fcx = (f.x0 + f.x1) / 2, fcy = (f.y0 + f.y1) / 2;
+  const Frame frame = frame_of(focus, absolute, pivot, balance);
+  const double fw = frame.w, fh = frame.h, fcx = frame.cx, fcy = frame.cy;
 
   // ---- The side column's contents (its height bounds the view's) ----
   const bool fc_witness = !forces.empty();
