@@ -348,6 +348,41 @@ std::string arrow(const P2& a, const P2& b, const char* color, double width, con
   return s;
 }
 
+// The caption under the view (DrawOptions::caption): the title, the explanation's reason, margin,
+// details and conditions, each wrapped to the picture's width; a line longer than
+// kCaptionMaxLines wrapped lines is cut there and says how long it was.
+std::vector<std::string> caption_lines(const DrawOptions& opt, const GraspExplanation* ex) {
+  std::vector<std::string> caption;
+  if (!opt.caption) return caption;
+  if (!opt.title.empty()) caption.push_back(opt.title);
+  if (ex) {
+    caption.push_back("reason " + ex->key + ": " + ex->reason);
+    caption.push_back("margin " + ex->margin.get_str() + " (~" + to_decimal(ex->margin) + ")");
+    for (const auto& d : ex->details) caption.push_back(d);
+    for (const auto& c : ex->conditions) caption.push_back("condition " + c);
+  }
+  std::vector<std::string> wrapped;
+  const double room = kWidth - kRightPad - kCaptionX;
+  for (const auto& line : caption) {
+    std::vector<std::string> parts = wrap(line, room, kCaptionIndent, 12);
+    if (parts.size() > kCaptionMaxLines) {
+      // The first lines, the last one shortened to make room for saying that it was cut.
+      const std::string note = " ... (cut: " + std::to_string(utf8_chars(line)) + " characters in all)";
+      std::string last = parts[kCaptionMaxLines - 1].substr(4);  // a continuation, without its mark
+      while (!last.empty() && text_px(last + note, 12) > room - kCaptionIndent)
+        while (!last.empty()) {  // one UTF-8 character off the end: its continuation bytes, its lead
+          const auto c = static_cast<unsigned char>(last.back());
+          last.pop_back();
+          if ((c & 0xC0U) != 0x80U) break;
+        }
+      parts.resize(kCaptionMaxLines);
+      parts.back() = "    " + last + note;
+    }
+    for (auto& part : parts) wrapped.push_back(std::move(part));
+  }
+  return wrapped;
+}
+
 // The part of the plane the view shows, in offsets: the bounding box of `focus` (its finite
 // points), at least 0.4 of its span in each direction (coincident contacts: a tenth of the whole
 // set's extent, else 1), grown to hold the pivot and the balance point when they lie within a
@@ -570,36 +605,7 @@ std::string draw_svg(const ContactSet& set, const DrawOptions& opt) {
   };
 
   // ---- Caption ----
-  std::vector<std::string> caption;
-  if (opt.caption) {
-    if (!opt.title.empty()) caption.push_back(opt.title);
-    if (ex) {
-      caption.push_back("reason " + ex->key + ": " + ex->reason);
-      caption.push_back("margin " + ex->margin.get_str() + " (~" + to_decimal(ex->margin) + ")");
-      for (const auto& d : ex->details) caption.push_back(d);
-      for (const auto& c : ex->conditions) caption.push_back("condition " + c);
-    }
-    std::vector<std::string> wrapped;
-    const double room = kWidth - kRightPad - kCaptionX;
-    for (const auto& line : caption) {
-      std::vector<std::string> parts = wrap(line, room, kCaptionIndent, 12);
-      if (parts.size() > kCaptionMaxLines) {
-        // The first lines, the last one shortened to make room for saying that it was cut.
-        const std::string note = " ... (cut: " + std::to_string(utf8_chars(line)) + " characters in all)";
-        std::string last = parts[kCaptionMaxLines - 1].substr(4);  // a continuation, without its mark
-        while (!last.empty() && text_px(last + note, 12) > room - kCaptionIndent)
-          while (!last.empty()) {  // one UTF-8 character off the end: its continuation bytes, its lead
-            const auto c = static_cast<unsigned char>(last.back());
-            last.pop_back();
-            if ((c & 0xC0U) != 0x80U) break;
-          }
-        parts.resize(kCaptionMaxLines);
-        parts.back() = "    " + last + note;
-      }
-      for (auto& part : parts) wrapped.push_back(std::move(part));
-    }
-    caption = std::move(wrapped);
-  }
+  const std::vector<std::string> caption = caption_lines(opt, ex);
   const double H = view_h + (caption.empty() ? 0 : 18.0 * static_cast<double>(caption.size()) + 14);
 
   std::string s;
