@@ -1,7 +1,8 @@
 # ctest engine_std_only: engine/ is header-only on the standard library (docs/engine.md). Fails if
-#  - any engine/ header, alone (a part file: through engine.hpp, which must include it), reaches a
-#    header of GMP, CGAL, Eigen, MPFR, Boost or nlohmann (the compiler's own dependency list, -M),
-#    or does not compile alone with the engine's include path only;
+#  - any engine/ header, alone, reaches a header of GMP, CGAL, Eigen, MPFR, Boost or nlohmann (the
+#    compiler's own dependency list, -M), or does not compile alone with the engine's include path
+#    only (every part of the engine is a class of its own: none is a piece of another's body);
+#  - engine.hpp (the composition) is over 250 lines, or any engine/ header over 400;
 #  - the engine, instantiated with a kernel of 64-bit integers (engine_std_only/main.cpp), does not
 #    build with that include path alone, link with nothing but the C++ runtime, and report the
 #    brute force's FC triples on random small integer contact sets.
@@ -12,19 +13,19 @@ list(LENGTH headers count)
 if(count LESS 10 OR NOT EXISTS ${inc}/exactgrasp/engine/engine.hpp)
   message(FATAL_ERROR "engine/include/exactgrasp/engine holds ${count} headers, not the engine: the test would be vacuous")
 endif()
-file(READ ${inc}/exactgrasp/engine/engine.hpp engine_text)
 file(MAKE_DIRECTORY ${WORK})
 set(forbidden "(gmp|CGAL|[Ee]igen|mpfr|boost|nlohmann)")
 foreach(h IN LISTS headers)
   get_filename_component(name ${h} NAME)
   file(READ ${h} text)
-  string(FIND "${text}" "#ifndef EXACTGRASP_ENGINE_PART" part)
-  if(NOT part EQUAL -1)
-    string(FIND "${engine_text}" "#include \"exactgrasp/engine/${name}\"" included)
-    if(included EQUAL -1)
-      message(FATAL_ERROR "${name} is a part of Engine<K> that engine.hpp does not include")
-    endif()
-    continue()
+  string(REGEX REPLACE "[^\n]" "" newlines "${text}")
+  string(LENGTH "${newlines}" nlines)
+  set(limit 400)
+  if(name STREQUAL "engine.hpp")
+    set(limit 250)
+  endif()
+  if(nlines GREATER limit)
+    message(FATAL_ERROR "${name} has ${nlines} lines, over ${limit} (docs/engine.md \"Where things are\")")
   endif()
   set(tu ${WORK}/alone_${name}.cpp)
   file(WRITE ${tu} "#include \"exactgrasp/engine/${name}\"\n")

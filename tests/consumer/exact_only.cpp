@@ -1,12 +1,21 @@
 // A consumer of the exact library alone: it links exactgrasp::exact (no fast, verify, fuzz or
 // api) and includes every header of that target and of the engine package it brings
-// (exactgrasp::engine; the part files of Engine<K> come through engine.hpp), so none of them may
+// (exactgrasp::engine: every part of Engine<K> is a header of its own), so none of them may
 // need another library's headers (Eigen, fast/, verify/) or symbols.
+#include <exactgrasp/engine/anchor_view.hpp>
 #include <exactgrasp/engine/brute_force.hpp>
+#include <exactgrasp/engine/candidates.hpp>
+#include <exactgrasp/engine/case_a_crossings.hpp>
+#include <exactgrasp/engine/case_b_rows.hpp>
+#include <exactgrasp/engine/case_b_runs.hpp>
+#include <exactgrasp/engine/case_c_cones.hpp>
 #include <exactgrasp/engine/decisions.hpp>
 #include <exactgrasp/engine/engine.hpp>
 #include <exactgrasp/engine/engine_frame.hpp>
+#include <exactgrasp/engine/engine_part.hpp>
+#include <exactgrasp/engine/expensive_checks.hpp>
 #include <exactgrasp/engine/halfplane_tree.hpp>
+#include <exactgrasp/engine/pairs.hpp>
 #include <exactgrasp/engine/point_class.hpp>
 #include <exactgrasp/engine/seed_rows.hpp>
 #include <exactgrasp/engine/sign_kernel.hpp>

@@ -1,12 +1,60 @@
-// Engine<K>, the candidates: per-anchor bitmaps of candidate pairs {j, k} (the (a) and (c) slots,
-// and one slot per (b) rule), the proposals into them, and the rows streamed out in canonical
-// order, each uncertain candidate settled by the exact test and counted per source.
-//
-// A part of the class body of Engine<K>: engine.hpp includes it inside the class (one class
-// spread over part files, each holding its phase's member functions and scratch).
-#ifndef EXACTGRASP_ENGINE_PART
-#error "a part of the class body of Engine<K>: include exactgrasp/engine/engine.hpp"
-#endif
+// CandidateRows<K>, the candidates: per-anchor bitmaps of candidate pairs {j, k} (the (a) and (c)
+// slots, one slot per (b) rule, and the contacts (b) proposes with every partner), the proposals
+// into them, and the rows streamed out in canonical order, each uncertain candidate settled by
+// the exact test and counted per source.
+#pragma once
+#include <algorithm>
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "exactgrasp/engine/brute_force.hpp"
+#include "exactgrasp/engine/engine_part.hpp"
+#include "exactgrasp/engine/pairs.hpp"
+#include "exactgrasp/engine/sign_kernel.hpp"
+#include "exactgrasp/engine/stats.hpp"
+
+namespace exactgrasp {
+
+// Bits set in x. std::popcount is a libgcc call unless the target has POPCNT; this is the
+// branch-free SWAR count (GCC turns it into the instruction where there is one).
+inline unsigned popcount64(std::uint64_t x) {
+  x = x - ((x >> 1) & 0x5555555555555555u);
+  x = (x & 0x3333333333333333u) + ((x >> 2) & 0x3333333333333333u);
+  x = (x + (x >> 4)) & 0x0f0f0f0f0f0f0f0fu;
+  return static_cast<unsigned>((x * 0x0101010101010101u) >> 56);
+}
+
+template <EngineKernel K>
+class CandidateRows : EnginePart {
+ public:
+  explicit CandidateRows(const K& k)
+      : k_(k), n_(static_cast<std::uint32_t>(k.contacts())), stride_((std::size_t{n_} + 63) / 64) {}
+
+  // Every bitmap zero, for a run over all anchors (b_bits_: allocated by the first (b) proposal).
+  void reset() {
+    cand_bits_.assign(std::size_t{n_} * stride_ * kSlots, 0);
+    row_hi_.assign(n_, 0);
+    b_bits_.clear();
+    b_dirty_.assign(n_, 0);
+  }
+  // The bitmaps allocated if they are not (for single anchors; they are zero between anchors).
+  void ensure() {
+    if (cand_bits_.size() != std::size_t{n_} * stride_ * kSlots) {
+      cand_bits_.assign(std::size_t{n_} * stride_ * kSlots, 0);
+      row_hi_.assign(n_, 0);
+    }
+    if (b_dirty_.size() != n_) b_dirty_.assign(n_, 0);
+  }
+  // A new anchor: no contact proposed with every partner.
+  void begin_anchor() {
+    in_span_.assign(n_, 0);
+    on_plane_.assign(n_, 0);
+    span_bits_.assign(stride_, 0);
+    plane_bits_.assign(stride_, 0);
+  }
 
   // ---- Per-anchor candidates: row j of `cand_bits_` holds the pairs {j, k}, j < k, three words
   // per 64 columns side by side (one cache line per proposal): ----
@@ -18,8 +66,7 @@
     row_hi_[j] = std::max(row_hi_[j], k / 64 + 1);
     return &cand_bits_[(j * stride_ + k / 64) * kSlots];
   }
-  static std::uint64_t bit(std::uint32_t k) { return std::uint64_t{1} << (k % 64); }
-  // (The callers count the proposals in locals: a counter in *this would be reloaded after
+  // (The callers count the proposals in locals: a counter in the stats would be reloaded after
   // every store into the bitmaps.)
   void propose_crossing(std::uint32_t j, std::uint32_t k) { cand_word(j, k)[kCrossSlot] |= bit(std::max(j, k)); }
   void propose_cone(std::uint32_t j, std::uint32_t k, bool strict) {
@@ -29,17 +76,53 @@
     if (strict) w[kStrictSlot] |= b;
   }
 
+  // The (b) contacts proposed with every partner (tested): l in span (wholesale, or a row that
+  // disagrees), c with a wrench on Π_i inside −F_i (wholesale).
+  bool in_span(std::uint32_t l) const { return in_span_[l] != 0; }
+  bool on_plane(std::uint32_t c) const { return on_plane_[c] != 0; }
+  // Contact l proposed with every partner (the wholesale (b) row of a contact in span).
+  void mark_span(std::uint32_t i, std::uint32_t l, const FcPairs<K>& fc, EngineStats& stats) {
+    in_span_[l] = 1;
+    span_bits_[l / 64] |= std::uint64_t{1} << (l % 64);
+    stats.proposed[EngineStats::kSpan] += pair_free_partners(i, l, fc);
+  }
+  // Contact c proposed with every partner (the wholesale rule "on the plane").
+  void mark_plane(std::uint32_t i, std::uint32_t c, const FcPairs<K>& fc, EngineStats& stats) {
+    on_plane_[c] = 1;
+    plane_bits_[c / 64] |= std::uint64_t{1} << (c % 64);
+    stats.proposed[EngineStats::kOnPlane] += pair_free_partners(i, c, fc);
+  }
+
+  // Every pair a row certifies is FC (the row holds strictly, or the rule is an exact
+  // necessary-and-sufficient condition), so it is reported with no test, one slot per condition
+  // for --stats.
+  enum BSlot : std::size_t { kOnPlaneSlot = 0, kB1iSlot, kB1iiSlot, kB2iiSlot, kB2iiiSlot, kEdgeSlot, kBSlots };
+  // b_bits_ (n²·kBSlots/64 words, the largest bitmap) is allocated by the first proposal: a
+  // set without (b) situations never pays for it.
+  void propose_b(BSlot slot, std::uint32_t j, std::uint32_t k) {
+    if (j > k) std::swap(j, k);
+    if (b_bits_.empty()) b_bits_.assign(std::size_t{n_} * stride_ * kBSlots, 0);
+    b_bits_[(j * stride_ + k / 64) * kBSlots + slot] |= bit(k);
+    b_dirty_[j] = 1;
+  }
+  // Whether {j, k} is already reported by that slot (its other wrenches need no evaluation).
+  bool has_b(BSlot slot, std::uint32_t j, std::uint32_t k) const {
+    if (j > k) std::swap(j, k);
+    if (b_bits_.empty()) return false;
+    return (b_bits_[(j * stride_ + k / 64) * kBSlots + slot] >> (k % 64)) & 1;
+  }
+
   // Streams the FC triples {i, j, k} row by row in canonical order, 64 values of k a step: row j
   // is everything (FC pair {i, j}), or the FC partners of i or of j above j, and the candidates of
   // row j, the uncertain ones settled by the exact test. Clears the candidate rows as it goes.
   // A row is read only up to the last word that can hold anything: its highest candidate
-  // (row_hi_, kept by cand_word), the highest FC partner of i and of j (pair_hi_), or the whole
+  // (row_hi_, kept by cand_word), the highest FC partner of i and of j (FcPairs::hi), or the whole
   // row when (b) marked it or a contact in span / on the plane is proposed with every row. So an
   // anchor with no candidate and no FC pair costs O(n), not O(n²/64): O(n + Σ_rows read n/64 +
   // output) per anchor, no sort.
   template <class Out>
-  void emit_rows(std::uint32_t i, Out& out) {
-    const std::uint64_t* pi = &pair_bits_[i * stride_];
+  void emit(std::uint32_t i, const FcPairs<K>& fc, Out& out, EngineStats& stats) {
+    const std::uint64_t* pi = fc.row(i);
     const std::size_t last = (std::size_t{n_} - 1) / 64;
     const std::uint64_t last_mask = ~std::uint64_t{0} >> (63 - (std::size_t{n_} - 1) % 64);
     std::uint64_t from_pairs = 0;
@@ -50,7 +133,7 @@
       const std::size_t first = (std::size_t{j} + 1) / 64;
       const std::size_t cand_end = row_hi_[j];  // words [first, cand_end) may hold candidates
       row_hi_[j] = 0;
-      if (is_pair(i, j)) {
+      if (fc.is_pair(i, j)) {
         emit_range(out, i, j, j + 1, n_);
         from_pairs += n_ - j - 1;
         if (cand_end > first) std::fill(row + first * kSlots, row + cand_end * kSlots, 0);
@@ -58,10 +141,10 @@
         b_dirty_[j] = 0;
         continue;
       }
-      const std::uint64_t* pj = &pair_bits_[j * stride_];
+      const std::uint64_t* pj = fc.row(j);
       const std::size_t end = every_row || in_span_[j] || on_plane_[j] || b_dirty_[j]
                                   ? last + 1
-                                  : std::max({cand_end, std::size_t{pair_hi_[i]}, std::size_t{pair_hi_[j]}});
+                                  : std::max({cand_end, std::size_t{fc.hi(i)}, std::size_t{fc.hi(j)}});
       for (std::size_t w = first; w < end; ++w) {
         std::uint64_t valid = w == last ? last_mask : ~std::uint64_t{0};
         if (w == first) valid &= ~std::uint64_t{0} << ((j + 1) % 64);
@@ -97,15 +180,15 @@
           const std::uint32_t idx[6] = {2 * i, 2 * i + 1, 2 * j, 2 * j + 1, 2 * k, 2 * k + 1};
           const bool by_b = (b & b_only) != 0;
           const auto tt = by_b ? Clock::now() : Clock::time_point{};
-          const bool fc = spans(k_, idx, 6);
+          const bool is_fc = spans(k_, idx, 6);
           if (by_b) stats.seconds_b_tests += seconds_since(tt);
-          if (!fc) {
+          if (!is_fc) {
             cand ^= b, ++stats.rejected;
             if (by_b) ++stats.b_rejected;
           }
         }
         cross &= cand, cone &= cand, span &= cand, plane &= cand;
-        count_sources(cross, plane, span, cone, bs);
+        count_sources(cross, plane, span, cone, bs, stats);
         if (pairs) from_pairs += popcount64(pairs);
         if (const std::uint64_t all = cand | pairs) emit_word(out, i, j, static_cast<std::uint32_t>(64 * w), all);
       }
@@ -130,9 +213,10 @@
       for (; mask; mask &= mask - 1) out(i, j, base + static_cast<std::uint32_t>(std::countr_zero(mask)));
   }
 
+ private:
   // Triples, and found / only per source, for 64 verified candidates at once (a bit set per source).
-  void count_sources(std::uint64_t cross, std::uint64_t plane, std::uint64_t span, std::uint64_t cone,
-                     const std::uint64_t* bs) {
+  static void count_sources(std::uint64_t cross, std::uint64_t plane, std::uint64_t span, std::uint64_t cone,
+                     const std::uint64_t* bs, EngineStats& stats) {
     // Every source but the FC pairs (the last, counted by the caller), in EngineStats' order.
     constexpr unsigned kRowSources = EngineStats::kPair;
     static_assert(EngineStats::kPair + 1 == EngineStats::kSources);
@@ -152,26 +236,23 @@
       }
   }
 
-  // Every pair a row certifies is FC (the row holds strictly, or the rule is an exact
-  // necessary-and-sufficient condition), so it is reported with no test, one slot per condition
-  // for --stats.
-  enum BSlot : std::size_t { kOnPlaneSlot = 0, kB1iSlot, kB1iiSlot, kB2iiSlot, kB2iiiSlot, kEdgeSlot, kBSlots };
-  // b_bits_ (n²·kBSlots/64 words, the largest bitmap) is allocated by the first proposal: a
-  // set without (b) situations never pays for it.
-  void propose_b(BSlot slot, std::uint32_t j, std::uint32_t k) {
-    if (j > k) std::swap(j, k);
-    if (b_bits_.empty()) b_bits_.assign(std::size_t{n_} * stride_ * kBSlots, 0);
-    b_bits_[(j * stride_ + k / 64) * kBSlots + slot] |= bit(k);
-    b_dirty_[j] = 1;
-  }
-  // Whether {j, k} is already reported by that slot (its other wrenches need no evaluation).
-  bool has_b(BSlot slot, std::uint32_t j, std::uint32_t k) const {
-    if (j > k) std::swap(j, k);
-    if (b_bits_.empty()) return false;
-    return (b_bits_[(j * stride_ + k / 64) * kBSlots + slot] >> (k % 64)) & 1;
+  // The number of third contacts m > i, m ≠ l, for which {i, l, m} contains no FC pair.
+  std::uint64_t pair_free_partners(std::uint32_t i, std::uint32_t l, const FcPairs<K>& fc) const {
+    if (fc.is_pair(i, l)) return 0;
+    std::uint64_t c = 0;
+    for (std::uint32_t m = i + 1; m < n_; ++m) c += m != l && !fc.is_pair(i, m) && !fc.is_pair(l, m);
+    return c;
   }
 
+  const K& k_;
+  std::uint32_t n_;
+  std::size_t stride_;  // 64-bit words per bitmap row
   std::vector<std::uint64_t> cand_bits_;         // n rows × stride_ × kSlots, zero between anchors
   std::vector<std::uint32_t> row_hi_;            // per row: one past its highest word with a candidate (0: none)
   std::vector<std::uint64_t> b_bits_;            // (b) rows' certain pairs: n rows × stride_ × kBSlots
   std::vector<char> b_dirty_;                    // row j of b_bits_ has a bit set
+  std::vector<char> in_span_, on_plane_;         // (b) contacts proposed with every other (tested)
+  std::vector<std::uint64_t> span_bits_, plane_bits_;  // the same as one bitmap row
+};
+
+}  // namespace exactgrasp

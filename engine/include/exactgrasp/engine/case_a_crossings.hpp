@@ -1,11 +1,30 @@
-// Engine<K>, Case (a): the fan crossings (FINDINTS, α_u + α_v < π ∧ β_u + β_v < π) as an offline
-// 2-D dominance sweep over the α and β orders (docs/engine.md step 3).
-//
-// A part of the class body of Engine<K>: engine.hpp includes it inside the class (one class
-// spread over part files, each holding its phase's member functions and scratch).
-#ifndef EXACTGRASP_ENGINE_PART
-#error "a part of the class body of Engine<K>: include exactgrasp/engine/engine.hpp"
-#endif
+// FanCrossings<K>, Case (a): the fan crossings (FINDINTS, α_u + α_v < π ∧ β_u + β_v < π) as an
+// offline 2-D dominance sweep over the α and β orders (docs/engine.md step 3), proposed into the
+// rows' (a) slot.
+#pragma once
+#include <algorithm>
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "exactgrasp/engine/anchor_view.hpp"
+#include "exactgrasp/engine/candidates.hpp"
+#include "exactgrasp/engine/decisions.hpp"
+#include "exactgrasp/engine/engine_part.hpp"
+#include "exactgrasp/engine/pairs.hpp"
+#include "exactgrasp/engine/sign_kernel.hpp"
+#include "exactgrasp/engine/stats.hpp"
+
+namespace exactgrasp {
+
+template <EngineKernel K>
+class FanCrossings : EnginePart {
+  using Pair = KernelPair<K>;
+
+ public:
+  explicit FanCrossings(const K& k) : k_(k) {}
+
 
   // (a): for every u above Π_i, the v below it whose fan SPAN+{u, v} crosses S. Within the open
   // lower half the angular order is the α order; the qualifying v are a prefix of it (α_u + α_v
@@ -13,11 +32,12 @@
   // sorted by their α prefix, the lower wrenches inserted in α order into a bitmap over β
   // positions (with a summary word per 64 words), each query reporting the set bits of its β
   // prefix. O(m log m) for the orders and the prefixes, O(1 + m/4096 + k) per query.
-  void crossings(const Anchor& A) {
+  void run(const AnchorView<K>& v, const FcPairs<K>& fc, CandidateRows<K>& rows, EngineStats& stats) {
+    const Anchor& A = v.A;
     up_.clear();
     down_.clear();
     down_b_.clear();
-    for (const auto& e : ang_) {
+    for (const auto& e : v.ang) {
       if (e.x > 0) up_.push_back(e.w);
       if (e.x < 0) {
         down_.push_back(e.w);  // in α order (angular order of the lower half)
@@ -63,7 +83,7 @@
       }
       if (lo == 0) continue;
       // {i, contact(u), ·} with an FC pair {i, contact(u)}: emitted from the pairs, not proposed.
-      if (!is_pair(A.i, contact(u)))
+      if (!fc.is_pair(A.i, contact(u)))
         queries_.push_back({static_cast<std::uint32_t>(pa), static_cast<std::uint32_t>(lo), contact(u)});
     }
     note_condition_end(k_);
@@ -90,8 +110,8 @@
           if (w == end_word) x &= ~std::uint64_t{0} >> (63 - (q.beta - 1) % 64);
           for (; x; x &= x - 1) {
             const std::uint32_t cv = beta_contact_[64 * w + static_cast<std::size_t>(std::countr_zero(x))];
-            if (cv != q.contact && !is_pair(A.i, cv) && !is_pair(q.contact, cv)) {
-              propose_crossing(q.contact, cv);
+            if (cv != q.contact && !fc.is_pair(A.i, cv) && !fc.is_pair(q.contact, cv)) {
+              rows.propose_crossing(q.contact, cv);
               ++proposed;
             }
           }
@@ -101,6 +121,8 @@
     stats.proposed[EngineStats::kCrossing] += proposed;
   }
 
+ private:
+  const K& k_;
   std::vector<std::size_t> up_, down_;
   std::vector<Pair> down_b_;
   std::vector<std::uint32_t> border_, beta_pos_, beta_contact_;
@@ -110,3 +132,6 @@
   };
   std::vector<Query> queries_;
   std::vector<std::uint64_t> beta_bits_, beta_summary_;
+};
+
+}  // namespace exactgrasp

@@ -1,20 +1,47 @@
-// Engine<K>, Case (b) on runs of the angular order: b2-iii's antipodal order, the projections
+// CaseBRuns<K>, Case (b) on runs of the angular order: b2-iii's antipodal order, the projections
 // test of the rule "a on F_l's boundary", and b1-ii on pairs of opposite runs (A.1 and A.2 on
-// mixed fans, docs/engine.md step 4).
-//
-// A part of the class body of Engine<K>: engine.hpp includes it inside the class (one class
-// spread over part files, each holding its phase's member functions and scratch).
-#ifndef EXACTGRASP_ENGINE_PART
-#error "a part of the class body of Engine<K>: include exactgrasp/engine/engine.hpp"
-#endif
+// mixed fans, docs/engine.md step 4), with b1-ii's scratch; CaseBRows (case_b_rows.hpp) calls
+// them.
+#pragma once
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "exactgrasp/engine/anchor_view.hpp"
+#include "exactgrasp/engine/candidates.hpp"
+#include "exactgrasp/engine/decisions.hpp"
+#include "exactgrasp/engine/engine_frame.hpp"
+#include "exactgrasp/engine/engine_part.hpp"
+#include "exactgrasp/engine/pairs.hpp"
+#include "exactgrasp/engine/seed_rows.hpp"
+#include "exactgrasp/engine/sign_kernel.hpp"
+
+namespace exactgrasp {
+
+template <EngineKernel K>
+class CaseBRuns : EnginePart {
+  static constexpr bool kExactSigns = has_exact_signs<K>();
+  using Rows = CandidateRows<K>;
+  using Frame = EngineFrame<K>;
+  using FPoint = typename Frame::Point;
+  using Ang = typename AnchorView<K>::Ang;
+
+ public:
+  explicit CaseBRuns(const K& k) : k_(k) {}
+  // A new anchor over W wrenches: no A.2 row of b1-ii's S evaluated.
+  void begin(std::size_t W) { s_row_.assign(W, -1); }
+
 
   // b2-iii's order of the vectors ±w off Π_i (negated: the flag): by side of Π_i, then by the
   // chart point w / (c·w) of docs/engine.md "(c) by halfplane range reporting" (c = b × a),
   // compared along b (sign det[u, v, a]) and then along a (sign det[u, v, b]). For two vectors on
   // one side both signs 0 iff they are positive multiples of each other, so the order is total on
   // directions and q′ = −κ p′ iff −q′ and p′ compare equal. < 0: (u, nu) first.
-  int antipodal_order(std::size_t u, bool nu, std::size_t v, bool nv, const Anchor& A) const {
-    const int su = nu ? -raw_side_[u] : raw_side_[u], sv = nv ? -raw_side_[v] : raw_side_[v];
+  int antipodal_order(const AnchorView<K>& view, std::size_t u, bool nu, std::size_t v, bool nv) const {
+    const Anchor& A = view.A;
+    const int su = nu ? -view.raw_side[u] : view.raw_side[u], sv = nv ? -view.raw_side[v] : view.raw_side[v];
     if (su != sv) return su < sv ? -1 : 1;
     const int flip = nu != nv ? -1 : 1;
     if (const int s = -flip * k_.orient(u, v, A.il)) return -s;  // det[u, v, a] > 0: u first
@@ -53,20 +80,21 @@
   // kernel with a tolerance, on every reported pair. A row refusing what the lists report is
   // counted (b_arc_row_mismatch; exact kernels: never).
   template <class Pt, class Ord, class Row, class Report>
-  void mixed_fans(const Anchor& A, std::pair<std::uint32_t, std::uint32_t> run0,
+  void mixed_fans(const AnchorView<K>& v, const FcPairs<K>& fc, const CandidateRows<K>& rows, std::pair<std::uint32_t, std::uint32_t> run0,
                   std::pair<std::uint32_t, std::uint32_t> run1, Pt& pt, const Ord& ord, Row& row, Report& report,
                   std::uint64_t& mismatch) {
+    const Anchor& A = v.A;
     const std::uint32_t i = A.i;
-    if (ang_[run0.first].x == 0) return;  // runs on Π_i: A.1's rows need both points off the axis
-    const std::size_t p0 = ang_[run0.first].w;
+    if (v.ang[run0.first].x == 0) return;  // runs on Π_i: A.1's rows need both points off the axis
+    const std::size_t p0 = v.ang[run0.first].w;
     note_decision(k_, Decision::kCaseBArc);
     const int sigma = k_.orient(A.il, p0, A.ir);  // det[a, p0, b] = det[w_il, p0, w_ir]
     if (sigma == 0) return;
     auto in_s = [&](std::uint32_t from, std::uint32_t to, std::vector<std::uint32_t>& out) {
       out.clear();
       for (std::uint32_t pos = from; pos < to; ++pos) {
-        const std::size_t p = ang_[pos].w;
-        if (is_pair(i, contact(p))) continue;
+        const std::size_t p = v.ang[pos].w;
+        if (fc.is_pair(i, contact(p))) continue;
         // p′ strictly beyond H_d from w_ir: sign det[a, p0, p′] = sign det[a, p0, b].
         if (k_.orient(A.il, p0, p ^ 1u) == -sigma) out.push_back(static_cast<std::uint32_t>(p));
       }
@@ -100,13 +128,13 @@
       }
       for (std::size_t t = 0; t < lo; ++t) {
         const std::uint32_t p = s0_[t], l = contact(p);
-        if (l == m || is_pair(l, m) || has_b(kB1iiSlot, l, m)) continue;
+        if (l == m || fc.is_pair(l, m) || rows.has_b(Rows::kB1iiSlot, l, m)) continue;
         if constexpr (kExactSigns) {
-          if (member(p, pt, ord, row)) report(kB1iiSlot, l, m);
+          if (member(p, pt, ord, row)) report(Rows::kB1iiSlot, l, m);
           else ++mismatch;
         } else {
           // A kernel with a tolerance asks every reported pair's rows.
-          if (a1(p) && member(p, pt, ord, row) && member(q, pt, ord, row)) report(kB1iiSlot, l, m);
+          if (a1(p) && member(p, pt, ord, row) && member(q, pt, ord, row)) report(Rows::kB1iiSlot, l, m);
           else ++mismatch;
         }
       }
@@ -127,5 +155,10 @@
     return s_row_[p] > 0;
   }
 
+ private:
+  const K& k_;
   std::vector<std::uint32_t> s0_, s1_;  // b1-ii: the members of S on the two runs
   std::vector<std::int8_t> s_row_;  // b1-ii: A.2's row of a member of S (−1: not evaluated)
+};
+
+}  // namespace exactgrasp

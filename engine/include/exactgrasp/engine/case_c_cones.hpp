@@ -1,12 +1,46 @@
-// Engine<K>, Case (c): a ∈ SPAN+(F_j ∪ F_k), found per later contact l as the arc of −F_l in the
-// angular order around a, scanned or (exact kernels, long arcs) answered by halfplane range
-// reporting in the two HalfplaneTrees of the anchor (docs/engine.md step 5 and "Cost").
-//
-// A part of the class body of Engine<K>: engine.hpp includes it inside the class (one class
-// spread over part files, each holding its phase's member functions and scratch).
-#ifndef EXACTGRASP_ENGINE_PART
-#error "a part of the class body of Engine<K>: include exactgrasp/engine/engine.hpp"
-#endif
+// CaseCCones<K>, Case (c): a ∈ SPAN+(F_j ∪ F_k), found per later contact l as the arc of −F_l
+// in the angular order around a, scanned or (exact kernels, long arcs) answered by halfplane
+// range reporting in the two HalfplaneTrees of the anchor (docs/engine.md step 5 and "Cost"),
+// proposed into the rows' (c) slots.
+#pragma once
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "exactgrasp/engine/anchor_view.hpp"
+#include "exactgrasp/engine/candidates.hpp"
+#include "exactgrasp/engine/decisions.hpp"
+#include "exactgrasp/engine/engine_part.hpp"
+#include "exactgrasp/engine/halfplane_tree.hpp"
+#include "exactgrasp/engine/pairs.hpp"
+#include "exactgrasp/engine/sign_kernel.hpp"
+#include "exactgrasp/engine/stats.hpp"
+
+namespace exactgrasp {
+
+// How the engine runs the (c) sweep (docs/engine.md step 5): `adaptive` scans short arcs and
+// answers long ones by halfplane range reporting (exact kernels; the proved bound of "Cost");
+// `scan` always scans (the former sweep); `tree` answers every arc through the structure, with
+// no budget (a differential check for the tests and the benchmark). Kernels with a tolerance
+// always scan.
+enum class CSweepMode : std::uint8_t { adaptive, scan, tree };
+
+template <EngineKernel K>
+class CaseCCones : EnginePart {
+  static constexpr bool kExactSigns = has_exact_signs<K>();
+  using Pair = KernelPair<K>;
+  using Ang = typename AnchorView<K>::Ang;
+
+ public:
+  explicit CaseCCones(const K& k) : k_(k) {}
+  // The sweep's mode (before the anchors).
+  void set_mode(CSweepMode m) { mode_ = m; }
+  CSweepMode mode() const { return mode_; }
+
 
   // (c)'s arc of one later contact l (not in span, not an FC partner of i): the positions of the
   // angular order whose projection lies in the closed arc from −P(w_s) to −P(w_e), and the open
@@ -19,45 +53,47 @@
     std::size_t lo, hi, lo_open, hi_open;
     Pair p_llr, p_lli, p_lri;
   };
-  void cone_arc(const Anchor& A, std::uint32_t l, ConeArc& c) const {
+  void cone_arc(const AnchorView<K>& v, const FcPairs<K>& fc, std::uint32_t l, ConeArc& c) const {
+    const Anchor& A = v.A;
     c.l = l;
     c.ll = 2 * std::size_t{l}, c.lr = c.ll + 1;
     const std::size_t ll = c.ll, lr = c.lr;
-    c.ray = fan_is_ray(l);
+    c.ray = fc.fan_is_ray(l);
     c.s = ll, c.e = lr;
     c.sign_d = 0;
     c.p_llr = k_.pair(ll, lr), c.p_lli = k_.pair(ll, A.il), c.p_lri = k_.pair(lr, A.il);
     if (!c.ray) {
       c.sign_d = -k_.orient(A.il, ll, lr);
       // arc from −P(w_s) counter-clockwise to −P(w_e): det[−w_s, −w_e, a] > 0.
-      if (turn(ll, lr, false, A.il) < 0) std::swap(c.s, c.e);
+      if (v.turn(ll, lr, false) < 0) std::swap(c.s, c.e);
     } else {
       c.e = ll;
     }
-    const int hs = 1 - half_index_[c.s], he = 1 - half_index_[c.e];
+    const int hs = 1 - v.half_index[c.s], he = 1 - v.half_index[c.e];
     note_decision(k_, Decision::kConeArc);
-    c.lo = bound(c.s, true, hs, false, A.il);
-    c.hi = bound(c.e, true, he, true, A.il);
+    c.lo = v.bound(c.s, true, hs, false);
+    c.hi = v.bound(c.e, true, he, true);
     // The arc is shorter than π, so the wrenches on the faces SPAN+{a, −w_s}, SPAN+{a, −w_e}
     // of E_l are the runs at its two ends projecting onto −P(w_s), −P(w_e): the open arc
     // is what lies between the runs.
     c.lo_open = c.lo, c.hi_open = c.hi;
     if (!c.ray) {
       const Pair p_s = c.s == ll ? c.p_lli : c.p_lri, p_e = c.e == ll ? c.p_lli : c.p_lri;
-      while (c.lo_open < ang_.size() && ang_[c.lo_open].half == hs && k_.orient(p_s, c.s, A.il, ang_w_[c.lo_open]) == 0)
+      while (c.lo_open < v.ang.size() && v.ang[c.lo_open].half == hs && k_.orient(p_s, c.s, A.il, v.ang_w[c.lo_open]) == 0)
         ++c.lo_open;
-      while (c.hi_open > 0 && ang_[c.hi_open - 1].half == he && k_.orient(p_e, c.e, A.il, ang_w_[c.hi_open - 1]) == 0)
+      while (c.hi_open > 0 && v.ang[c.hi_open - 1].half == he && k_.orient(p_e, c.e, A.il, v.ang_w[c.hi_open - 1]) == 0)
         --c.hi_open;
     }
     c.wraps = hs > he;
   }
-  std::size_t arc_length(const ConeArc& c) const { return c.wraps ? ang_.size() - c.lo + c.hi : c.hi - c.lo; }
+  static std::size_t arc_length(const AnchorView<K>& v, const ConeArc& c) { return c.wraps ? v.ang.size() - c.lo + c.hi : c.hi - c.lo; }
   // w on a's side of the plane of F_l: sign det[w, w_ll, w_lr] · sign det[a, w_ll, w_lr] (≥ 0:
   // w in the closed half-space, > 0: strictly).
   int cone_alpha(const ConeArc& c, std::size_t w) const { return k_.orient(c.p_llr, c.ll, c.lr, w) * c.sign_d; }
 
   // (c) by the linear scan of the arc: every wrench of it looked at.
-  void scan_arc(const Anchor& A, const ConeArc& c, std::uint64_t& proposed, std::uint64_t& scanned) {
+  void scan_arc(const AnchorView<K>& v, const FcPairs<K>& fc, CandidateRows<K>& rows, const ConeArc& c, std::uint64_t& proposed, std::uint64_t& scanned) {
+    const Anchor& A = v.A;
     const std::uint32_t l = c.l;
     const std::size_t ll = c.ll, lr = c.lr;
     // p in the open arc: between the end runs, in circular order from lo.
@@ -67,9 +103,9 @@
     };
     note_decision(k_, Decision::kConeInside);
     auto visit = [&](std::size_t p) {
-      const std::size_t w = ang_w_[p];
+      const std::size_t w = v.ang_w[p];
       const std::uint32_t m = contact(w);
-      if (m == l || is_pair(A.i, m) || is_pair(l, m)) return;
+      if (m == l || fc.is_pair(A.i, m) || fc.is_pair(l, m)) return;
       ++scanned;
       bool inside, strict = false;
       if (!c.ray) {
@@ -87,12 +123,12 @@
         // coefficient of w_il in the basis (w_l, w_il) is −α.
         inside = k_.coef_sign(w, ll, A.il) <= 0;
       }
-      if (inside) propose_cone(l, m, strict), ++proposed;
+      if (inside) rows.propose_cone(l, m, strict), ++proposed;
     };
     if (!c.wraps) {
       for (std::size_t p = c.lo; p < c.hi; ++p) visit(p);
     } else {
-      for (std::size_t p = c.lo; p < ang_.size(); ++p) visit(p);
+      for (std::size_t p = c.lo; p < v.ang.size(); ++p) visit(p);
       for (std::size_t p = 0; p < c.hi; ++p) visit(p);
     }
   }
@@ -101,23 +137,24 @@
   // E_l = SPAN+{a, −w_ll, −w_lr}: their projections along a lie in the arc from −P(w_ll) to
   // −P(w_lr), and w lies on a's side of the plane of F_l. By a scan of each arc, or (exact kernels,
   // by halfplane range reporting (cones_tree).
-  void cones(const Anchor& A) {
-    if (ang_.empty()) return;
+  void run(const AnchorView<K>& v, const FcPairs<K>& fc, CandidateRows<K>& rows, EngineStats& stats) {
+    const Anchor& A = v.A;
+    if (v.ang.empty()) return;
     // Every later wrench on "Π_i" (the plane of a and n1, which holds the anchor's wrenches):
     // then all six wrenches of any {i, l, m} lie in one plane, no such triple is FC, and (c) has
     // nothing to propose. (Not a shortcut only: the structure sorts the runs on Π_i by a wrench
     // off it, and there is none.)
-    if (std::none_of(ang_.begin(), ang_.end(), [](const Ang& e) { return e.x != 0; })) return;
+    if (std::none_of(v.ang.begin(), v.ang.end(), [](const Ang& e) { return e.x != 0; })) return;
     if constexpr (kExactSigns) {
-      if (c_sweep_ != CSweepMode::scan) return cones_tree(A);
+      if (mode_ != CSweepMode::scan) return cones_tree(v, fc, rows, stats);
     }
     std::uint64_t proposed = 0, scanned = 0;
-    for (std::uint32_t l = A.i + 1; l < n_; ++l) {
-      if (a_span_[l] || is_pair(A.i, l)) continue;  // (b) or an FC pair: every {i, l, m} is decided there
+    for (std::uint32_t l = A.i + 1, n = fc.n(); l < n; ++l) {
+      if (v.a_span[l] || fc.is_pair(A.i, l)) continue;  // (b) or an FC pair: every {i, l, m} is decided there
       note_condition(k_, Condition::kCaseC, 1, A.i, l, l, l);
       ConeArc c;
-      cone_arc(A, l, c);
-      scan_arc(A, c, proposed, scanned);
+      cone_arc(v, fc, l, c);
+      scan_arc(v, fc, rows, c, proposed, scanned);
     }
     note_condition_end(k_);
     stats.proposed[EngineStats::kCone] += proposed;
@@ -135,63 +172,66 @@
   // bound. Rays and the runs at the arc's ends and on Π_i are binary searches on sorted runs.
   static constexpr std::uint64_t kShortArc = 1, kBuildFactor = 1, kBudgetFactor = 2;
 
-  void cones_tree(const Anchor& A) {
-    const bool forced = c_sweep_ == CSweepMode::tree;
-    const std::size_t N = ang_.size();
+  void cones_tree(const AnchorView<K>& v, const FcPairs<K>& fc, CandidateRows<K>& rows, EngineStats& stats) {
+    const Anchor& A = v.A;
+    const bool forced = mode_ == CSweepMode::tree;
+    const std::size_t N = v.ang.size();
     const std::uint64_t lg = static_cast<std::uint64_t>(std::bit_width(N));
     const std::uint64_t shortest = forced ? 0 : kShortArc * lg * lg;
     arcs_.clear();
     std::uint64_t long_total = 0;
-    for (std::uint32_t l = A.i + 1; l < n_; ++l) {
-      if (a_span_[l] || is_pair(A.i, l)) continue;
+    for (std::uint32_t l = A.i + 1, n = fc.n(); l < n; ++l) {
+      if (v.a_span[l] || fc.is_pair(A.i, l)) continue;
       arcs_.emplace_back();
-      cone_arc(A, l, arcs_.back());
+      cone_arc(v, fc, l, arcs_.back());
       const ConeArc& c = arcs_.back();
-      if (!c.ray && arc_length(c) > shortest) long_total += arc_length(c);
+      if (!c.ray && arc_length(v, c) > shortest) long_total += arc_length(v, c);
     }
     std::uint64_t proposed = 0, scanned = 0;
     if (forced || (long_total > 0 && long_total >= kBuildFactor * N * lg)) {
-      build_cone_trees(A);
+      build_cone_trees(v, fc, stats);
       ++stats.c_tree_anchors;
       for (const ConeArc& c : arcs_) {
         if (c.ray) {
           hits_.clear();
           run_search(cpos_[c.lo], cpos_[c.hi], false, [&](std::size_t w) { return k_.coef_sign(w, c.ll, A.il) <= 0 ? 0 : -1; });
-          report_hits(A, c, proposed, scanned);
+          report_hits(v, fc, rows, c, proposed, scanned);
           continue;
         }
-        const std::size_t len = arc_length(c);
+        const std::size_t len = arc_length(v, c);
         if (len <= shortest) {
-          scan_arc(A, c, proposed, scanned);
+          scan_arc(v, fc, rows, c, proposed, scanned);
           continue;
         }
         ++stats.c_tree_queries;
-        if (tree_query(c, forced ? ~std::uint64_t{0} : kBudgetFactor * len)) {
-          report_hits(A, c, proposed, scanned);
+        if (tree_query(v, c, stats, forced ? ~std::uint64_t{0} : kBudgetFactor * len)) {
+          report_hits(v, fc, rows, c, proposed, scanned);
         } else {
           ++stats.c_tree_abandoned;
-          scan_arc(A, c, proposed, scanned);
+          scan_arc(v, fc, rows, c, proposed, scanned);
         }
       }
     } else {
-      for (const ConeArc& c : arcs_) scan_arc(A, c, proposed, scanned);
+      for (const ConeArc& c : arcs_) scan_arc(v, fc, rows, c, proposed, scanned);
     }
     stats.proposed[EngineStats::kCone] += proposed;
     stats.wedge_scanned += scanned;
   }
 
-  void report_hits(const Anchor& A, const ConeArc& c, std::uint64_t& proposed, std::uint64_t& scanned) {
+  void report_hits(const AnchorView<K>& v, const FcPairs<K>& fc, CandidateRows<K>& rows, const ConeArc& c, std::uint64_t& proposed, std::uint64_t& scanned) {
+    const Anchor& A = v.A;
     for (const auto& [w, strict] : hits_) {
       const std::uint32_t m = contact(w);
-      if (m == c.l || is_pair(A.i, m) || is_pair(c.l, m)) continue;
+      if (m == c.l || fc.is_pair(A.i, m) || fc.is_pair(c.l, m)) continue;
       ++scanned;
-      propose_cone(c.l, m, strict != 0), ++proposed;
+      rows.propose_cone(c.l, m, strict != 0), ++proposed;
     }
   }
 
   // The compact angular order of the anchor (cw_), its runs sorted along a, and the two trees.
-  void build_cone_trees(const Anchor& A) {
-    const std::size_t N = ang_.size();
+  void build_cone_trees(const AnchorView<K>& v, const FcPairs<K>& fc, EngineStats& stats) {
+    const Anchor& A = v.A;
+    const std::size_t N = v.ang.size();
     cw_.clear();
     cx_.clear();
     cpos_.resize(N + 1);
@@ -199,34 +239,34 @@
     bool have_z0 = false;
     for (std::size_t p = 0; p < N; ++p) {
       cpos_[p] = static_cast<std::uint32_t>(cw_.size());
-      if (ang_[p].x != 0 && !have_z0) z0 = ang_w_[p], have_z0 = true;
-      if (is_pair(A.i, contact(ang_w_[p]))) continue;  // (c) never proposes with an FC partner of i
-      cw_.push_back(ang_w_[p]);
+      if (v.ang[p].x != 0 && !have_z0) z0 = v.ang_w[p], have_z0 = true;
+      if (fc.is_pair(A.i, contact(v.ang_w[p]))) continue;  // (c) never proposes with an FC partner of i
+      cw_.push_back(v.ang_w[p]);
       cx_.push_back(static_cast<std::uint32_t>(p));
     }
     cpos_[N] = static_cast<std::uint32_t>(cw_.size());
     // The parts of the angular order: Π_i at angle 0, the upper side, Π_i at π, the lower side.
     std::size_t u0 = 0;
-    while (u0 < N && ang_[u0].half == 0 && ang_[u0].x == 0) ++u0;
+    while (u0 < N && v.ang[u0].half == 0 && v.ang[u0].x == 0) ++u0;
     std::size_t u1 = u0;
-    while (u1 < N && ang_[u1].half == 0) ++u1;
+    while (u1 < N && v.ang[u1].half == 0) ++u1;
     std::size_t l0 = u1;
-    while (l0 < N && ang_[l0].x == 0) ++l0;
+    while (l0 < N && v.ang[l0].x == 0) ++l0;
     parts_ = {0, u0, u1, l0, N};
     // Runs of equal direction, each sorted by λ/μ for w = λ a + μ d (d its direction): off Π_i
     // by h · det[w1, w2, n1] > 0 (h = +1 above, −1 below: "up" in the chart of the side), on
     // Π_i by det[w1, w2, z0] > 0. Either way every query's answer on a run is a prefix or a suffix.
     // n1: the wrench the angular order starts from (w_ir, or for an anchor without a frame the
-    // first later wrench off the line of a, whose run is at angle 0: ang_[0]); "Π_i" is the plane
+    // first later wrench off the line of a, whose run is at angle 0: v.ang[0]); "Π_i" is the plane
     // through a and n1 (the split of the angular order).
-    const std::size_t n1 = A.frame ? A.ir : ang_w_[0];
+    const std::size_t n1 = A.frame ? A.ir : v.ang_w[0];
     const std::size_t M = cw_.size();
     run_last_.assign(M, 0);
     std::uint64_t work = 0;
     for (std::size_t t = 0; t < M;) {
-      const Ang& e0 = ang_[cx_[t]];
+      const Ang& e0 = v.ang[cx_[t]];
       std::size_t te = t + 1;
-      while (te < M && ang_[cx_[te]].half == e0.half && k_.orient(e0.pa, A.il, e0.w, cw_[te]) == 0) ++te;
+      while (te < M && v.ang[cx_[te]].half == e0.half && k_.orient(e0.pa, A.il, e0.w, cw_[te]) == 0) ++te;
       work += te - t;
       if (te - t > 1) {
         if (e0.x != 0) {
@@ -277,7 +317,7 @@
   }
 
   // One non-ray arc through the structure: into hits_; false if abandoned (work over budget).
-  bool tree_query(const ConeArc& c, std::uint64_t budget) {
+  bool tree_query(const AnchorView<K>& v, const ConeArc& c, EngineStats& stats, std::uint64_t budget) {
     hits_.clear();
     std::uint64_t work = 0;
     auto alpha = [&](std::size_t w) { return cone_alpha(c, w); };
@@ -298,9 +338,9 @@
           hits_.push_back({cw_[base + t], static_cast<std::uint8_t>(al > 0)});
         };
         bool ok;
-        if (raw_side_[c.s] == side)
+        if (v.raw_side[c.s] == side)
           ok = tree.query(k_, ql, qh, c.s, true, true, alpha, report, work, budget);
-        else if (raw_side_[c.e] == side)
+        else if (v.raw_side[c.e] == side)
           ok = tree.query(k_, ql, qh, c.e, true, false, alpha, report, work, budget);
         else {  // not reached (an arc shorter than π has an end on each side it meets); scanned
           for (std::size_t t = cpos_[x]; t < cpos_[y]; ++t) {
@@ -313,7 +353,7 @@
       }
       return true;
     };
-    bool ok = c.wraps ? piece(c.lo_open, ang_.size()) && piece(0, c.hi_open) : piece(c.lo_open, c.hi_open);
+    bool ok = c.wraps ? piece(c.lo_open, v.ang.size()) && piece(0, c.hi_open) : piece(c.lo_open, c.hi_open);
     stats.c_tree_work += work;
     if (!ok) return false;
     // The end runs, on the faces through a: inside at most weakly.
@@ -322,10 +362,16 @@
     return true;
   }
 
+ private:
+  const K& k_;
+  CSweepMode mode_ = CSweepMode::adaptive;
   // (c) by halfplane range reporting (cones_tree)
   std::vector<ConeArc> arcs_;
   std::vector<std::pair<std::uint32_t, std::uint8_t>> hits_;  // (wrench, strictly inside)
-  std::vector<std::uint32_t> cw_, cx_, cpos_;  // compact angular order, its ang_ positions, ang_ → compact
+  std::vector<std::uint32_t> cw_, cx_, cpos_;  // compact angular order, its v.ang positions, v.ang → compact
   std::vector<std::uint8_t> run_last_;
   std::array<std::size_t, 5> parts_{};  // Π_i at 0, upper side, Π_i at π, lower side
   HalfplaneTree<K> upper_, lower_;
+};
+
+}  // namespace exactgrasp

@@ -27,95 +27,61 @@
 // span(F_k) (b). Each source only proposes; the exact test decides, so the output is exactly
 // the FC set whatever the input's degeneracies.
 //
-// The kernel: sign_kernel.hpp (EngineKernel); the phases: the part files included below.
+// The kernel: sign_kernel.hpp (EngineKernel). The parts, one class each over the kernel, owning
+// its scratch (docs/engine.md "Where things are"): FcPairs (pairs.hpp), AnchorView
+// (anchor_view.hpp), CandidateRows (candidates.hpp), CaseBRows (case_b_rows.hpp, with CaseBRuns
+// of case_b_runs.hpp), FanCrossings (case_a_crossings.hpp), CaseCCones (case_c_cones.hpp, with
+// halfplane_tree.hpp). Engine<K> composes them per anchor: view → (b) → (a) → (c) → emit.
 #pragma once
 #include <algorithm>
+#pragma once
 #include <array>
-#include <bit>
 #include <chrono>
 #include <cstddef>
-#include <optional>
-#include <type_traits>
-#include <utility>
 #include <cstdint>
 #include <vector>
-#ifdef EXACTGRASP_EXPENSIVE_CHECKS
-#include <cstdio>
-#include <cstdlib>
-#endif
 
+#include "exactgrasp/engine/anchor_view.hpp"
 #include "exactgrasp/engine/brute_force.hpp"
+#include "exactgrasp/engine/candidates.hpp"
+#include "exactgrasp/engine/case_a_crossings.hpp"
+#include "exactgrasp/engine/case_b_rows.hpp"
+#include "exactgrasp/engine/case_c_cones.hpp"
 #include "exactgrasp/engine/decisions.hpp"
-#include "exactgrasp/engine/engine_frame.hpp"
-#include "exactgrasp/engine/halfplane_tree.hpp"
-#include "exactgrasp/engine/seed_rows.hpp"
+#include "exactgrasp/engine/engine_part.hpp"
+#include "exactgrasp/engine/expensive_checks.hpp"
+#include "exactgrasp/engine/pairs.hpp"
 #include "exactgrasp/engine/sign_kernel.hpp"
 #include "exactgrasp/engine/stats.hpp"
 
-// A postcondition of EXACTGRASP_EXPENSIVE_CHECKS (expensive_checks.hpp): evaluated, and abort()
-// with the message when false, only in a build with that option; nothing at all otherwise.
-#ifdef EXACTGRASP_EXPENSIVE_CHECKS
-#define EXACTGRASP_EXPENSIVE_CHECK(ok, what) expensive_check((ok), (what))
-#else
-#define EXACTGRASP_EXPENSIVE_CHECK(ok, what) ((void)0)
-#endif
-
 namespace exactgrasp {
 
-// How the engine handles Case (b): `rows` evaluates the seed's A.1–A.4 (docs/engine.md step 4);
-// `wholesale` is the former source (every partner of a degenerate incidence, settled by the exact
-// test), kept as a differential check (`enumerate --case-b wholesale`).
-enum class CaseBMode : std::uint8_t { rows, wholesale };
-
-// How the engine runs the (c) sweep (docs/engine.md step 5): `adaptive` scans short arcs and
-// answers long ones by halfplane range reporting (exact kernels; the proved bound of "Cost");
-// `scan` always scans (the former sweep); `tree` answers every arc through the structure, with
-// no budget (a differential check for the tests and the benchmark). Kernels with a tolerance
-// always scan.
-enum class CSweepMode : std::uint8_t { adaptive, scan, tree };
-
-// Bits set in x. std::popcount is a libgcc call unless the target has POPCNT; this is the
-// branch-free SWAR count (GCC turns it into the instruction where there is one).
-inline unsigned popcount64(std::uint64_t x) {
-  x = x - ((x >> 1) & 0x5555555555555555u);
-  x = (x & 0x3333333333333333u) + ((x >> 2) & 0x3333333333333333u);
-  x = (x + (x >> 4)) & 0x0f0f0f0f0f0f0f0fu;
-  return static_cast<unsigned>((x * 0x0101010101010101u) >> 56);
-}
-
 template <EngineKernel K>
-class Engine {
-  static constexpr bool kExactSigns = has_exact_signs<K>();
-
+class Engine : EnginePart {
  public:
   explicit Engine(const K& k, CaseBMode mode = CaseBMode::rows)
-      : k_(k), mode_(mode), n_(static_cast<std::uint32_t>(k.contacts())), stride_((std::size_t{n_} + 63) / 64) {
-    ray_.resize(n_);
-    for (std::uint32_t c = 0; c < n_; ++c) ray_[c] = k_.parallel(2 * std::size_t{c}, 2 * std::size_t{c} + 1);
-  }
+      : k_(k), mode_(mode), pairs_(k), view_(k), rows_(k), case_b_(k), crossings_(k), cones_(k) {}
 
   // An engine over `k` (a copy of `other`'s kernel, e.g. one per thread) that starts from
   // `other`'s FC pairs instead of computing them again. `other` must have computed them.
   Engine(const K& k, const Engine& other)
-      : k_(k), mode_(other.mode_), c_sweep_(other.c_sweep_), n_(other.n_), ray_(other.ray_), pairs_done_(other.pairs_done_),
-        stride_(other.stride_), pairs_(other.pairs_), pair_bits_(other.pair_bits_), pair_hi_(other.pair_hi_) {}
+      : k_(k), mode_(other.mode_), pairs_(k, other.pairs_), view_(k), rows_(k), case_b_(k), crossings_(k), cones_(k) {
+    cones_.set_mode(other.cones_.mode());
+  }
 
   // All FC pairs {j, k}, j < k, in lexicographic order.
   const std::vector<std::array<std::uint32_t, 2>>& fc_pairs() {
-    if (!pairs_done_) compute_pairs();
-    return pairs_;
+    if (!pairs_.done()) pairs_.compute(stats);
+    return pairs_.list();
   }
 
   // Calls out(i, j, k) for every FC triple, i < j < k, in lexicographic order, each once.
   template <class Out>
   void fc_triples(Out&& out) {
     fc_pairs();
-    const auto t0 = std::chrono::steady_clock::now();
-    cand_bits_.assign(std::size_t{n_} * stride_ * kSlots, 0);
-    row_hi_.assign(n_, 0);
-    b_bits_.clear();  // allocated by the first (b) proposal
-    b_dirty_.assign(n_, 0);
-    for (std::uint32_t i = 0; i + 2 < n_; ++i) anchor_triples(i, out);
+    const auto t0 = Clock::now();
+    rows_.reset();
+    for (std::uint32_t i = 0; i + 2 < pairs_.n(); ++i) anchor_triples(i, out);
     stats.seconds_triples += seconds_since(t0);
   }
 
@@ -125,106 +91,56 @@ class Engine {
   template <class Out>
   void anchor_fc_triples(std::uint32_t i, Out&& out) {
     fc_pairs();
-    if (cand_bits_.size() != std::size_t{n_} * stride_ * kSlots) {
-      cand_bits_.assign(std::size_t{n_} * stride_ * kSlots, 0);
-      row_hi_.assign(n_, 0);
-    }
-    if (b_dirty_.size() != n_) b_dirty_.assign(n_, 0);  // b_bits_: allocated by the first (b) proposal
-    if (i + 2 < n_) anchor_triples(i, out);
+    rows_.ensure();
+    if (i + 2 < pairs_.n()) anchor_triples(i, out);
   }
 
   // The (c) sweep's mode (before the triples; copied by Engine(k, other)).
-  void set_c_sweep(CSweepMode m) { c_sweep_ = m; }
+  void set_c_sweep(CSweepMode m) { cones_.set_mode(m); }
 
   EngineStats stats;
 
  private:
-  using Clock = std::chrono::steady_clock;
-  static double seconds_since(Clock::time_point t0) {
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-  }
-  static std::uint32_t contact(std::size_t w) { return static_cast<std::uint32_t>(w / 2); }
-  // F_c is a ray: w_cl ∥ w_cr (a frictionless contact, or equal edges).
-  bool fan_is_ray(std::uint32_t c) const { return ray_[c]; }
-
-  // a = −w_il lies in span(F_l): the line of action of the anchor's left edge passes through
-  // contact l (or F_l is a ray along ±a).
-  bool a_in_span(std::uint32_t i, std::uint32_t l) const {
-    const std::size_t il = 2 * i;
-    if (fan_is_ray(l)) return k_.parallel(2 * l, il);
-    return k_.orient(2 * l, 2 * l + 1, il) == 0;
-  }
-
-  // The anchor's view: S = −F_i, the sides of Π_i, and the candidate pairs.
-  struct Anchor {
-    std::uint32_t i;
-    bool frame;            // w_il, w_ir independent
-    std::size_t il, ir;    // boundary wrench indices of the anchor
-  };
-
-  // Side of w_r with respect to Π_i (frame anchors): sign det[−w_ir, −w_il, r] = orient(ir, il, r).
-  int side(const Anchor& A, std::size_t r) const { return k_.orient(A.ir, A.il, r); }
-  // r on Π_i lies in the open sector S = SPAN+{−w_il, −w_ir}: both coefficients negative.
-  bool in_open_sector(const Anchor& A, std::size_t r) const {
-    EXACTGRASP_EXPENSIVE_CHECK(!has_exact_signs<K>() || side(A, r) == 0, "in_open_sector: a wrench off the anchor plane");
-    return k_.coef_sign(r, A.ir, A.il) < 0 && k_.coef_sign(r, A.il, A.ir) < 0;
-  }
-  // Proper crossing (a): u above, v below Π_i, and the fan SPAN+{u, v} meets the open sector:
-  // det[u, v, a] > 0 and det[u, v, b] < 0.
-  bool crosses(const Anchor& A, std::size_t u, std::size_t v) const {
-    return k_.orient(u, v, A.il) < 0 && k_.orient(u, v, A.ir) > 0;
-  }
-
-  const K& k_;
-  CaseBMode mode_;
-  CSweepMode c_sweep_ = CSweepMode::adaptive;
-  std::uint32_t n_;
-  std::vector<char> ray_;
-  bool pairs_done_ = false;
-  std::size_t stride_;  // 64-bit words per bitmap row
-
-  // The phases, in the order anchor_triples runs them (each file: its member functions, then its scratch).
-#define EXACTGRASP_ENGINE_PART
-#include "exactgrasp/engine/pairs.hpp"
-#include "exactgrasp/engine/anchor_view.hpp"
-#include "exactgrasp/engine/candidates.hpp"
-#include "exactgrasp/engine/case_b_rows.hpp"
-#include "exactgrasp/engine/case_b_runs.hpp"
-#include "exactgrasp/engine/case_a_crossings.hpp"
-#include "exactgrasp/engine/case_c_cones.hpp"
-#include "exactgrasp/engine/expensive_checks.hpp"
-#undef EXACTGRASP_ENGINE_PART
-
   // One anchor: its view, (b) by rows, (a), (c), then the rows emitted (docs/engine.md steps 2–6).
   template <class Out>
   void anchor_triples(std::uint32_t i, Out& out) {
     const auto t0 = Clock::now();
-    const Anchor A{i, !fan_is_ray(i), 2 * std::size_t{i}, 2 * std::size_t{i} + 1};
+    const Anchor A = pairs_.anchor(i);
     if (!A.frame) ++stats.anchors_without_frame;
     // Candidate pairs {j, k} go into per-anchor bitmaps (row min(j, k), bit max(j, k)), which
-    // deduplicate them and hand them back in canonical order (emit_rows). A certain proposal is
-    // a sufficient condition met strictly (a proper crossing, a wrench strictly inside E_l): FC
-    // without a test. Triples containing an FC pair are masked out there and emitted as such.
-    // (b) proposes whole rows: contacts in span and contacts with a wrench on Π_i inside S.
-    anchor_view(A);
+    // deduplicate them and hand them back in canonical order (CandidateRows::emit). A certain
+    // proposal is a sufficient condition met strictly (a proper crossing, a wrench strictly inside
+    // E_l): FC without a test. Triples containing an FC pair are masked out there and emitted as
+    // such. (b) proposes whole rows: contacts in span and contacts with a wrench on Π_i inside S.
+    view_.build(A, mode_, pairs_, rows_, stats);
     if (A.frame && mode_ == CaseBMode::rows) {
       const auto tb = Clock::now();
-      case_b_rows(A);
+      case_b_.run(view_, pairs_, rows_, stats);
       stats.seconds_case_b += seconds_since(tb);
     }
     const auto t1 = Clock::now();
-    if (A.frame) crossings(A);
+    if (A.frame) crossings_.run(view_, pairs_, rows_, stats);
     const auto t2 = Clock::now();
-    cones(A);
+    cones_.run(view_, pairs_, rows_, stats);
     const auto t3 = Clock::now();
     note_decision(k_, Decision::kVerify);
-    emit_anchor(i, out);  // emit_rows, checked under EXACTGRASP_EXPENSIVE_CHECKS
+    // The rows emitted, checked under EXACTGRASP_EXPENSIVE_CHECKS (expensive_checks.hpp).
+    emit_checked(k_, pairs_.n(), i, stats, [&](std::uint32_t a, auto& sink) { rows_.emit(a, pairs_, sink, stats); }, out);
     const auto t4 = Clock::now();
     stats.seconds_order += std::chrono::duration<double>(t1 - t0).count();
     stats.seconds_crossings += std::chrono::duration<double>(t2 - t1).count();
     stats.seconds_cones += std::chrono::duration<double>(t3 - t2).count();
     stats.seconds_rows += std::chrono::duration<double>(t4 - t3).count();
   }
+
+  const K& k_;
+  CaseBMode mode_;
+  FcPairs<K> pairs_;          // the contacts' fans and FC pairs (shared by copy across threads)
+  AnchorView<K> view_;        // the anchor's view (its angular order, raw sides)
+  CandidateRows<K> rows_;     // the candidates' bitmaps, proposals, emission
+  CaseBRows<K> case_b_;       // (b) by rows
+  FanCrossings<K> crossings_; // (a)
+  CaseCCones<K> cones_;       // (c)
 };
 
 }  // namespace exactgrasp
