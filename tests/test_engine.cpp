@@ -1,12 +1,19 @@
 // The output-sensitive engine equals the brute-force oracle: on every family of degenerate
 // configurations, and on random small-integer configurations (which are degenerate everywhere).
+// The cases that hold for every kernel are written once and run over the three models of
+// EngineKernel (TEST_CASE_TEMPLATE): WrenchTable (exact), DoubleSigns (tolerance 0) and
+// ShadowKernel, on sets whose signs doubles compute exactly (small integers, dyadic μ), so that
+// the paths of kernels with a tolerance (no exact_signs) must give the brute force's triples too.
 #include <doctest/doctest.h>
 
 #include <algorithm>
 #include <cstdlib>
+#include <type_traits>
 
 #include "exactgrasp/exact/exact_engine.hpp"
 #include "exactgrasp/exact/oracle.hpp"
+#include "exactgrasp/fast/double_brute.hpp"
+#include "exactgrasp/fast/shadow.hpp"
 #include "exactgrasp/fuzz/generators.hpp"
 
 using namespace exactgrasp;
@@ -20,17 +27,55 @@ Triples brute(const ContactSet& s) {
   for_each_fc_triple(WrenchTable(s), [&](auto i, auto j, auto k) { t.push_back({i, j, k}); });
   return t;
 }
-Triples engine(const ContactSet& s, EngineStats* st = nullptr, CaseBMode mode = CaseBMode::rows) {
+
+// The engine over kernel K on s: WrenchTable (through exact_fc_triples); DoubleSigns with tolerance 0; ShadowKernel (the
+// double kernel checked sign by sign against the exact one: on these sets it must never disagree).
+template <class K>
+Triples engine_over(const ContactSet& s, EngineStats* st = nullptr, CaseBMode mode = CaseBMode::rows) {
   Triples t;
-  exact_fc_triples(WrenchTable(s), [&](auto i, auto j, auto k) { t.push_back({i, j, k}); }, st, mode);
+  auto run = [&](const auto& kernel) {
+    Engine<std::decay_t<decltype(kernel)>> e(kernel, mode);
+    e.fc_triples([&](std::uint32_t i, std::uint32_t j, std::uint32_t k) { t.push_back({i, j, k}); });
+    if (st) *st = e.stats;
+  };
+  if constexpr (std::is_same_v<K, fast::ShadowKernel>) {
+    const fast::DoubleSigns f(s, 0);
+    const WrenchTable x(s);
+    const fast::ShadowKernel k(f, x);
+    run(k);
+    CHECK(k.total_disagreements() == 0);
+  } else if constexpr (std::is_same_v<K, fast::DoubleSigns>) {
+    run(fast::DoubleSigns(s, 0));
+  } else {
+    exact_fc_triples(WrenchTable(s), [&](auto i, auto j, auto k) { t.push_back({i, j, k}); }, st, mode);
+  }
   return t;
 }
+Triples engine(const ContactSet& s, EngineStats* st = nullptr, CaseBMode mode = CaseBMode::rows) {
+  return engine_over<WrenchTable>(s, st, mode);
+}
+// The same kernel's FC pairs.
+template <class K>
+std::vector<std::array<std::uint32_t, 2>> pairs_over(const ContactSet& s) {
+  if constexpr (std::is_same_v<K, WrenchTable>) return exact_fc_pairs(WrenchTable(s));
+  else if constexpr (std::is_same_v<K, fast::DoubleSigns>) return Engine<K>(fast::DoubleSigns(s, 0)).fc_pairs();
+  else {
+    const fast::DoubleSigns f(s, 0);
+    const WrenchTable x(s);
+    const fast::ShadowKernel k(f, x);
+    auto pairs = Engine<K>(k).fc_pairs();
+    CHECK(k.total_disagreements() == 0);
+    return pairs;
+  }
+}
 
-// Contacts with small integer positions, normals and μ ∈ {0, 1/2, 1, 2}, or explicit edges:
+// Contacts with small integer positions, normals and μ ∈ {0, 1/2, 1, 2, 1/3}, or explicit edges:
 // coincidences of every kind (equal positions, parallel edges, edges through other contacts).
-ContactSet small_integer_set(fuzz::Rng& rng, std::size_t n) {
+// `dyadic`: 1/4 instead of 1/3, so that every wrench, and every sign the engine asks, is exact
+// in doubles (the same draws otherwise).
+ContactSet small_integer_set(fuzz::Rng& rng, std::size_t n, bool dyadic = false) {
   ContactSet s;
-  const Q mus[] = {Q(0), Q(1, 2), Q(1), Q(2), Q(1, 3)};
+  const Q mus[] = {Q(0), Q(1, 2), Q(1), Q(2), dyadic ? Q(1, 4) : Q(1, 3)};
   while (s.size() < n) {
     const Vec2 p{Q(rng.between(-2, 2)), Q(rng.between(-2, 2))};
     if (rng.below(4) == 0) {
@@ -103,14 +148,33 @@ TEST_CASE("engine equals brute force across bitmap word boundaries (n = 63, 64, 
   CHECK(sets[4].size() == 66);
 }
 
-TEST_CASE("engine equals brute force on random small-integer configurations") {
+TEST_CASE_TEMPLATE("every kernel: the engine equals brute force across bitmap word boundaries on small-integer sets", K,
+                   WrenchTable, fast::DoubleSigns, fast::ShadowKernel) {
+  // Rows of one word, exactly one, one and a bit, and three (the candidate and pair bitmaps hold
+  // 64 contacts a word), on sets degenerate everywhere (25 positions for up to 129 contacts).
+  fuzz::Rng rng(6464);
+  for (std::size_t n : {63, 64, 65, 129}) {
+    CAPTURE(n);
+    const ContactSet s = small_integer_set(rng, n, true);
+    EngineStats st;
+    const Triples want = brute(s);
+    CHECK(engine_over<K>(s, &st) == want);
+    CHECK(engine_over<K>(s, nullptr, CaseBMode::wholesale) == want);
+    CHECK(st.triples == want.size());
+    CHECK(!want.empty());
+  }
+}
+
+TEST_CASE_TEMPLATE("engine equals brute force on random small-integer configurations", K, WrenchTable,
+                   fast::DoubleSigns, fast::ShadowKernel) {
   fuzz::Rng rng(7);
+  constexpr bool exact = std::is_same_v<K, WrenchTable>;
   const std::size_t runs = runs_from_env(1500);
   std::size_t fc_total = 0, degenerate_anchor_sets = 0, rule_holds = 0, rule_refuses = 0;
   for (std::size_t r = 0; r < runs; ++r) {
-    const ContactSet s = small_integer_set(rng, 3 + rng.below(6));
+    const ContactSet s = small_integer_set(rng, 3 + rng.below(6), !exact);
     EngineStats st;
-    const Triples want = brute(s), got = engine(s, &st);
+    const Triples want = brute(s), got = engine_over<K>(s, &st);
     fc_total += want.size();
     degenerate_anchor_sets += st.anchors_without_frame > 0;
     // The rule "a on F_l's boundary" is exercised both ways (its refusals include exact zeros).
@@ -128,8 +192,7 @@ TEST_CASE("engine equals brute force on random small-integer configurations") {
       FAIL_CHECK("engine differs from brute force on run " << r << ":\n" << text);
       break;
     }
-    const auto pe = exact_fc_pairs(WrenchTable(s));
-    CHECK(pe == fc_pairs(WrenchTable(s)));
+    CHECK(pairs_over<K>(s) == fc_pairs(WrenchTable(s)));
   }
   CHECK(fc_total > 0);
   CHECK(degenerate_anchor_sets > 0);
@@ -137,11 +200,13 @@ TEST_CASE("engine equals brute force on random small-integer configurations") {
   CHECK(rule_refuses > 0);
 }
 
-TEST_CASE("triangle corners: cones exactly the interior angles, FC through the degenerate sources") {
+TEST_CASE_TEMPLATE("triangle corners: cones exactly the interior angles, FC through the degenerate sources", K,
+                   WrenchTable, fast::DoubleSigns, fast::ShadowKernel) {
   ContactSet s;
   s.contacts = {edge(0, 0, 0, 1, 1, 0), edge(4, 0, -1, 0, -4, 3), edge(0, 3, 4, -3, 0, -1)};
   EngineStats st;
-  const Triples got = engine(s, &st);
+  const Triples got = engine_over<K>(s, &st);
+  CHECK(got == brute(s));
   REQUIRE(got.size() == 1);
   // Every anchor edge passes through another contact: found by the (b) span source only.
   CHECK(st.found[EngineStats::kCrossing] == 0);
@@ -150,7 +215,7 @@ TEST_CASE("triangle corners: cones exactly the interior angles, FC through the d
   CHECK(st.found[EngineStats::kB2iii] == 1);
   CHECK(st.tested == 0);
   EngineStats sw;
-  CHECK(engine(s, &sw, CaseBMode::wholesale) == got);
+  CHECK(engine_over<K>(s, &sw, CaseBMode::wholesale) == got);
   CHECK(sw.found[EngineStats::kSpan] == 1);
   CHECK(sw.tested == 1);
 }
@@ -196,7 +261,8 @@ TEST_CASE("Case (b) on grid-sampled rectangles: the rows find what the wholesale
   }
 }
 
-TEST_CASE("a on F_l's boundary beyond A.3 and A.4: FC only through -w_ir inside F_j + F_k, decided by the rule (pinned, C8)") {
+TEST_CASE_TEMPLATE("a on F_l's boundary beyond A.3 and A.4: FC only through -w_ir inside F_j + F_k, decided by the rule (pinned, C8)",
+                   K, WrenchTable, fast::DoubleSigns, fast::ShadowKernel) {
   // Found by the random run below with the former tested remainder switched off: anchor 0's left
   // edge is a positive multiple of w_2r (a ∈ span(F_2), no A.1), A.3 sits on its boundary, and
   // the triple is FC only because −w_0r ∈ int(F_1 + F_2) — the beta (c) this engine does not
@@ -205,7 +271,7 @@ TEST_CASE("a on F_l's boundary beyond A.3 and A.4: FC only through -w_ir inside 
   ContactSet s;
   s.contacts = {edge(2, 1, 1, 2, 0, -2), edge(1, -2, 0, 2, 2, 0), edge(1, -1, Q(1, 2), -1, Q(-1, 2), -1)};
   EngineStats st;
-  const Triples got = engine(s, &st);
+  const Triples got = engine_over<K>(s, &st);
   REQUIRE(got == brute(s));
   REQUIRE(got.size() == 1);
   CHECK(st.only[EngineStats::kEdge] == 1);
@@ -213,7 +279,7 @@ TEST_CASE("a on F_l's boundary beyond A.3 and A.4: FC only through -w_ir inside 
   CHECK(st.b_tested == 0);
   CHECK(st.tested == 0);
   EngineStats sw;
-  CHECK(engine(s, &sw, CaseBMode::wholesale) == got);
+  CHECK(engine_over<K>(s, &sw, CaseBMode::wholesale) == got);
   CHECK(sw.only[EngineStats::kSpan] == 1);
   CHECK(sw.b_tested == 1);
 }
