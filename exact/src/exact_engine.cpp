@@ -1,5 +1,8 @@
 #include "exactgrasp/exact/exact_engine.hpp"
 
+// The one compilation of Engine<WrenchTable> (exact_engine.hpp declares it extern).
+EXACTGRASP_ENGINE_INSTANTIATIONS(, ::exactgrasp::WrenchTable);
+
 namespace exactgrasp {
 
 std::vector<std::array<std::uint32_t, 2>> exact_fc_pairs(const WrenchTable& table, EngineStats* stats) {

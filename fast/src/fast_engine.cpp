@@ -2,6 +2,9 @@
 
 #include "exactgrasp/fast/double_brute.hpp"
 
+// The one compilation of Engine<DoubleSigns> (double_brute.hpp declares it extern).
+EXACTGRASP_ENGINE_INSTANTIATIONS(, ::exactgrasp::fast::DoubleSigns);
+
 namespace exactgrasp::fast {
 
 std::vector<std::array<std::uint32_t, 2>> fast_fc_pairs(const ContactSet& set, double tolerance, EngineStats* stats) {

@@ -43,75 +43,7 @@ class AnchorView : EnginePart {
   // The view of anchor A (docs/engine.md steps 2–3): (b)'s incidences (wholesale, or an anchor
   // without a frame: their rows marked in `rows`), the sides of Π_i, the wrenches on Π_i inside
   // −F_i (wholesale: marked), and the angular order.
-  void build(const Anchor& anchor, CaseBMode mode, const FcPairs<K>& fc, CandidateRows<K>& rows, EngineStats& stats) {
-    A = anchor;
-    const std::uint32_t i = A.i;
-    note_decision(k_, Decision::kSpan);
-    a_span.assign(n_, 0);
-    rows.begin_anchor();
-    // Wholesale, or an anchor without a frame (no rows): every contact in span is a (b) row.
-    const bool wholesale = mode == CaseBMode::wholesale || !A.frame;
-    const auto tw = Clock::now();
-    for (std::uint32_t l = i + 1; l < n_; ++l)
-      if (fc.a_in_span(i, l)) {
-        a_span[l] = 1;
-        if (wholesale) rows.mark_span(i, l, fc, stats);
-      }
-    stats.seconds_case_b += seconds_since(tw);  // both modes: the incidences a ∈ span(F_l)
-    // The wrenches of the later contacts, off the line of a, in angular order around a.
-    ang.clear();
-    note_decision(k_, Decision::kSide);
-    std::size_t n1 = A.ir;
-    bool have_n1 = A.frame;
-    raw_side.assign(2 * std::size_t{n_}, 0);
-    on_a.clear();
-    for (std::size_t w = 2 * std::size_t{i} + 2; w < 2 * std::size_t{n_}; ++w) {
-      if (k_.parallel(w, A.il)) {  // on the line of a: its contact is in span
-        on_a.push_back(static_cast<std::uint32_t>(w));
-        continue;
-      }
-      if (!have_n1) n1 = w, have_n1 = true;
-      const int x = -k_.orient(n1, w, A.il);
-      raw_side[w] = static_cast<std::int8_t>(x);
-      int half = x > 0 ? 0 : 1;
-      if (x == 0) half = k_.coef_sign(w, A.il, n1) > 0 ? 0 : 1;
-      ang.push_back({w, x, half, k_.pair(A.il, w)});
-    }
-    if constexpr (has_exact_signs<K>()) {
-      if (A.frame) drop_inside_anchor(stats);
-    }
-    on_plane_w.clear();
-    if (A.frame) {
-      // (b): a wrench on Π_i inside the open sector S.
-      note_decision(k_, Decision::kOnPlane);
-      for (const auto& e : ang) {
-        const std::uint32_t c = contact(e.w);
-        if (e.x == 0 && fc.in_open_sector(A, e.w)) {
-          if (mode == CaseBMode::rows) {
-            on_plane_w.push_back(static_cast<std::uint32_t>(e.w));
-          } else if (!rows.on_plane(c)) {
-            const auto tp = Clock::now();
-            rows.mark_plane(i, c, fc, stats);
-            stats.seconds_case_b += seconds_since(tp);
-          }
-        }
-      }
-    }
-    // turn(p, q) = det[p, q, a] = −det[il, p, q]: q counter-clockwise from p.
-    note_decision(k_, Decision::kAlphaOrder);
-    std::sort(ang.begin(), ang.end(), [&](const Ang& p, const Ang& q) {
-      if (p.half != q.half) return p.half < q.half;
-      return k_.orient(p.pa, A.il, p.w, q.w) < 0;
-    });
-    half_index.assign(2 * std::size_t{n_}, -1);
-    ang_w.clear();
-    pos_of.assign(2 * std::size_t{n_}, ~std::uint32_t{0});
-    for (const auto& e : ang) {
-      half_index[e.w] = e.half;
-      pos_of[e.w] = static_cast<std::uint32_t>(ang_w.size());
-      ang_w.push_back(static_cast<std::uint32_t>(e.w));
-    }
-  }
+  void build(const Anchor& anchor, CaseBMode mode, const FcPairs<K>& fc, CandidateRows<K>& rows, EngineStats& stats);
 
   // sign det[x, y, a] for wrench x and (possibly negated) wrench y: the turn from P(x) to P(y).
   int turn(std::size_t x, std::size_t y, bool y_negated) const {
@@ -181,5 +113,76 @@ class AnchorView : EnginePart {
   std::uint32_t n_;
   std::vector<std::int8_t> inside_;  // per contact: F_m ⊆ F_i (drop_inside_anchor)
 };
+
+template <EngineKernel K>
+void AnchorView<K>::build(const Anchor& anchor, CaseBMode mode, const FcPairs<K>& fc, CandidateRows<K>& rows, EngineStats& stats) {
+  A = anchor;
+  const std::uint32_t i = A.i;
+  note_decision(k_, Decision::kSpan);
+  a_span.assign(n_, 0);
+  rows.begin_anchor();
+  // Wholesale, or an anchor without a frame (no rows): every contact in span is a (b) row.
+  const bool wholesale = mode == CaseBMode::wholesale || !A.frame;
+  const auto tw = Clock::now();
+  for (std::uint32_t l = i + 1; l < n_; ++l)
+    if (fc.a_in_span(i, l)) {
+      a_span[l] = 1;
+      if (wholesale) rows.mark_span(i, l, fc, stats);
+    }
+  stats.seconds_case_b += seconds_since(tw);  // both modes: the incidences a ∈ span(F_l)
+  // The wrenches of the later contacts, off the line of a, in angular order around a.
+  ang.clear();
+  note_decision(k_, Decision::kSide);
+  std::size_t n1 = A.ir;
+  bool have_n1 = A.frame;
+  raw_side.assign(2 * std::size_t{n_}, 0);
+  on_a.clear();
+  for (std::size_t w = 2 * std::size_t{i} + 2; w < 2 * std::size_t{n_}; ++w) {
+    if (k_.parallel(w, A.il)) {  // on the line of a: its contact is in span
+      on_a.push_back(static_cast<std::uint32_t>(w));
+      continue;
+    }
+    if (!have_n1) n1 = w, have_n1 = true;
+    const int x = -k_.orient(n1, w, A.il);
+    raw_side[w] = static_cast<std::int8_t>(x);
+    int half = x > 0 ? 0 : 1;
+    if (x == 0) half = k_.coef_sign(w, A.il, n1) > 0 ? 0 : 1;
+    ang.push_back({w, x, half, k_.pair(A.il, w)});
+  }
+  if constexpr (has_exact_signs<K>()) {
+    if (A.frame) drop_inside_anchor(stats);
+  }
+  on_plane_w.clear();
+  if (A.frame) {
+    // (b): a wrench on Π_i inside the open sector S.
+    note_decision(k_, Decision::kOnPlane);
+    for (const auto& e : ang) {
+      const std::uint32_t c = contact(e.w);
+      if (e.x == 0 && fc.in_open_sector(A, e.w)) {
+        if (mode == CaseBMode::rows) {
+          on_plane_w.push_back(static_cast<std::uint32_t>(e.w));
+        } else if (!rows.on_plane(c)) {
+          const auto tp = Clock::now();
+          rows.mark_plane(i, c, fc, stats);
+          stats.seconds_case_b += seconds_since(tp);
+        }
+      }
+    }
+  }
+  // turn(p, q) = det[p, q, a] = −det[il, p, q]: q counter-clockwise from p.
+  note_decision(k_, Decision::kAlphaOrder);
+  std::sort(ang.begin(), ang.end(), [&](const Ang& p, const Ang& q) {
+    if (p.half != q.half) return p.half < q.half;
+    return k_.orient(p.pa, A.il, p.w, q.w) < 0;
+  });
+  half_index.assign(2 * std::size_t{n_}, -1);
+  ang_w.clear();
+  pos_of.assign(2 * std::size_t{n_}, ~std::uint32_t{0});
+  for (const auto& e : ang) {
+    half_index[e.w] = e.half;
+    pos_of[e.w] = static_cast<std::uint32_t>(ang_w.size());
+    ang_w.push_back(static_cast<std::uint32_t>(e.w));
+  }
+}
 
 }  // namespace exactgrasp

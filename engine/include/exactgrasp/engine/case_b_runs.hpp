@@ -33,7 +33,6 @@ class CaseBRuns : EnginePart {
   // A new anchor over W wrenches: no A.2 row of b1-ii's S evaluated.
   void begin(std::size_t W) { s_row_.assign(W, -1); }
 
-
   // b2-iii's order of the vectors ±w off Π_i (negated: the flag): by side of Π_i, then by the
   // chart point w / (c·w) of docs/engine.md "(c) by halfplane range reporting" (c = b × a),
   // compared along b (sign det[u, v, a]) and then along a (sign det[u, v, b]). For two vectors on

@@ -41,7 +41,13 @@ class CaseCCones : EnginePart {
   void set_mode(CSweepMode m) { mode_ = m; }
   CSweepMode mode() const { return mode_; }
 
+  // (c): for every later contact l not in span, the wrenches w of other later contacts inside
+  // E_l = SPAN+{a, −w_ll, −w_lr}: their projections along a lie in the arc from −P(w_ll) to
+  // −P(w_lr), and w lies on a's side of the plane of F_l. By a scan of each arc, or (exact kernels,
+  // by halfplane range reporting (cones_tree).
+  void run(const AnchorView<K>& v, const FcPairs<K>& fc, CandidateRows<K>& rows, EngineStats& stats);
 
+ private:
   // (c)'s arc of one later contact l (not in span, not an FC partner of i): the positions of the
   // angular order whose projection lies in the closed arc from −P(w_s) to −P(w_e), and the open
   // arc between the end runs.
@@ -131,34 +137,6 @@ class CaseCCones : EnginePart {
       for (std::size_t p = c.lo; p < v.ang.size(); ++p) visit(p);
       for (std::size_t p = 0; p < c.hi; ++p) visit(p);
     }
-  }
-
-  // (c): for every later contact l not in span, the wrenches w of other later contacts inside
-  // E_l = SPAN+{a, −w_ll, −w_lr}: their projections along a lie in the arc from −P(w_ll) to
-  // −P(w_lr), and w lies on a's side of the plane of F_l. By a scan of each arc, or (exact kernels,
-  // by halfplane range reporting (cones_tree).
-  void run(const AnchorView<K>& v, const FcPairs<K>& fc, CandidateRows<K>& rows, EngineStats& stats) {
-    const Anchor& A = v.A;
-    if (v.ang.empty()) return;
-    // Every later wrench on "Π_i" (the plane of a and n1, which holds the anchor's wrenches):
-    // then all six wrenches of any {i, l, m} lie in one plane, no such triple is FC, and (c) has
-    // nothing to propose. (Not a shortcut only: the structure sorts the runs on Π_i by a wrench
-    // off it, and there is none.)
-    if (std::none_of(v.ang.begin(), v.ang.end(), [](const Ang& e) { return e.x != 0; })) return;
-    if constexpr (kExactSigns) {
-      if (mode_ != CSweepMode::scan) return cones_tree(v, fc, rows, stats);
-    }
-    std::uint64_t proposed = 0, scanned = 0;
-    for (std::uint32_t l = A.i + 1, n = fc.n(); l < n; ++l) {
-      if (v.a_span[l] || fc.is_pair(A.i, l)) continue;  // (b) or an FC pair: every {i, l, m} is decided there
-      note_condition(k_, Condition::kCaseC, 1, A.i, l, l, l);
-      ConeArc c;
-      cone_arc(v, fc, l, c);
-      scan_arc(v, fc, rows, c, proposed, scanned);
-    }
-    note_condition_end(k_);
-    stats.proposed[EngineStats::kCone] += proposed;
-    stats.wedge_scanned += scanned;
   }
 
   // ---- (c) by halfplane range reporting (docs/engine.md step 5 and "Cost") ----
@@ -362,7 +340,6 @@ class CaseCCones : EnginePart {
     return true;
   }
 
- private:
   const K& k_;
   CSweepMode mode_ = CSweepMode::adaptive;
   // (c) by halfplane range reporting (cones_tree)
@@ -373,5 +350,30 @@ class CaseCCones : EnginePart {
   std::array<std::size_t, 5> parts_{};  // Π_i at 0, upper side, Π_i at π, lower side
   HalfplaneTree<K> upper_, lower_;
 };
+
+template <EngineKernel K>
+void CaseCCones<K>::run(const AnchorView<K>& v, const FcPairs<K>& fc, CandidateRows<K>& rows, EngineStats& stats) {
+  const Anchor& A = v.A;
+  if (v.ang.empty()) return;
+  // Every later wrench on "Π_i" (the plane of a and n1, which holds the anchor's wrenches):
+  // then all six wrenches of any {i, l, m} lie in one plane, no such triple is FC, and (c) has
+  // nothing to propose. (Not a shortcut only: the structure sorts the runs on Π_i by a wrench
+  // off it, and there is none.)
+  if (std::none_of(v.ang.begin(), v.ang.end(), [](const Ang& e) { return e.x != 0; })) return;
+  if constexpr (kExactSigns) {
+    if (mode_ != CSweepMode::scan) return cones_tree(v, fc, rows, stats);
+  }
+  std::uint64_t proposed = 0, scanned = 0;
+  for (std::uint32_t l = A.i + 1, n = fc.n(); l < n; ++l) {
+    if (v.a_span[l] || fc.is_pair(A.i, l)) continue;  // (b) or an FC pair: every {i, l, m} is decided there
+    note_condition(k_, Condition::kCaseC, 1, A.i, l, l, l);
+    ConeArc c;
+    cone_arc(v, fc, l, c);
+    scan_arc(v, fc, rows, c, proposed, scanned);
+  }
+  note_condition_end(k_);
+  stats.proposed[EngineStats::kCone] += proposed;
+  stats.wedge_scanned += scanned;
+}
 
 }  // namespace exactgrasp

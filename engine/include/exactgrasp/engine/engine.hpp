@@ -143,4 +143,25 @@ class Engine : EnginePart {
   CaseCCones<K> cones_;       // (c)
 };
 
+// The explicit instantiations of the engine's phases over kernel K: `EXTERN` = extern declares
+// them (in the kernel's header: no other translation unit compiles FcPairs::compute,
+// AnchorView::build or a case's run, which are defined outside their classes for that), empty
+// defines them (in one .cpp per kernel). Only these entry points: a whole class instantiated
+// there costs the phases some inlining (the unit grows), and the rest is small and inline. The
+// sinks' CandidateRows::emit<Out> and Engine<K>::fc_triples<Out> are instantiated where called.
+#define EXACTGRASP_ENGINE_INSTANTIATIONS(EXTERN, K)                                                        \
+  EXTERN template void ::exactgrasp::FcPairs<K>::compute(::exactgrasp::EngineStats&);                     \
+  EXTERN template void ::exactgrasp::AnchorView<K>::build(                                                 \
+      const ::exactgrasp::EnginePart::Anchor&, ::exactgrasp::CaseBMode, const ::exactgrasp::FcPairs<K>&,   \
+      ::exactgrasp::CandidateRows<K>&, ::exactgrasp::EngineStats&);                                        \
+  EXTERN template void ::exactgrasp::CaseBRows<K>::run(const ::exactgrasp::AnchorView<K>&,                 \
+                                                       const ::exactgrasp::FcPairs<K>&,                    \
+                                                       ::exactgrasp::CandidateRows<K>&, ::exactgrasp::EngineStats&); \
+  EXTERN template void ::exactgrasp::FanCrossings<K>::run(const ::exactgrasp::AnchorView<K>&,              \
+                                                          const ::exactgrasp::FcPairs<K>&,                 \
+                                                          ::exactgrasp::CandidateRows<K>&, ::exactgrasp::EngineStats&); \
+  EXTERN template void ::exactgrasp::CaseCCones<K>::run(const ::exactgrasp::AnchorView<K>&,                \
+                                                        const ::exactgrasp::FcPairs<K>&,                   \
+                                                        ::exactgrasp::CandidateRows<K>&, ::exactgrasp::EngineStats&)
+
 }  // namespace exactgrasp

@@ -70,42 +70,7 @@ class FcPairs : EnginePart {
 
   // The FC pairs (once): per anchor i the later contacts in span, with a wrench on Π_i inside
   // S or a proper crossing, each tested.
-  void compute(EngineStats& stats) {
-    const auto t0 = Clock::now();
-    pairs_.clear();
-    std::vector<std::uint32_t> cand;
-    note_decision(k_, Decision::kPairs);
-    for (std::uint32_t i = 0; i + 1 < n_; ++i) {
-      const Anchor A = anchor(i);
-      cand.clear();
-      for (std::uint32_t k = i + 1; k < n_; ++k) {
-        bool c = a_in_span(i, k);
-        if (!c && A.frame) {
-          const std::size_t w0 = 2 * std::size_t{k}, w1 = w0 + 1;
-          const int s0 = side(A, w0), s1 = side(A, w1);
-          if (s0 == 0 && in_open_sector(A, w0)) c = true;
-          if (s1 == 0 && in_open_sector(A, w1)) c = true;
-          if (s0 > 0 && s1 < 0 && crosses(A, w0, w1)) c = true;
-          if (s1 > 0 && s0 < 0 && crosses(A, w1, w0)) c = true;
-        }
-        if (c) cand.push_back(k);
-      }
-      stats.pair_candidates += cand.size();
-      for (auto k : cand)
-        if (pair_spans(k_, i, k)) pairs_.push_back({i, k});
-    }
-    stats.pairs = pairs_.size();
-    pair_bits_.assign(static_cast<std::size_t>(n_) * stride_, 0);
-    pair_hi_.assign(n_, 0);
-    for (const auto& [j, k] : pairs_) {
-      set_pair_bit(j, k);
-      set_pair_bit(k, j);
-      pair_hi_[j] = std::max(pair_hi_[j], k / 64 + 1);  // k > j: the partners above j
-      pair_hi_[k] = std::max(pair_hi_[k], j / 64 + 1);
-    }
-    done_ = true;
-    stats.seconds_pairs += seconds_since(t0);
-  }
+  void compute(EngineStats& stats);
 
  private:
   // FC pairs as an n × n bitmap, row j = the FC partners of j, rows of `stride_` words (n²/8
@@ -123,5 +88,43 @@ class FcPairs : EnginePart {
   std::vector<std::uint64_t> pair_bits_;
   std::vector<std::uint32_t> pair_hi_;  // per contact: one past the word of its highest FC partner (0: none)
 };
+
+template <EngineKernel K>
+void FcPairs<K>::compute(EngineStats& stats) {
+  const auto t0 = Clock::now();
+  pairs_.clear();
+  std::vector<std::uint32_t> cand;
+  note_decision(k_, Decision::kPairs);
+  for (std::uint32_t i = 0; i + 1 < n_; ++i) {
+    const Anchor A = anchor(i);
+    cand.clear();
+    for (std::uint32_t k = i + 1; k < n_; ++k) {
+      bool c = a_in_span(i, k);
+      if (!c && A.frame) {
+        const std::size_t w0 = 2 * std::size_t{k}, w1 = w0 + 1;
+        const int s0 = side(A, w0), s1 = side(A, w1);
+        if (s0 == 0 && in_open_sector(A, w0)) c = true;
+        if (s1 == 0 && in_open_sector(A, w1)) c = true;
+        if (s0 > 0 && s1 < 0 && crosses(A, w0, w1)) c = true;
+        if (s1 > 0 && s0 < 0 && crosses(A, w1, w0)) c = true;
+      }
+      if (c) cand.push_back(k);
+    }
+    stats.pair_candidates += cand.size();
+    for (auto k : cand)
+      if (pair_spans(k_, i, k)) pairs_.push_back({i, k});
+  }
+  stats.pairs = pairs_.size();
+  pair_bits_.assign(static_cast<std::size_t>(n_) * stride_, 0);
+  pair_hi_.assign(n_, 0);
+  for (const auto& [j, k] : pairs_) {
+    set_pair_bit(j, k);
+    set_pair_bit(k, j);
+    pair_hi_[j] = std::max(pair_hi_[j], k / 64 + 1);  // k > j: the partners above j
+    pair_hi_[k] = std::max(pair_hi_[k], j / 64 + 1);
+  }
+  done_ = true;
+  stats.seconds_pairs += seconds_since(t0);
+}
 
 }  // namespace exactgrasp

@@ -28,3 +28,6 @@ std::uint64_t exact_enumerate(const WrenchTable& table, unsigned threads, Buffer
                               EngineStats* stats = nullptr, FilterStats* filter = nullptr);
 
 }  // namespace exactgrasp
+
+// Engine<WrenchTable> is compiled once, in exact_engine.cpp.
+EXACTGRASP_ENGINE_INSTANTIATIONS(extern, ::exactgrasp::WrenchTable);

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "exactgrasp/engine/engine.hpp"
 #include "exactgrasp/engine/sign_kernel.hpp"
 #include "exactgrasp/exact/contact.hpp"
 
@@ -105,3 +106,6 @@ std::vector<std::array<std::uint32_t, 3>> double_fc_triples(const ContactSet& se
 std::vector<std::array<std::uint32_t, 2>> double_fc_pairs(const ContactSet& set, double tolerance);
 
 }  // namespace exactgrasp::fast
+
+// Engine<DoubleSigns> is compiled once, in fast_engine.cpp.
+EXACTGRASP_ENGINE_INSTANTIATIONS(extern, ::exactgrasp::fast::DoubleSigns);
