@@ -227,7 +227,9 @@ std::string memory_reason(const Args& args, const MemoryBound& b, bool pairs) {
 CSweepMode c_sweep_option(const Args& args, const std::string& engine) {
   const auto m = args.value("--c-sweep");
   if (!m) return CSweepMode::adaptive;
-  if (engine != "exact") throw UsageError("--c-sweep applies to the engine exact (fast always scans)");
+  if (engine != engine_entry(EngineKind::exact).name)
+    throw UsageError(std::string("--c-sweep applies to the engine ") + engine_entry(EngineKind::exact).name +
+                     " (the tolerant engines always scan)");
   if (*m == "adaptive") return CSweepMode::adaptive;
   if (*m == "scan") return CSweepMode::scan;
   if (*m == "tree") return CSweepMode::tree;

@@ -929,7 +929,7 @@ std::vector<std::string> manifest_decides(const SuiteCase& c) {
 // The decides: tags on every FC triple of the set (the exact engine's list), sorted.
 std::vector<std::string> complete_decides(const ContactSet& set, fuzz::CaseContext& ctx) {
   fuzz::Engines engines;
-  return decides_tags(set, engines.run("exact", ctx).triples, kEveryTriple);
+  return decides_tags(set, engines.run(engine_entry(EngineKind::exact).name, ctx).triples, kEveryTriple);
 }
 
 // Tags joined by commas ("-" for none).
@@ -950,7 +950,8 @@ int suite_check(Args& args) {
     const std::string triples = read_file(s.path(*c, ".triples")), pairs = read_file(s.path(*c, ".pairs"));
     fuzz::Engines engines;
     fuzz::CaseContext ctx(set);
-    for (const char* e : {"exact", "brute"}) {
+    for (const EngineKind kind : {EngineKind::exact, EngineKind::brute}) {  // the registry's exact engines
+      const char* e = engine_entry(kind).name;
       const fuzz::Answer& a = engines.run(e, ctx);
       const bool t_ok = fuzz::format_triples(a.triples) == triples, p_ok = fuzz::format_pairs(a.pairs) == pairs;
       if (!t_ok || !p_ok) {
