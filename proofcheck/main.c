@@ -501,8 +501,10 @@ static int run_quality(const char *const path[3], unsigned claimed, quality_args
   if (strcmp(header, want)) {
     printf("refused: the certificates are for '%.200s', but '%.200s' is claimed\n", header, want);
     printf("about %s of %s of %lu contacts, sha256 %s\n", claim, claimed == 2 ? "pairs" : "triples", n, digest);
+    free(claim), free(want);
     return 1;
   }
+  free(want);
   unsigned long long lines = 0, fails = 0;
   while (next_line(&pr)) {
     const char *why;
@@ -516,6 +518,7 @@ static int run_quality(const char *const path[3], unsigned claimed, quality_args
   printf("certificates %llu hold %llu fail %llu\n", lines, lines - fails, fails);
   if (lines == 0) printf("no certificates: nothing is proved\n");
   printf("about %s of %s of %lu contacts, sha256 %s\n", claim, claimed == 2 ? "pairs" : "triples", n, digest);
+  free(claim);
   return fails || lines == 0 ? 1 : 0;
 }
 
