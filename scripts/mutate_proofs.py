@@ -1574,8 +1574,10 @@ def _qput(r, lines, nl, k, f, a, facets, fix_count=True):
     return True
 
 
-@tamper('q-facet-dropped', forms=QFORMS)
-def t_q_drop(r, rng, ctx):
+def _qedit_facets(r, rng, edit, fix_count=lambda rng: True):
+    """Edits the facet list of a random e line with facets in place: edit(facets, rng) (the facets
+    as lists of index texts, never empty), then writes the line back, its facet count fixed if
+    fix_count(rng) (drawn after the edit)."""
     p = _qline(r, rng)
     if not p:
         return False
@@ -1583,51 +1585,39 @@ def t_q_drop(r, rng, ctx):
     _, facets = _qfacets(f, r.arity)
     if not facets:
         return False
-    del facets[rng.randrange(len(facets))]
-    return _qput(r, lines, nl, k, f, r.arity, facets, rng.random() < 0.85)
+    edit(facets, rng)
+    return _qput(r, lines, nl, k, f, r.arity, facets, fix_count(rng))
+
+
+@tamper('q-facet-dropped', forms=QFORMS)
+def t_q_drop(r, rng, ctx):
+    return _qedit_facets(r, rng, lambda fs, g: fs.pop(g.randrange(len(fs))), lambda g: g.random() < 0.85)
 
 
 @tamper('q-facet-duplicated', forms=QFORMS)
 def t_q_dup(r, rng, ctx):
-    p = _qline(r, rng)
-    if not p:
-        return False
-    lines, nl, k, f = p
-    _, facets = _qfacets(f, r.arity)
-    if not facets:
-        return False
-    facets.insert(rng.randrange(len(facets) + 1), list(rng.choice(facets)))
-    return _qput(r, lines, nl, k, f, r.arity, facets)
+    return _qedit_facets(r, rng, lambda fs, g: fs.insert(g.randrange(len(fs) + 1), list(g.choice(fs))))
+
+
+def _flip(facets, rng):
+    t = rng.choice(facets)
+    i, j = rng.sample(range(3), 2)
+    t[i], t[j] = t[j], t[i]
 
 
 @tamper('q-facet-flipped', forms=QFORMS)
 def t_q_flip(r, rng, ctx):
-    p = _qline(r, rng)
-    if not p:
-        return False
-    lines, nl, k, f = p
-    _, facets = _qfacets(f, r.arity)
-    if not facets:
-        return False
-    t = rng.choice(facets)
-    i, j = rng.sample(range(3), 2)
-    t[i], t[j] = t[j], t[i]
-    return _qput(r, lines, nl, k, f, r.arity, facets)
+    return _qedit_facets(r, rng, _flip)
 
 
 @tamper('q-point-index', forms=QFORMS)
 def t_q_point(r, rng, ctx):
-    p = _qline(r, rng)
-    if not p:
-        return False
-    lines, nl, k, f = p
-    _, facets = _qfacets(f, r.arity)
-    if not facets:
-        return False
     points = 2 * r.arity if r.qp0['metric'] == 'L1' else 3 ** r.arity
-    t = rng.choice(facets)
-    t[rng.randrange(3)] = str(rng.randrange(points + (1 if rng.random() < 0.1 else 0)))
-    return _qput(r, lines, nl, k, f, r.arity, facets)
+
+    def repoint(facets, g):
+        t = g.choice(facets)
+        t[g.randrange(3)] = str(g.randrange(points + (1 if g.random() < 0.1 else 0)))
+    return _qedit_facets(r, rng, repoint)
 
 
 @tamper('q-facets-other-line', forms=QFORMS)
