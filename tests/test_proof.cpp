@@ -154,6 +154,11 @@ TEST_CASE("one certificate a grasp: certify's JSON line is the library's certify
       });
   }
   CHECK(fc > 100);
+  // Grasps of more contacts than the prover takes (1 to 4) still get the exact construction's.
+  const ContactSet box = read_contact_file(cli_test::source_dir() + "/tests/data/cli/box5.txt");
+  const Certificate five = certify(box, {0, 1, 2, 3, 4});
+  CHECK(five.fc);
+  CHECK(check_certificate(box, five) == "");
 }
 
 TEST_CASE("complete proofs hold, and every single tampering, drop, duplicate or swap fails") {

@@ -147,6 +147,11 @@ Certificate certify(const ContactSet& set, const Grasp& grasp) {
     sub.contacts.push_back(set.contacts[c]);
   }
   if (grasp.empty()) throw std::invalid_argument("certify: empty grasp");
+  if (grasp.size() > 4) {  // beyond the prover's grasps (1 to 4 contacts): the exact construction
+    Certificate c = certify_wrenches(grasp_wrenches(set, grasp));
+    c.grasp = grasp;
+    return c;
+  }
   const WrenchTable table(sub);
   GraspProver prover(table);
   ProofLine line;
