@@ -115,7 +115,8 @@ set_tests_properties(suite_peer_input PROPERTIES ENVIRONMENT "EXACTGRASP_SOURCE_
 set(exactgrasp_test_costs
   # name                       Release  ASan+UBSan
   consumer_add_subdirectory    130      0
-  slurm_live                   80       0
+  slurm_live                   80       225
+  test_quality_cert            12       110
   python_module                31       0
   test_html_report             50       60
   test_cli_quality             35       73

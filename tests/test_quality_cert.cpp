@@ -528,9 +528,11 @@ TEST_CASE("every fuzz family through the command line: certify --quality's file 
   cli_test::TempDir dir;
   fuzz::GenOptions o;
   o.max_n = 6;
-  std::size_t files = 0;
+  std::size_t files = 0, index = 0, want = 0;
   for (const auto& fam : fuzz::families()) {
+    if (cli_test::sanitized() && index++ % 3 != 0) continue;  // every third family under the sanitizers
     CAPTURE(fam.name);
+    want += 2;
     fuzz::Rng rng(5);
     const fuzz::Generated gen = fuzz::generate(fam, rng, o);
     dir.write("set.txt", Prover::canonical_contacts(gen.set));
@@ -543,7 +545,8 @@ TEST_CASE("every fuzz family through the command line: certify --quality's file 
       ++files;
     }
   }
-  CHECK(files == 2 * fuzz::families().size());
+  CHECK(files == want);
+  CHECK(want >= (cli_test::sanitized() ? 2 * (fuzz::families().size() / 3) : 2 * fuzz::families().size()));
 }
 
 TEST_CASE("exactgrasp-check --quality refuses a contact file the contact rules refuse (opposite or zero edges), exit 2") {
