@@ -738,8 +738,9 @@ Generated make_generic(Rng& g, const GenOptions& o) {
 }
 
 // The floating-point filter's limits (docs/filter.md "The constants"): contacts of a convex
-// polygon with small integer vertices, each moved by an exact offset e/2^b (e odd, below 2^10) whose b puts its
-// primitive integer wrench about the 200-bit filterable limit (kMaxBits: b in [192, 206]), or
+// polygon with small integer vertices, each moved by an exact offset e/2^b (e odd, below 2^10)
+// whose b puts its primitive integer wrench about the 200-bit filterable limit (kMaxBits: b in
+// [192, 206]), or
 // makes an anchor's frame row n (quadratic in the anchor's wrenches) straddle frame_sign's
 // s < 2^1000 (b in [380, 420] against partners of up to 200 bits; b in [490, 520] against small
 // partners, some rows past 2^1024 where the frame filter turns off); a quarter of the contacts
@@ -788,7 +789,11 @@ Generated make_incidences(Rng& g, const GenOptions& o) {
   for (std::size_t k = 0; k < n; ++k) {
     const std::int64_t side = static_cast<std::int64_t>(g.below(4));
     const std::int64_t t = g.between(0, G);
-    const Vec2 p = side == 0 ? Vec2{Q(t), Q(0)} : side == 1 ? Vec2{Q(G), Q(t)} : side == 2 ? Vec2{Q(G - t), Q(G)} : Vec2{Q(0), Q(G - t)};
+    // Counter-clockwise from the origin: bottom, right, top, left.
+    const Vec2 p = side == 0   ? Vec2{Q(t), Q(0)}
+                   : side == 1 ? Vec2{Q(G), Q(t)}
+                   : side == 2 ? Vec2{Q(G - t), Q(G)}
+                               : Vec2{Q(0), Q(G - t)};
     static const int nx[] = {0, -1, 0, 1}, ny[] = {1, 0, -1, 0};
     Vec2 nrm{Q(nx[side]), Q(ny[side])};
     const bool corner = t == 0 || t == G;
