@@ -113,6 +113,21 @@ static unsigned long index_of(Input *in, const char *s, unsigned long limit, con
   return k;
 }
 
+/* One line of a grasp list (docs/formats.md "Grasp lists": indices separated by whitespace or
+ * commas, '#' comments): 0 for a blank line, else exactly `arity` indices below n into g. */
+static int grasp_line(Input *in, unsigned arity, unsigned long n, unsigned long *g) {
+  char *hash = strchr(in->buf, '#'), *tok;
+  unsigned k = 0;
+  if (hash) *hash = 0;
+  for (tok = strtok(in->buf, " \t\r,"); tok; tok = strtok(NULL, " \t\r,")) {
+    if (k == arity) die(in, "too many indices for a grasp");
+    g[k++] = index_of(in, tok, n, "expected a contact index in range");
+  }
+  if (k == 0) return 0;
+  if (k != arity) die(in, "too few indices for a grasp");
+  return 1;
+}
+
 /* A rational in lowest terms: an integer, or integer/denominator with denominator > 1. */
 static void rational(Input *in, char *s, mpq_t out) {
   char *slash = strchr(s, '/');
@@ -376,15 +391,7 @@ static int run_spatial(const char *const path[3], unsigned claimed, int echo, in
     open_input(&gl, path[2]);
     gl.last_newline_optional = 1;
     while (next_line(&gl)) {
-      char *hash = strchr(gl.buf, '#'), *tok;
-      unsigned k = 0;
-      if (hash) *hash = 0;
-      for (tok = strtok(gl.buf, " \t\r,"); tok; tok = strtok(NULL, " \t\r,")) {
-        if (k == arity) die(&gl, "too many indices for a grasp");
-        g[k++] = index_of(&gl, tok, n, "expected a contact index in range");
-      }
-      if (k == 0) continue;
-      if (k != arity) die(&gl, "too few indices for a grasp");
+      if (!grasp_line(&gl, arity, n, g)) continue;
       for (unsigned a = 1; a < arity; ++a) /* sort the line's indices */
         for (unsigned b = a; b > 0 && g[b - 1] > g[b]; --b) {
           const unsigned long t = g[b];
@@ -694,15 +701,7 @@ int main(int argc, char **argv) {
     open_input(&gl, path[2]);
     gl.last_newline_optional = 1;
     while (next_line(&gl)) { /* the grasp-list grammar: whitespace or commas, '#' comments */
-      char *hash = strchr(gl.buf, '#'), *tok;
-      unsigned k = 0;
-      if (hash) *hash = 0;
-      for (tok = strtok(gl.buf, " \t\r,"); tok; tok = strtok(NULL, " \t\r,")) {
-        if (k == arity) die(&gl, "too many indices for a grasp");
-        g[k++] = index_of(&gl, tok, n, "expected a contact index in range");
-      }
-      if (k == 0) continue;
-      if (k != arity) die(&gl, "too few indices for a grasp");
+      if (!grasp_line(&gl, arity, n, g)) continue;
       const char *why = egc_listed(c, g);
       if (why) {
         printf("incomplete: grasp list line %lu: %s (about%s)\n", gl.line, why, about);
