@@ -402,14 +402,7 @@ def quality(contacts, grasp, metric="L1", *, center=(0, 0), torque_scale=1, torq
     torque is taken about `center` and divided by `torque_scale` (GraspIt!: the object's max radius,
     or "max-radius") or multiplied by `torque_scaling` (Dex-Net); forces normalised to a unit
     normal component ("normal"), unit length ("edge") or as given ("none"). Returns a Quality."""
-    if torque_scaling is not None:
-        if torque_scale != 1:
-            raise ValueError("give torque_scale (divides) or torque_scaling (multiplies), not both")
-        s = Fraction(_rational_text(torque_scaling, "torque_scaling"))
-        if s <= 0:
-            raise ValueError("torque_scaling must be > 0")
-        torque_scale = 1 / s
-    ts = "max-radius" if torque_scale == "max-radius" else _rational_text(torque_scale, "torque_scale")
+    ts = _quality_scale(torque_scale, torque_scaling)
     cx, cy = center
     r = _core._quality(_as_contacts(contacts), _grasp(grasp), metric, _rational_text(cx, "center[0]"),
                        _rational_text(cy, "center[1]"), ts, normalise, int(digits))
